@@ -1,0 +1,43 @@
+import js from '@eslint/js';
+import tseslint from 'typescript-eslint';
+import globals from 'globals';
+
+const noInnerHtml = {
+  selector: "AssignmentExpression[left.property.name=/^(innerHTML|outerHTML)$/]",
+  message: 'User text and file names must never reach innerHTML; build DOM nodes and set textContent.',
+};
+const noInsertAdjacentHtml = {
+  selector: "CallExpression[callee.property.name='insertAdjacentHTML']",
+  message: 'No HTML strings: build DOM nodes and set textContent.',
+};
+
+export default tseslint.config(
+  { ignores: ['dist/**', 'node_modules/**', 'test-results/**', 'playwright-report/**', 'bench/**'] },
+  js.configs.recommended,
+  ...tseslint.configs.recommended,
+  {
+    languageOptions: { globals: { ...globals.browser, ...globals.node } },
+    rules: {
+      'no-eval': 'error',
+      'no-implied-eval': 'error',
+      'no-new-func': 'error',
+      'no-restricted-syntax': ['error', noInnerHtml, noInsertAdjacentHtml],
+      '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_' }],
+    },
+  },
+  {
+    // The core runs in Node and the browser alike: no DOM, no PixiJS, no CodeMirror.
+    files: ['src/adl/**/*.ts'],
+    languageOptions: { globals: { ...globals.es2022 } },
+    rules: {
+      'no-restricted-imports': ['error', {
+        patterns: [
+          { group: ['pixi.js', 'pixi.js/*', '@pixi/*'], message: 'src/adl must not depend on PixiJS.' },
+          { group: ['@codemirror/*', 'codemirror', '@lezer/*'], message: 'src/adl must not depend on CodeMirror.' },
+          { group: ['../editor/*', '../stage/*', '../io/*', '../app/*', '../cli/*', 'node:*', 'fs', 'path'], message: 'src/adl is the bottom layer: it imports nothing above it and no Node built-ins.' },
+        ],
+      }],
+      'no-restricted-globals': ['error', 'window', 'document', 'navigator', 'HTMLElement', 'HTMLCanvasElement', 'OffscreenCanvas', 'ImageData', 'localStorage', 'indexedDB'],
+    },
+  },
+);

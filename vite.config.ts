@@ -1,0 +1,42 @@
+/// <reference types="vitest/config" />
+import { defineConfig, type Plugin } from 'vite';
+
+// The built app runs under this policy: no inline script, no eval, nothing leaves the machine.
+export const CSP = [
+  "default-src 'self'",
+  "script-src 'self'",
+  "style-src 'self'",
+  "img-src 'self' blob: data:",
+  "worker-src 'self' blob:",
+  "connect-src 'self' blob: data:",
+  "object-src 'none'",
+  "base-uri 'none'",
+  "form-action 'none'",
+  "frame-ancestors 'none'",
+].join('; ');
+
+function cspMeta(): Plugin {
+  return {
+    name: 'adl-csp-meta',
+    apply: 'build',
+    transformIndexHtml(html) {
+      return html.replace(
+        '<meta charset="UTF-8" />',
+        `<meta charset="UTF-8" />\n    <meta http-equiv="Content-Security-Policy" content="${CSP}" />`,
+      );
+    },
+  };
+}
+
+export default defineConfig({
+  base: './',
+  plugins: [cspMeta()],
+  build: { target: 'es2022', sourcemap: true },
+  preview: { headers: { 'Content-Security-Policy': CSP } },
+  test: {
+    include: ['tests/**/*.test.ts'],
+    environment: 'node',
+    testTimeout: 20000,
+    benchmark: { include: ['tests/**/*.bench.ts'] },
+  },
+});
