@@ -1,0 +1,64 @@
+import type { DiagnosticSink } from './diagnostics.ts';
+import { RESERVED_KEYS, type AdlModel } from './model.ts';
+import { printable } from './vectors.ts';
+
+/** Warnings that need the whole model: things that load but surprise (ADL-ENGINE.md §7). */
+export function crossChecks(model: AdlModel, sink: DiagnosticSink): void {
+  const usedKeys = new Set<string>(RESERVED_KEYS);
+  let maxFrames = 0;
+  const rows = new Map<number, string>();
+  for (const anim of model.animations.values()) {
+    usedKeys.add(anim.name);
+    if (anim.skeleton) usedKeys.add(anim.skeleton);
+    for (const f of anim.frames.values()) usedKeys.add(f.key);
+    maxFrames = Math.max(maxFrames, anim.frameCount);
+    const zero = model.table.get(`${anim.name}_0`);
+    if (zero) {
+      usedKeys.add(zero.key);
+      sink.add('frame-zero', zero.entry.keySpan, `Frames count from 1: the game never shows ${printable(zero.entry.key)}.`);
+    }
+    if (anim.row !== null) {
+      const first = rows.get(anim.row);
+      if (first) {
+        sink.add('row-shared', anim.entry.keySpan,
+          `${anim.name} and ${first} both use ROW ${anim.row}: in the sheet their frames are drawn over each other.`);
+      } else rows.set(anim.row, anim.name);
+    }
+  }
+  for (const { key, entry } of model.table.values()) {
+    if (usedKeys.has(key)) continue;
+    const m = /_([0-9]+)$/.exec(key);
+    if (m && model.animations.size > 0 && Number(m[1]) > maxFrames && Number(m[1]) === model.cols) {
+      sink.add('sheet-widened', entry.keySpan,
+        `The game counts "_${m[1]}" at the end of ${printable(entry.key)} as a frame number, so the sheet is ${model.cols} frames wide instead of ${maxFrames}. Rename the key if that is not meant.`);
+    }
+    if (!model.skeletons.has(key) || !model.skeletons.get(key)!.used) {
+      const what = model.skeletons.has(key) ? 'no animation uses this skeleton' : 'the game does not use this key';
+      sink.add('key-unused', entry.keySpan, `${printable(entry.key)}: ${what}.`);
+    }
+  }
+  const jointsUsed = new Set<string>();
+  for (const skel of model.skeletons.values()) {
+    if (!skel.used) continue;
+    const seen = new Set<string>();
+    for (const j of skel.joints) {
+      jointsUsed.add(j.name);
+      if (j.name === 'ALL') {
+        sink.add('joint-named-all', j.piece.nameSpan, 'A joint named ALL cannot be moved on its own: in a frame, ALL moves every joint.');
+      }
+      if (seen.has(j.name)) {
+        sink.add('joint-duplicate', j.piece.nameSpan, `${j.name} is listed twice in ${skel.name}; a frame's move applies only to the copy listed last.`);
+      }
+      seen.add(j.name);
+      if (model.table.has('BODYPARTS') && !model.partByName.has(j.name) && j.name !== 'ALL') {
+        sink.add('joint-no-bodypart', j.piece.nameSpan,
+          `${j.name} has no BODYPARTS entry, so nothing is drawn there (fine for slots such as HEADGEAR or HAIR that equipment fills).`);
+      }
+    }
+  }
+  for (const part of model.parts) {
+    if (part.name === part.name.toUpperCase() && !jointsUsed.has(part.name)) {
+      sink.add('bodypart-unused', part.piece.nameSpan, `${part.name} is in BODYPARTS but no skeleton used by an animation has this joint, so it is never drawn.`);
+    }
+  }
+}

@@ -1,0 +1,87 @@
+import type { Span } from './span.ts';
+
+export type Severity = 'error' | 'warning' | 'info';
+
+/** A problem found in an ADL text, with the exact source range of its cause. */
+export interface Diagnostic {
+  severity: Severity;
+  /** Stable identifier, e.g. `missing-reserved-key`; tests and quick fixes key on it. */
+  code: DiagnosticCode;
+  message: string;
+  from: number;
+  to: number;
+}
+
+/** Every diagnostic the core can report, with its severity. Errors are what the game refuses. */
+export const DIAGNOSTIC_CODES = {
+  // Rejected by the loader (ADL-ENGINE.md §6).
+  'bad-unicode-escape': 'error',
+  'missing-reserved-key': 'error',
+  'reserved-key-case': 'error',
+  'config-size-missing': 'error',
+  'config-size-invalid': 'error',
+  'config-originx-missing': 'error',
+  'config-originx-invalid': 'error',
+  'frame-size-invalid': 'error',
+  'empty-piece': 'error',
+  'space-after-semicolon': 'error',
+  'space-in-vector': 'error',
+  'tab-in-piece': 'error',
+  'vector-expected': 'error',
+  'number-out-of-range': 'error',
+  'skeleton-missing': 'error',
+  'skeleton-ref-invalid': 'error',
+  'anim-delay-missing': 'error',
+  'anim-delay-invalid': 'error',
+  'anim-row-missing': 'error',
+  'anim-row-invalid': 'error',
+  'anim-no-frames': 'error',
+  'anim-bad-name': 'error',
+  'frame-missing': 'error',
+  'frame-unknown-joint': 'error',
+  'frame-number-invalid': 'error',
+  'no-animation': 'error',
+  // Loads, but surprises (§7).
+  'byte-order-mark': 'warning',
+  'frame-zero': 'warning',
+  'sheet-widened': 'warning',
+  'row-shared': 'warning',
+  'row-below-one': 'warning',
+  'delay-clamped': 'warning',
+  'delay-negative': 'warning',
+  'bodypart-case': 'warning',
+  'bodypart-unused': 'warning',
+  'bodypart-duplicate': 'warning',
+  'joint-no-bodypart': 'info',
+  'part-image-missing': 'warning',
+  'duplicate-key': 'warning',
+  'duplicate-key-case': 'warning',
+  'originx-fraction': 'warning',
+  'row-fraction': 'warning',
+  'originx-outside': 'warning',
+  'joint-named-all': 'warning',
+  'joint-duplicate': 'warning',
+  'piece-extra-text': 'warning',
+  'key-unused': 'info',
+} as const satisfies Record<string, Severity>;
+
+export type DiagnosticCode = keyof typeof DIAGNOSTIC_CODES;
+
+/** Collects diagnostics, each with the severity its code carries. */
+export class DiagnosticSink {
+  readonly list: Diagnostic[] = [];
+
+  add(code: DiagnosticCode, span: Span, message: string): void {
+    this.list.push({ severity: DIAGNOSTIC_CODES[code], code, message, from: span.from, to: span.to });
+  }
+
+  get hasError(): boolean {
+    return this.list.some((d) => d.severity === 'error');
+  }
+}
+
+/** Sorts by position, then errors before warnings before infos. */
+export function sortDiagnostics(list: Diagnostic[]): Diagnostic[] {
+  const rank: Record<Severity, number> = { error: 0, warning: 1, info: 2 };
+  return list.sort((a, b) => a.from - b.from || rank[a.severity] - rank[b.severity] || a.to - b.to);
+}

@@ -1,0 +1,10 @@
+// The ADL core: DOM-free, shared by the editor, the stage, the exporter and the CLI.
+export * from './span.ts';
+export * from './properties.ts';
+export * from './pieces.ts';
+export * from './diagnostics.ts';
+export * from './model.ts';
+export * from './load.ts';
+export * from './image.ts';
+export * from './layout.ts';
+export * from './compose.ts';

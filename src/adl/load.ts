@@ -1,0 +1,344 @@
+import { DiagnosticSink, sortDiagnostics } from './diagnostics.ts';
+import {
+  RESERVED_KEYS, type AdlDocument, type AdlModel, type Animation, type Frame, type FrameMove,
+  type Joint, type Part, type Skeleton,
+} from './model.ts';
+import { floatToInt, splitPieces, type Piece } from './pieces.ts';
+import { parseProperties, type PropEntry } from './properties.ts';
+import type { Span } from './span.ts';
+import { checkVectorPiece, printable } from './vectors.ts';
+import { crossChecks } from './crosschecks.ts';
+
+const FRAME_SUFFIX = /_[0-9]+/;
+const FRAME_KEY = /^ANIM_[A-Z]+_[0-9]+$/;
+const ANIM_NAME = /^ANIM_[A-Z]+$/;
+const JAVA_INT = /^[+-]?[0-9]+$/;
+
+/**
+ * Reads an ADL text as the game's loader (ADProperties) does, building as much of the model as
+ * can be trusted and reporting every problem with its source range. Never throws.
+ */
+export function loadAdl(text: string): AdlDocument {
+  const props = parseProperties(text);
+  const sink = new DiagnosticSink();
+  for (const e of props.errors) sink.add(e.code, e.span, e.message);
+  const model = emptyModel();
+  const lineOf = lineFinder(text);
+
+  // The engine's propTable: upper-cased keys. Which of two case variants wins is decided by a
+  // hash order in the engine; the later one in the text is taken here, and both are flagged.
+  const byUpper = new Map<string, PropEntry>();
+  for (const entry of props.entries) {
+    const winner = props.map.get(entry.key);
+    if (winner !== entry) {
+      sink.add('duplicate-key', entry.keySpan,
+        `"${printable(entry.key)}" is given again on line ${lineOf(winner!.span.from)}; the game keeps only the last one and ignores this one.`);
+      continue;
+    }
+    const upper = entry.key.toUpperCase();
+    const other = byUpper.get(upper);
+    if (other) {
+      sink.add('duplicate-key-case', entry.keySpan,
+        `"${printable(entry.key)}" and "${printable(other.key)}" (line ${lineOf(other.span.from)}) are the same key to the game, which ignores case here; ` +
+        'which one it uses is unpredictable. Keep one.');
+    }
+    byUpper.set(upper, entry);
+  }
+  for (const [key, entry] of byUpper) model.table.set(key, { key, entry, pieces: splitPieces(entry) });
+
+  checkReserved(props.entries, props.map, sink, text);
+  readHeader(model, sink);
+  readBodyparts(model, sink);
+  const frameCounts = scanFrameKeys(model, sink);
+  readAnimations(model, frameCounts, sink);
+  readUnusedSkeletons(model);
+  crossChecks(model, sink);
+  if (model.animations.size === 0) {
+    const first = props.entries[0];
+    sink.add('no-animation', first ? first.keySpan : { from: 0, to: 0 },
+      'This file has no animation (a key such as ANIM_IDLE=DELAY 1;ROW 1;SKELETON SKELETON_STAND), so the game cannot build the sprite.');
+  }
+  const diagnostics = sortDiagnostics(sink.list);
+  return { text, props, model, diagnostics, refused: sink.hasError };
+}
+
+function emptyModel(): AdlModel {
+  return {
+    spritesheet: null, extension: null, sizeW: null, sizeH: null, originX: null,
+    frameWidth: 0, frameHeight: 0, parts: [], partByName: new Map(), skeletons: new Map(),
+    animations: new Map(), rows: -1, cols: -1, table: new Map(),
+  };
+}
+
+/** Returns a function from source offset to 1-based line number. */
+export function lineFinder(text: string): (offset: number) => number {
+  let starts: number[] | null = null;
+  return (offset: number) => {
+    if (!starts) {
+      starts = [0];
+      for (let i = 0; i < text.length; i++) {
+        const c = text.charCodeAt(i);
+        if (c === 10 || (c === 13 && text.charCodeAt(i + 1) !== 10)) starts.push(i + 1);
+      }
+    }
+    let lo = 0, hi = starts.length - 1;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >> 1;
+      if (starts[mid]! <= offset) lo = mid;
+      else hi = mid - 1;
+    }
+    return lo + 1;
+  };
+}
+
+/** The loader first demands the four reserved keys, spelled exactly in upper case. */
+function checkReserved(entries: PropEntry[], exact: Map<string, PropEntry>, sink: DiagnosticSink, text: string) {
+  for (const name of RESERVED_KEYS) {
+    if (exact.has(name)) continue;
+    const variant = entries.find((e) => e.key.toUpperCase() === name);
+    if (variant) {
+      sink.add('reserved-key-case', variant.keySpan,
+        `The game needs "${name}" spelled exactly in upper case; "${printable(variant.key)}" does not count, so it fails to load this file.`);
+      continue;
+    }
+    const bom = text.charCodeAt(0) === 0xfeff ? entries.find((e) => e.index === 0 && e.key === '\ufeff' + name) : undefined;
+    if (bom) {
+      sink.add('missing-reserved-key', bom.keySpan,
+        `The file starts with an invisible byte-order mark, so the game reads this key as "\\ufeff${name}" and finds no ${name}. Save the file as UTF-8 without BOM.`);
+      continue;
+    }
+    const where = placeForMissing(entries, name);
+    const hint = name === 'BODYPARTS'
+      ? ' List every body-part image with its anchor, e.g. BODYPARTS=HEAD 11,11;TORSO 10,4 (older files without BODYPARTS no longer load).'
+      : name === 'CONFIG' ? ' Add e.g. CONFIG=SIZE 48,56;ORIGINX 29.'
+      : name === 'EXTENSION' ? ' Add e.g. EXTENSION=.tga.' : ' Add e.g. SPRITESHEET=mods/basegame/sprites/name/name_.';
+    sink.add('missing-reserved-key', where, `${name} is missing: the game refuses a file without it.${hint}`);
+  }
+  if (text.charCodeAt(0) === 0xfeff && !sinkHasBomError(sink)) {
+    sink.add('byte-order-mark', { from: 0, to: Math.min(1, text.length) },
+      'The file starts with an invisible byte-order mark, which the game keeps as part of the first line. Save as UTF-8 without BOM.');
+  }
+}
+
+function sinkHasBomError(sink: DiagnosticSink): boolean {
+  return sink.list.some((d) => d.code === 'missing-reserved-key' && d.message.includes('byte-order mark'));
+}
+
+/** Where a missing reserved key would go: the first entry that is not one of the others. */
+function placeForMissing(entries: PropEntry[], name: string): Span {
+  const order = RESERVED_KEYS.indexOf(name as (typeof RESERVED_KEYS)[number]);
+  const later = entries.find((e) => {
+    const k = e.key.toUpperCase();
+    const i = RESERVED_KEYS.indexOf(k as (typeof RESERVED_KEYS)[number]);
+    return i < 0 || i > order;
+  });
+  const at = later ?? entries[entries.length - 1];
+  return at ? at.keySpan : { from: 0, to: 0 };
+}
+
+function readHeader(model: AdlModel, sink: DiagnosticSink) {
+  const sheet = model.table.get('SPRITESHEET');
+  if (sheet) model.spritesheet = sheet.pieces[0]!.name;
+  const ext = model.table.get('EXTENSION');
+  if (ext) model.extension = ext.pieces[0]!.name;
+  const config = model.table.get('CONFIG');
+  if (!config) return;
+  const valueSpan = nonEmpty(config.entry);
+  const size = config.pieces.find((p) => p.name === 'SIZE');
+  if (!size) {
+    sink.add('config-size-missing', valueSpan,
+      'CONFIG needs SIZE w,h (in upper case), the drawing area of a frame, e.g. SIZE 48,56: the game fails to load without it.');
+  } else if (size.kind !== 'ivec2') {
+    sink.add('config-size-invalid', size.inputSpan ?? size.span,
+      `SIZE needs two whole numbers with a comma and no space, such as 48,56, but has "${size.input ?? ''}".`);
+  } else if (Number.isNaN(size.x) || Number.isNaN(size.y)) {
+    sink.add('number-out-of-range', size.inputSpan ?? size.span, 'SIZE is too large for the game to read.');
+  } else if (size.x + 32 <= 0 || size.y + 16 <= 0 || (size.x + 32) * (size.y + 16) > 4096 * 4096) {
+    sink.add('frame-size-invalid', size.inputSpan ?? size.span,
+      `SIZE ${size.x},${size.y} gives a ${size.x + 32} × ${size.y + 16} frame, which the game cannot build. Use a positive size of a sprite's scale.`);
+  } else {
+    model.sizeW = size.x;
+    model.sizeH = size.y;
+    model.frameWidth = size.x + 32;
+    model.frameHeight = size.y + 16;
+  }
+  const origin = config.pieces.find((p) => p.name === 'ORIGINX');
+  if (!origin) {
+    sink.add('config-originx-missing', valueSpan,
+      'CONFIG needs ORIGINX n (in upper case), the column of the character\'s feet, e.g. ORIGINX 29: the game fails to load without it.');
+  } else if (origin.kind !== 'float') {
+    sink.add('config-originx-invalid', origin.inputSpan ?? origin.span,
+      `ORIGINX needs a number such as 29, but has "${origin.input ?? ''}".`);
+  } else {
+    model.originX = floatToInt(origin.num);
+    if (!Number.isInteger(origin.num)) {
+      sink.add('originx-fraction', origin.inputSpan!, `The game drops the fraction: ORIGINX ${origin.input} is column ${model.originX}.`);
+    }
+    if (model.frameWidth > 0 && (model.originX < 0 || model.originX >= model.frameWidth)) {
+      sink.add('originx-outside', origin.inputSpan!,
+        `ORIGINX ${model.originX} lies outside the ${model.frameWidth}-pixel-wide frame (SIZE width + 32), so the character is drawn off to the side.`);
+    }
+  }
+}
+
+function nonEmpty(entry: PropEntry): Span {
+  return entry.valueSpan.from < entry.valueSpan.to ? entry.valueSpan : entry.keySpan;
+}
+
+function readBodyparts(model: AdlModel, sink: DiagnosticSink) {
+  const bp = model.table.get('BODYPARTS');
+  if (!bp) return;
+  bp.pieces.forEach((p, i) => {
+    if (!checkVectorPiece(p, i === bp.pieces.length - 1, 'BODYPARTS', sink)) return;
+    const part: Part = {
+      name: p.name, anchorX: p.x, anchorY: p.y, piece: p,
+      file: `${model.spritesheet ?? ''}${p.name.toLowerCase()}${model.extension ?? ''}`,
+    };
+    const dup = model.partByName.get(p.name);
+    if (dup) {
+      sink.add('bodypart-duplicate', dup.piece.nameSpan, `${p.name} is listed twice in BODYPARTS; the game uses the later anchor ${p.x},${p.y}.`);
+      model.parts.splice(model.parts.indexOf(dup), 1);
+    }
+    model.parts.push(part);
+    model.partByName.set(p.name, part);
+    if (p.name !== p.name.toUpperCase()) {
+      sink.add('bodypart-case', p.nameSpan,
+        `"${p.name}" is not in upper case, so it never matches a skeleton joint (joints are upper-cased) and is never drawn. Write ${p.name.toUpperCase()}.`);
+    }
+  });
+}
+
+/** Every key with `_digits` is scanned for a frame number; this sets cols and frame counts. */
+function scanFrameKeys(model: AdlModel, sink: DiagnosticSink): Map<string, number> {
+  const counts = new Map<string, number>();
+  for (const { key, entry } of model.table.values()) {
+    if (!FRAME_SUFFIX.test(key)) continue;
+    const cut = key.lastIndexOf('_');
+    const tail = key.slice(cut + 1);
+    const n = JAVA_INT.test(tail) ? Number(tail) : NaN;
+    if (!(n >= -2147483648 && n <= 2147483647)) {
+      const tailSpan = entry.keyMap.span(cut + 1, key.length);
+      sink.add('frame-number-invalid', tailSpan.from < tailSpan.to ? tailSpan : entry.keySpan,
+        `The game reads every key containing "_" and digits as a frame, and "${printable(key.slice(cut + 1))}" after the last "_" of ${printable(entry.key)} is not a whole number, so it fails to load this file. Rename the key.`);
+      continue;
+    }
+    const anim = FRAME_KEY.test(key) ? key.slice(0, cut) : key;
+    counts.set(anim, Math.max(counts.get(anim) ?? n, n));
+    model.cols = Math.max(model.cols, n);
+  }
+  return counts;
+}
+
+function readAnimations(model: AdlModel, frameCounts: Map<string, number>, sink: DiagnosticSink) {
+  for (const keyed of model.table.values()) {
+    // The engine keeps the last piece of each name (any case).
+    const byName = new Map<string, Piece>();
+    for (const p of keyed.pieces) byName.set(p.name.toUpperCase(), p);
+    const skel = byName.get('SKELETON');
+    if (!skel) continue;
+    const anim: Animation = {
+      name: keyed.key, entry: keyed.entry, delay: null, row: null, skeleton: null,
+      frameCount: 0, frames: new Map(),
+    };
+    model.animations.set(keyed.key, anim);
+    const label = printable(keyed.entry.key);
+    readSkeletonRef(model, anim, skel, sink);
+    const delay = byName.get('DELAY');
+    if (!delay) sink.add('anim-delay-missing', keyed.entry.keySpan, `${label} needs DELAY seconds (e.g. DELAY 0.15): the game fails to load without it.`);
+    else if (delay.kind !== 'float') sink.add('anim-delay-invalid', delay.inputSpan ?? delay.span, `DELAY needs a number of seconds such as 0.15 (digits before the point: 0.5, not .5), but has "${delay.input ?? ''}".`);
+    else {
+      anim.delay = delay.num;
+      if (delay.num < 0) sink.add('delay-negative', delay.inputSpan!, `A negative DELAY is taken as the game's shortest, 0.0625 s (1/16 s) per frame.`);
+      else if (delay.num < 0.0625) sink.add('delay-clamped', delay.inputSpan!, `The game shows a frame at least 0.0625 s (1/16 s); DELAY ${delay.input} plays as 0.0625.`);
+    }
+    const row = byName.get('ROW');
+    if (!row) sink.add('anim-row-missing', keyed.entry.keySpan, `${label} needs ROW n, its row in the sheet starting at 1: the game fails to load without it.`);
+    else if (row.kind !== 'float') sink.add('anim-row-invalid', row.inputSpan ?? row.span, `ROW needs a whole number starting at 1, but has "${row.input ?? ''}".`);
+    else {
+      anim.row = floatToInt(row.num);
+      if (!Number.isInteger(row.num)) sink.add('row-fraction', row.inputSpan!, `The game drops the fraction: ROW ${row.input} is row ${anim.row}.`);
+      if (anim.row < 1) sink.add('row-below-one', row.inputSpan!, `Rows start at 1; ROW ${anim.row} lies above the sheet and is never drawn.`);
+      model.rows = Math.max(model.rows, anim.row);
+    }
+    const count = frameCounts.get(keyed.key);
+    if (count === undefined) {
+      const lookalike = [...model.table.keys()].find((k) => k.startsWith(keyed.key + '_') && FRAME_SUFFIX.test(k));
+      if (!ANIM_NAME.test(keyed.key) && lookalike) {
+        sink.add('anim-bad-name', keyed.entry.keySpan,
+          `The game finds frames only for animations named ANIM_ followed by letters (no digits, no second "_"); ${label} never finds ${lookalike}, so the game fails to load this file. Rename it, e.g. ANIM_${keyed.key.replace(/^ANIM_/, '').replace(/[^A-Z]/g, '')}.`);
+      } else {
+        sink.add('anim-no-frames', keyed.entry.keySpan, `${label} has no frames: add ${keyed.key}_1= (an empty frame shows the skeleton as it is).`);
+      }
+      continue;
+    }
+    anim.frameCount = Math.max(count, 0);
+    readFrames(model, anim, sink);
+  }
+}
+
+function readSkeletonRef(model: AdlModel, anim: Animation, skel: Piece, sink: DiagnosticSink) {
+  if (skel.kind !== 'string' || skel.input === '') {
+    sink.add('skeleton-ref-invalid', skel.inputSpan ?? skel.span, 'SKELETON needs the name of a skeleton key, e.g. SKELETON SKELETON_STAND.');
+    return;
+  }
+  const name = skel.input!.toUpperCase();
+  const keyed = model.table.get(name);
+  if (!keyed) {
+    sink.add('skeleton-missing', skel.inputSpan!, `There is no key ${skel.input}: the game fails to load this file. Define ${name}=JOINT x,y;… or fix the name.`);
+    return;
+  }
+  anim.skeleton = name;
+  if (model.skeletons.has(name)) return;
+  const skeleton: Skeleton = { name, entry: keyed.entry, joints: [], used: true };
+  keyed.pieces.forEach((p, i) => {
+    if (!checkVectorPiece(p, i === keyed.pieces.length - 1, `skeleton ${printable(keyed.entry.key)}`, sink)) return;
+    skeleton.joints.push({ name: p.name.toUpperCase(), x: p.x, y: p.y, piece: p });
+  });
+  model.skeletons.set(name, skeleton);
+}
+
+function readFrames(model: AdlModel, anim: Animation, sink: DiagnosticSink) {
+  const joints = anim.skeleton ? model.skeletons.get(anim.skeleton)!.joints : null;
+  const missing: number[] = [];
+  for (let n = 1; n <= anim.frameCount; n++) {
+    const keyed = model.table.get(`${anim.name}_${n}`);
+    if (!keyed) {
+      missing.push(n);
+      continue;
+    }
+    const frame: Frame = { key: keyed.key, number: n, entry: keyed.entry, moves: [] };
+    anim.frames.set(n, frame);
+    const pieces = keyed.pieces;
+    if (pieces.length === 1 && pieces[0]!.name === '') continue; // an empty frame: no change
+    pieces.forEach((p, i) => {
+      if (!checkVectorPiece(p, i === pieces.length - 1, `frame ${printable(keyed.entry.key)}`, sink)) return;
+      const joint = p.name.toUpperCase();
+      if (joint !== 'ALL' && joints && !joints.some((j) => j.name === joint)) {
+        sink.add('frame-unknown-joint', p.nameSpan,
+          `${p.name} is not a joint of ${anim.skeleton}: the game fails to load this file. Use one of: ${joints.map((j) => j.name).join(', ')}, or ALL.`);
+        return;
+      }
+      const move: FrameMove = { joint, dx: p.x, dy: p.y, piece: p };
+      frame.moves.push(move);
+    });
+  }
+  if (missing.length > 0) {
+    const last = anim.frames.get(anim.frameCount);
+    const names = missing.map((n) => `${anim.name}_${n}`);
+    const list = names.length > 3 ? `${names.slice(0, 3).join(', ')} and ${names.length - 3} more` : names.join(', ');
+    sink.add('frame-missing', last ? last.entry.keySpan : anim.entry.keySpan,
+      `${list} ${missing.length === 1 ? 'is' : 'are'} missing: the game needs every frame from 1 to ${anim.frameCount} and fails to load this file. Add ${names[0]}= (empty is fine).`);
+  }
+}
+
+/** Keys named SKELETON_* that no animation uses still get a rest pose in the editor. */
+function readUnusedSkeletons(model: AdlModel) {
+  for (const keyed of model.table.values()) {
+    if (!keyed.key.startsWith('SKELETON') || model.skeletons.has(keyed.key) || model.animations.has(keyed.key)) continue;
+    const joints: Joint[] = [];
+    for (const p of keyed.pieces) {
+      if (p.kind === 'ivec2' && !Number.isNaN(p.x) && !Number.isNaN(p.y)) joints.push({ name: p.name.toUpperCase(), x: p.x, y: p.y, piece: p });
+    }
+    if (joints.length > 0) model.skeletons.set(keyed.key, { name: keyed.key, entry: keyed.entry, joints, used: false });
+  }
+}
