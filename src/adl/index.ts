@@ -8,3 +8,4 @@ export * from './load.ts';
 export * from './image.ts';
 export * from './layout.ts';
 export * from './compose.ts';
+export * from './inspect.ts';
