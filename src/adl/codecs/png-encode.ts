@@ -28,57 +28,44 @@ function chunk(type: string, body: Uint8Array): Uint8Array {
   return out;
 }
 
-/** Filters one RGBA row into t with PNG filter f; returns the sum of absolute signed bytes. */
-function filterRow(f: number, row: Uint8Array, prev: Uint8Array, t: Uint8Array): number {
-  const n = row.length;
-  let score = 0;
-  const put = (i: number, v: number): void => {
-    v &= 255;
-    t[i] = v;
-    score += v < 128 ? v : 256 - v;
-  };
-  switch (f) {
-    case 0: for (let i = 0; i < n; i++) put(i, row[i]!); break;
-    case 1:
-      for (let i = 0; i < 4; i++) put(i, row[i]!);
-      for (let i = 4; i < n; i++) put(i, row[i]! - row[i - 4]!);
-      break;
-    case 2: for (let i = 0; i < n; i++) put(i, row[i]! - prev[i]!); break;
-    case 3:
-      for (let i = 0; i < 4; i++) put(i, row[i]! - (prev[i]! >> 1));
-      for (let i = 4; i < n; i++) put(i, row[i]! - ((row[i - 4]! + prev[i]!) >> 1));
-      break;
-    default:
-      for (let i = 0; i < 4; i++) put(i, row[i]! - prev[i]!);
-      for (let i = 4; i < n; i++) {
-        const a = row[i - 4]!, b = prev[i]!, c = prev[i - 4]!;
-        const pa = Math.abs(b - c), pb = Math.abs(a - c), pc = Math.abs(a + b - 2 * c);
-        put(i, row[i]! - (pa <= pb && pa <= pc ? a : pb <= pc ? b : c));
-      }
-  }
-  return score;
+const absByte = (v: number): number => { v &= 255; return v < 128 ? v : 256 - v; };
+
+function paeth(a: number, b: number, c: number): number {
+  const pa = Math.abs(b - c), pb = Math.abs(a - c), pc = Math.abs(a + b - 2 * c);
+  return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
 }
 
 /**
  * Each row gets the filter with the smallest sum of absolute bytes (libpng's heuristic); on
- * sprite sheets this compresses far better than no filtering.
+ * sprite sheets this compresses far better than no filtering. One pass scores all five.
  */
 function filterRows(data: Uint8Array, width: number, height: number): Uint8Array {
   const stride = width * 4;
   const out = new Uint8Array(height * (stride + 1));
   const zero = new Uint8Array(stride);
-  const trial = [0, 1, 2, 3, 4].map(() => new Uint8Array(stride));
   for (let y = 0; y < height; y++) {
-    const row = data.subarray(y * stride, (y + 1) * stride);
-    const prev = y === 0 ? zero : data.subarray((y - 1) * stride, y * stride);
-    let best = 0;
-    let bestScore = Infinity;
-    for (let f = 0; f < 5; f++) {
-      const score = filterRow(f, row, prev, trial[f]!);
-      if (score < bestScore) { bestScore = score; best = f; }
+    const r = y * stride;
+    const prev = y === 0 ? zero : data.subarray(r - stride, r);
+    let s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0;
+    for (let i = 0; i < stride; i++) {
+      const x = data[r + i]!, b = prev[i]!;
+      const a = i >= 4 ? data[r + i - 4]! : 0, c = i >= 4 ? prev[i - 4]! : 0;
+      s0 += x < 128 ? x : 256 - x;
+      s1 += absByte(x - a);
+      s2 += absByte(x - b);
+      s3 += absByte(x - ((a + b) >> 1));
+      s4 += absByte(x - paeth(a, b, c));
     }
-    out[y * (stride + 1)] = best;
-    out.set(trial[best]!, y * (stride + 1) + 1);
+    const scores = [s0, s1, s2, s3, s4];
+    const f = scores.indexOf(Math.min(...scores));
+    const o = y * (stride + 1);
+    out[o] = f;
+    for (let i = 0; i < stride; i++) {
+      const x = data[r + i]!, b = prev[i]!;
+      const a = i >= 4 ? data[r + i - 4]! : 0;
+      const p = f === 0 ? 0 : f === 1 ? a : f === 2 ? b : f === 3 ? (a + b) >> 1 : paeth(a, b, i >= 4 ? prev[i - 4]! : 0);
+      out[o + 1 + i] = x - p;
+    }
   }
   return out;
 }
