@@ -1,3 +1,4 @@
+import { deflateSync } from 'node:zlib';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { decodeImage, encodePng, encodeTga, MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE, type DecodeResult } from '../src/adl/codecs/index.ts';
@@ -54,6 +55,8 @@ describe('decodeImage: sniffing by content', () => {
   it('reports truncation and size limits without throwing', () => {
     expect(errorOf(decodeImage(tga.subarray(0, 30)))).toBe('truncated: the file ends after 3 of 6 pixels');
     expect(errorOf(decodeImage(png.subarray(0, 40)))).toMatch(/^truncated: /);
+    const cut = writePng({ width: 20, height: 20, colorType: 6, depth: 8, samples: Array.from({ length: 400 }, (_, i) => [i, i >> 1, 3, 255]), zlib: (raw) => deflateSync(raw).subarray(0, 30) });
+    expect(errorOf(decodeImage(cut, 'head.tga'))).toBe('truncated: the PNG image data ends early');
     const huge = writeTga({ imageType: 2, width: 60000, height: 60000, bpp: 32, pixels: [] });
     expect(errorOf(decodeImage(huge))).toBe('image is 60000 × 60000; the limit is 8192 × 8192');
   });

@@ -169,6 +169,8 @@ describe('decodePng: broken files', () => {
     expect(decodeError(huge)).toBe('image is 60000 × 60000; the limit is 8192 × 8192');
     expect(performance.now() - t).toBeLessThan(50);
     expect(decodeError(file(pngChunk('IHDR', ihdr(8192, 4096))))).toBe('image is 8192 × 4096 (33554432 pixels); the limit is 16777216 pixels');
+    const bomb = file(pngChunk('IHDR', ihdr(4096, 4096)), pngChunk('IDAT', deflateSync(new Uint8Array(1000))), pngChunk('IEND', []));
+    expect(decodeError(bomb)).toBe('truncated: the PNG image data is far too short for the image size');
     expect(decodeError(file(pngChunk('IHDR', ihdr(0, 5))))).toBe('the PNG header says the image is 0 × 5 pixels; it must be at least 1 × 1');
   });
   it('explains structural problems the game also refuses', () => {

@@ -160,6 +160,8 @@ function inflate(idat: Uint8Array, expected: number): Uint8Array {
   const flg = idat[1]!;
   if ((cmf * 256 + flg) % 31 !== 0 || (cmf & 15) !== 8) fail('corrupt PNG: the image data is not zlib-compressed');
   if (flg & 32) fail('corrupt PNG: the image data uses a preset dictionary');
+  // Deflate expands at most ~1032:1, so far too little data is caught before allocating.
+  if (expected > idat.length * 1040 + 1024) fail('truncated: the PNG image data is far too short for the image size');
   let raw: Uint8Array;
   try {
     // A buffer of exactly the needed size: excess output is dropped, so a zip bomb cannot grow it.

@@ -128,8 +128,12 @@ export function decodeTga(bytes: Uint8Array): RgbaImage {
     pos += h.mapLength * entry;
   }
 
-  const out = new Uint8Array(total * 4);
   const stored = indexed ? h.bitsPerPixel >> 3 : KIND_BYTES[kind];
+  // stb reads zeros past the end of the file (or leaves memory unset); we refuse instead, so a
+  // cut-off file is reported rather than shown with a black or garbage tail.
+  const avail = Math.floor((bytes.length - pos) / stored);
+  if (!isRle && avail < total) truncatedPixels(Math.max(avail, 0), total);
+  const out = new Uint8Array(total * 4);
   // Origin bit 5 clear = bottom row first (the usual case); stb ignores the right-to-left bit.
   const bottomUp = (h.descriptor & 0x20) === 0;
   const rowStride = width * 4;
@@ -143,11 +147,7 @@ export function decodeTga(bytes: Uint8Array): RgbaImage {
     out.set(palette.subarray(idx * 4, idx * 4 + 4), o);
   };
 
-  // stb reads zeros past the end of the file (or leaves memory unset); we refuse instead, so a
-  // cut-off file is reported rather than shown with a black or garbage tail.
   if (!isRle) {
-    const avail = Math.floor((bytes.length - pos) / stored);
-    if (avail < total) truncatedPixels(Math.max(avail, 0), total);
     if (kind === 'bgra' && !indexed) copyBgraRows(bytes, pos, out, width, height, bottomUp);
     else for (let i = 0; i < total; i++) put(pos + i * stored, i);
     return { width, height, data: out };
