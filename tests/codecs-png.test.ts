@@ -181,7 +181,10 @@ describe('decodePng: broken files', () => {
     expect(decodeError(file(pngChunk('IHDR', ihdr(1, 1)), pngChunk('IHDR', ihdr(1, 1)), idat, iend))).toBe('corrupt PNG: more than one IHDR chunk');
     expect(decodeError(file(pngChunk('IHDR', ihdr(1, 1, 4, 2)), idat, iend))).toBe('corrupt PNG: a RGB image cannot have 4-bit samples');
     expect(decodeError(file(pngChunk('IHDR', ihdr(1, 1, 8, 5)), idat, iend))).toBe('corrupt PNG: colour type 5 does not exist');
-    expect(decodeError(file(pngChunk('IHDR', ihdr(1, 1, 8, 3)), idat, iend))).toBe('corrupt PNG: the image data comes before the palette (PLTE)');
+    const noPalette = 'corrupt PNG: the palette (PLTE) is missing, empty or after the image data';
+    expect(decodeError(file(pngChunk('IHDR', ihdr(1, 1, 8, 3)), idat, iend))).toBe(noPalette);
+    expect(decodeError(file(pngChunk('IHDR', ihdr(1, 1, 8, 3)), pngChunk('PLTE', []), idat, iend))).toBe(noPalette);
+    expect(decodeError(file(pngChunk('IHDR', ihdr(1, 1)), Uint8Array.from([0, 0, 0, 0, 1, 2, 3, 4])))).toBe('corrupt PNG: the chunk structure is damaged');
     expect(decodeError(file(pngChunk('IHDR', ihdr(1, 1)), pngChunk('tRNS', [0, 0]), idat, iend)))
       .toBe('corrupt PNG: a transparency (tRNS) chunk in an image that already has alpha');
     expect(decodeError(file(pngChunk('IHDR', ihdr(1, 1, 8, 3)), pngChunk('PLTE', [1, 2]), idat, iend))).toBe('corrupt PNG: the palette (PLTE) has a bad length');

@@ -68,7 +68,8 @@ function readChunks(b: Uint8Array): Chunks {
     const length = u32(b, pos);
     const type = String.fromCharCode(b[pos + 4]!, b[pos + 5]!, b[pos + 6]!, b[pos + 7]!);
     const start = pos + 8;
-    if (length > 0x7fffffff) fail(`corrupt PNG: chunk ${JSON.stringify(type)} claims ${length} bytes`);
+    if (!/^[A-Za-z]{4}$/.test(type)) fail('corrupt PNG: the chunk structure is damaged');
+    if (length > 0x7fffffff) fail(`corrupt PNG: chunk ${type} claims ${length} bytes`);
     if (header === null && type !== 'IHDR') {
       if (type === 'CgBI') fail('Apple-optimised PNG (CgBI) is not supported; re-save it as a normal PNG');
       fail('corrupt PNG: the first chunk is not IHDR');
@@ -99,7 +100,7 @@ function readChunks(b: Uint8Array): Chunks {
       case 'tRNS':
         if (idats.length > 0) fail('corrupt PNG: the transparency (tRNS) chunk comes after the image data');
         if (h.colorType === 3) {
-          if (palette === null) fail('corrupt PNG: the transparency (tRNS) chunk comes before the palette');
+          if (palette === null || paletteLength === 0) fail('corrupt PNG: the transparency (tRNS) chunk comes before the palette');
           if (length > paletteLength) fail('corrupt PNG: the transparency (tRNS) chunk is longer than the palette');
           for (let i = 0; i < length; i++) palette[i * 4 + 3] = body[i]!;
         } else {
@@ -115,12 +116,12 @@ function readChunks(b: Uint8Array): Chunks {
         }
         break;
       case 'IDAT':
-        if (h.colorType === 3 && palette === null) fail('corrupt PNG: the image data comes before the palette (PLTE)');
+        if (h.colorType === 3 && paletteLength === 0) fail('corrupt PNG: the palette (PLTE) is missing, empty or after the image data');
         idats.push(body);
         break;
       default:
         // Bit 5 of the first letter clear (upper case) marks a chunk a reader must understand.
-        if ((b[pos + 4]! & 0x20) === 0) fail(`PNG chunk ${JSON.stringify(type)} is not known; the game refuses the file`);
+        if ((b[pos + 4]! & 0x20) === 0) fail(`PNG chunk "${type}" is not known; the game refuses the file`);
     }
     pos = start + length + 4;
   }
