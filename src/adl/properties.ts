@@ -10,7 +10,7 @@ export interface PropEntry {
   valueMap: TextMap;
   keySpan: Span;
   valueSpan: Span;
-  /** The whole logical line: first character of the key to the end of its last physical line. */
+  /** The whole logical line: its first character to its last (a final continuation `\` included). */
   span: Span;
   /** Position among all entries, in source order. */
   index: number;
@@ -52,6 +52,9 @@ export function parseProperties(text: string): PropertiesResult {
   // Source offset of each char of the current logical line (Java's lineBuf).
   let src = new Int32Array(256);
   let off = 0;
+  // Source range of the logical line from its first kept char; a dropped final `\` included.
+  let lineFrom = 0;
+  let lineTo = 0;
 
   // Returns the logical line's length, or -1 at the end of input.
   const readLine = (): number => {
@@ -95,7 +98,9 @@ export function parseProperties(text: string): PropertiesResult {
           bigger.set(src);
           src = bigger;
         }
+        if (len === 0) lineFrom = at;
         src[len++] = at;
+        lineTo = at + 1;
         precedingBackslash = c === BACKSLASH ? !precedingBackslash : false;
         continue;
       }
@@ -202,7 +207,8 @@ export function parseProperties(text: string): PropertiesResult {
     const limit = readLine();
     if (limit < 0) break;
     lineLimit = limit;
-    lineEnd = src[limit - 1]! + 1;
+    // A line of just a continuation backslash is an entry with an empty key, as in Java.
+    lineEnd = limit > 0 ? src[limit - 1]! + 1 : lineFrom;
     let keyLen = 0;
     let valueStart = limit;
     let hasSep = false;
@@ -237,7 +243,7 @@ export function parseProperties(text: string): PropertiesResult {
       valueMap: value.map,
       keySpan: key.map.span(0, key.s.length),
       valueSpan: value.map.span(0, value.s.length),
-      span: { from: src[0]!, to: lineEnd },
+      span: { from: lineFrom, to: lineTo },
       index: entries.length,
     };
     entries.push(entry);
