@@ -54,6 +54,7 @@ export function loadAdl(text: string): AdlDocument {
   readUnusedSkeletons(model);
   crossChecks(model, sink);
   if (model.animations.size === 0) {
+    model.cols = -1; // as the engine: with no animation there is no sheet to size
     const first = props.entries[0];
     sink.add('no-animation', first ? first.keySpan : { from: 0, to: 0 },
       'This file has no animation (a key such as ANIM_IDLE=DELAY 1;ROW 1;SKELETON SKELETON_STAND), so the game cannot build the sprite.');

@@ -37,7 +37,8 @@ const FLOAT = /^-?[0-9]+(\.[0-9]*)?$/;
 /** Integer.parseInt's range; anything outside it makes the engine throw. */
 function toInt(s: string): number {
   const v = Number(s);
-  return v >= -2147483648 && v <= 2147483647 ? v : NaN;
+  // `| 0` because a Java int has no -0 ("-0" is 0).
+  return v >= -2147483648 && v <= 2147483647 ? v | 0 : NaN;
 }
 
 /** Java Float.parseFloat on text the float regex accepted, rounded to 32 bits. */
@@ -48,7 +49,8 @@ export function toFloat32(s: string): number {
 /** Kotlin's Float.toInt(): truncation, NaN to 0, clamped to the int range. */
 export function floatToInt(f: number): number {
   if (Number.isNaN(f)) return 0;
-  return Math.max(-2147483648, Math.min(2147483647, Math.trunc(f)));
+  // `+ 0` turns -0 into 0: an int has no sign of zero.
+  return Math.max(-2147483648, Math.min(2147483647, Math.trunc(f))) + 0;
 }
 
 /** Splits an entry's value into pieces on every `;`, as the engine does. */
