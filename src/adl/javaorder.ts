@@ -245,8 +245,9 @@ class JavaHashMap {
       const lo: HNode[] = [];
       const hi: HNode[] = [];
       for (let e: HNode | null = head; e; e = e.next) (e.hash & bit ? hi : lo).push(e);
-      this.place(j, lo, head.tree, hi.length > 0);
-      this.place(j + bit, hi, head.tree, lo.length > 0);
+      const wasTree = head.tree; // read first: placing the low half may turn head into a list node
+      this.place(j, lo, wasTree, hi.length > 0);
+      this.place(j + bit, hi, wasTree, lo.length > 0);
     });
   }
 
