@@ -1,5 +1,5 @@
-import type { DiagnosticSink } from './diagnostics.ts';
-import { RESERVED_KEYS, type AdlModel } from './model.ts';
+import { DiagnosticSink, type Diagnostic } from './diagnostics.ts';
+import { RESERVED_KEYS, type AdlModel, type Part } from './model.ts';
 import { printable } from './vectors.ts';
 
 /** Warnings that need the whole model: things that load but surprise (ADL-ENGINE.md §7). */
@@ -26,7 +26,8 @@ export function crossChecks(model: AdlModel, sink: DiagnosticSink): void {
     }
   }
   for (const { key, entry } of model.table.values()) {
-    if (usedKeys.has(key)) continue;
+    // A reserved key behind a byte-order mark already has its error.
+    if (usedKeys.has(key) || (key.charCodeAt(0) === 0xfeff && usedKeys.has(key.slice(1)))) continue;
     const m = /_([0-9]+)$/.exec(key);
     if (m && model.animations.size > 0 && Number(m[1]) > maxFrames && Number(m[1]) === model.cols) {
       sink.add('sheet-widened', entry.keySpan,
@@ -56,9 +57,25 @@ export function crossChecks(model: AdlModel, sink: DiagnosticSink): void {
       }
     }
   }
+  // Unknown while an animation's skeleton is broken or absent: that error says enough.
+  const skeletonsKnown = model.animations.size > 0 && [...model.animations.values()].every((a) => a.skeleton !== null);
   for (const part of model.parts) {
-    if (part.name === part.name.toUpperCase() && !jointsUsed.has(part.name)) {
+    if (skeletonsKnown && part.name === part.name.toUpperCase() && !jointsUsed.has(part.name)) {
       sink.add('bodypart-unused', part.piece.nameSpan, `${part.name} is in BODYPARTS but no skeleton used by an animation has this joint, so it is never drawn.`);
     }
   }
+}
+
+/**
+ * Warnings for parts whose image file is missing (§7): the game skips them silently. The core
+ * reads no files, so the caller says which parts have an image.
+ */
+export function imageDiagnostics(model: AdlModel, hasImage: (part: Part) => boolean): Diagnostic[] {
+  const sink = new DiagnosticSink();
+  for (const part of model.parts) {
+    if (hasImage(part)) continue;
+    sink.add('part-image-missing', part.piece.nameSpan,
+      `There is no image ${part.file} for ${part.name}: the game skips this part silently, so nothing is drawn there.`);
+  }
+  return sink.list;
 }

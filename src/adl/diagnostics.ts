@@ -70,8 +70,13 @@ export type DiagnosticCode = keyof typeof DIAGNOSTIC_CODES;
 /** Collects diagnostics, each with the severity its code carries. */
 export class DiagnosticSink {
   readonly list: Diagnostic[] = [];
+  private readonly seen = new Set<string>();
 
+  /** Adds a diagnostic; the same code on the same range is reported once (`;;` is one slip). */
   add(code: DiagnosticCode, span: Span, message: string): void {
+    const id = `${code}@${span.from}:${span.to}`;
+    if (this.seen.has(id)) return;
+    this.seen.add(id);
     this.list.push({ severity: DIAGNOSTIC_CODES[code], code, message, from: span.from, to: span.to });
   }
 

@@ -9,6 +9,8 @@ import type { Span } from './span.ts';
 import { checkVectorPiece, printable } from './vectors.ts';
 import { crossChecks } from './crosschecks.ts';
 
+export { imageDiagnostics } from './crosschecks.ts';
+
 const FRAME_SUFFIX = /_[0-9]+/;
 const FRAME_KEY = /^ANIM_[A-Z]+_[0-9]+$/;
 const ANIM_NAME = /^ANIM_[A-Z]+$/;
@@ -150,10 +152,14 @@ function readHeader(model: AdlModel, sink: DiagnosticSink) {
     sink.add('config-size-missing', valueSpan,
       'CONFIG needs SIZE w,h (in upper case), the drawing area of a frame, e.g. SIZE 48,56: the game fails to load without it.');
   } else if (size.kind !== 'ivec2') {
-    sink.add('config-size-invalid', size.inputSpan ?? size.span,
-      `SIZE needs two whole numbers with a comma and no space, such as 48,56, but has "${size.input ?? ''}".`);
+    // Mark everything after SIZE when the slip is a space inside the vector ("48, 56").
+    const spaced = size.inputSpan && /^-?[0-9]+,-?[0-9]+$/.test(size.text.slice(4).replace(/ +/g, ''));
+    const written = spaced ? size.text.slice(4).trim() : size.input ?? '';
+    sink.add('config-size-invalid', spaced ? { from: size.inputSpan!.from, to: size.span.to } : size.inputSpan ?? size.span,
+      `SIZE needs two whole numbers with a comma and no space, such as 48,56, but has "${written}": the game fails to load this file.`);
   } else if (Number.isNaN(size.x) || Number.isNaN(size.y)) {
-    sink.add('number-out-of-range', size.inputSpan ?? size.span, 'SIZE is too large for the game to read.');
+    sink.add('number-out-of-range', (Number.isNaN(size.x) ? size.xSpan : size.ySpan) ?? size.span,
+      'SIZE is too large: the game reads whole numbers only from -2147483648 to 2147483647 and fails to load this file.');
   } else if (size.x + 32 <= 0 || size.y + 16 <= 0 || (size.x + 32) * (size.y + 16) > 4096 * 4096) {
     sink.add('frame-size-invalid', size.inputSpan ?? size.span,
       `SIZE ${size.x},${size.y} gives a ${size.x + 32} × ${size.y + 16} frame, which the game cannot build. Use a positive size of a sprite's scale.`);
@@ -169,7 +175,7 @@ function readHeader(model: AdlModel, sink: DiagnosticSink) {
       'CONFIG needs ORIGINX n (in upper case), the column of the character\'s feet, e.g. ORIGINX 29: the game fails to load without it.');
   } else if (origin.kind !== 'float') {
     sink.add('config-originx-invalid', origin.inputSpan ?? origin.span,
-      `ORIGINX needs a number such as 29, but has "${origin.input ?? ''}".`);
+      `ORIGINX needs a number such as 29, but has "${origin.input ?? ''}": the game fails to load this file.`);
   } else {
     model.originX = floatToInt(origin.num);
     if (!Number.isInteger(origin.num)) {
@@ -246,7 +252,7 @@ function readAnimations(model: AdlModel, frameCounts: Map<string, number>, sink:
     readSkeletonRef(model, anim, skel, sink);
     const delay = byName.get('DELAY');
     if (!delay) sink.add('anim-delay-missing', keyed.entry.keySpan, `${label} needs DELAY seconds (e.g. DELAY 0.15): the game fails to load without it.`);
-    else if (delay.kind !== 'float') sink.add('anim-delay-invalid', delay.inputSpan ?? delay.span, `DELAY needs a number of seconds such as 0.15 (digits before the point: 0.5, not .5), but has "${delay.input ?? ''}".`);
+    else if (delay.kind !== 'float') sink.add('anim-delay-invalid', delay.inputSpan ?? delay.span, `DELAY needs a number of seconds such as 0.15 (digits before the point: 0.5, not .5), but has "${delay.input ?? ''}": the game fails to load this file.`);
     else {
       anim.delay = delay.num;
       if (delay.num < 0) sink.add('delay-negative', delay.inputSpan!, `A negative DELAY is taken as the game's shortest, 0.0625 s (1/16 s) per frame.`);
@@ -254,7 +260,7 @@ function readAnimations(model: AdlModel, frameCounts: Map<string, number>, sink:
     }
     const row = byName.get('ROW');
     if (!row) sink.add('anim-row-missing', keyed.entry.keySpan, `${label} needs ROW n, its row in the sheet starting at 1: the game fails to load without it.`);
-    else if (row.kind !== 'float') sink.add('anim-row-invalid', row.inputSpan ?? row.span, `ROW needs a whole number starting at 1, but has "${row.input ?? ''}".`);
+    else if (row.kind !== 'float') sink.add('anim-row-invalid', row.inputSpan ?? row.span, `ROW needs a whole number starting at 1, but has "${row.input ?? ''}": the game fails to load this file.`);
     else {
       anim.row = floatToInt(row.num);
       if (!Number.isInteger(row.num)) sink.add('row-fraction', row.inputSpan!, `The game drops the fraction: ROW ${row.input} is row ${anim.row}.`);
@@ -279,7 +285,7 @@ function readAnimations(model: AdlModel, frameCounts: Map<string, number>, sink:
 
 function readSkeletonRef(model: AdlModel, anim: Animation, skel: Piece, sink: DiagnosticSink) {
   if (skel.kind !== 'string' || skel.input === '') {
-    sink.add('skeleton-ref-invalid', skel.inputSpan ?? skel.span, 'SKELETON needs the name of a skeleton key, e.g. SKELETON SKELETON_STAND.');
+    sink.add('skeleton-ref-invalid', skel.inputSpan ?? skel.span, 'SKELETON needs the name of a skeleton key, e.g. SKELETON SKELETON_STAND: the game fails to load this file.');
     return;
   }
   const name = skel.input!.toUpperCase();

@@ -55,8 +55,8 @@ export function checkVectorPiece(p: Piece, isLast: boolean, what: string, sink: 
   return false;
 }
 
-/** Shows control characters in messages. */
+/** Shows control characters and invisible marks in messages. */
 export function printable(s: string): string {
   // eslint-disable-next-line no-control-regex -- showing control characters is the point
-  return s.replace(/\t/g, '\\t').replace(/[\u0000-\u001f]/g, (c) => `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`);
+  return s.replace(/\t/g, '\\t').replace(/[\u0000-\u001f\u007f\ufeff]/g, (c) => `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`);
 }
