@@ -65,9 +65,9 @@ export function sizeProblem(size: number, limit: number, what: string): string |
 }
 
 /** A message when a drop or folder holds too many files, else null. */
-export function dropCountProblem(count: number): string | null {
-  if (count <= MAX_DROP_FILES) return null;
-  return `This holds more than ${MAX_DROP_FILES} files, which is more than one character needs. Open the character's own folder instead.`;
+export function dropCountProblem(count: number, limit = MAX_DROP_FILES): string | null {
+  if (count <= limit) return null;
+  return `This holds more than ${limit} files, which is more than one character needs. Open the character's own folder instead.`;
 }
 
 export interface DropClasses {
