@@ -54,6 +54,7 @@ export const DIAGNOSTIC_CODES = {
   'bodypart-duplicate': 'warning',
   'joint-no-bodypart': 'info',
   'part-image-missing': 'warning',
+  'part-image-unreadable': 'warning',
   'duplicate-key': 'warning',
   'duplicate-key-case': 'warning',
   'originx-fraction': 'warning',

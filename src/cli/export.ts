@@ -1,0 +1,194 @@
+// `adl export`: the sheet, one frame or a rest pose, composed exactly as the game builds it.
+import { rename, rm, stat, writeFile } from 'node:fs/promises';
+import { basename, dirname, join } from 'node:path';
+import { partImageDiagnostics } from '../adl/assets.ts';
+import { encodePng, encodeTga } from '../adl/codecs/index.ts';
+import { composeFrame } from '../adl/compose.ts';
+import type { Diagnostic } from '../adl/diagnostics.ts';
+import type { RgbaImage } from '../adl/image.ts';
+import { positionDiagnostics } from '../adl/inspect.ts';
+import type { View } from '../adl/layout.ts';
+import { loadAdl } from '../adl/load.ts';
+import type { AdlModel } from '../adl/model.ts';
+import { composeSheet, sheetProblem } from '../adl/sheet.ts';
+import { findAssetsDir, loadPartImages } from './fsassets.ts';
+import { readAdlFile, type CliIo } from './io.ts';
+
+export const EXPORT_USAGE =
+  'usage: adl export FILE -o OUT.tga|OUT.png [--assets DIR] [--anim NAME --frame N | --skeleton NAME]\n';
+
+const HELP = `${EXPORT_USAGE}
+Builds the sheet (cols × frame width by rows × frame height) as the game assembles it, or with
+--anim and --frame one frame, or with --skeleton a skeleton's rest pose (frame size).
+OUT ending in .tga is written as the engine's TGA, .png as an RGBA PNG.
+
+  --assets DIR   the game's assets folder; a part's image is DIR/SPRITESHEET + name + EXTENSION,
+                 or that file name directly in DIR. Default: the nearest folder above FILE
+                 holding SPRITESHEET's folder, else FILE's folder.
+  --anim NAME    an animation, in any case (anim_run = ANIM_RUN); needs --frame
+  --frame N      a frame number, 1 to the animation's frame count
+  --skeleton NAME  a skeleton's rest pose
+
+exit status: 0 written, 1 the ADL has errors (nothing written), 2 bad usage or I/O problems
+`;
+
+interface ExportArgs {
+  file: string;
+  out: string;
+  format: 'tga' | 'png';
+  assets: string | null;
+  anim: string | null;
+  frame: number | null;
+  skeleton: string | null;
+}
+
+class UsageError extends Error {}
+
+const VALUE_OPTIONS = new Set(['-o', '--out', '--assets', '--anim', '--frame', '--skeleton']);
+
+function parseArgs(args: string[]): ExportArgs | 'help' {
+  const values = new Map<string, string>();
+  const files: string[] = [];
+  for (let i = 0; i < args.length; i++) {
+    const arg = args[i]!;
+    if (arg === '-h' || arg === '--help') return 'help';
+    if (arg === '--') {
+      files.push(...args.slice(i + 1));
+      break;
+    }
+    const eq = arg.startsWith('--') ? arg.indexOf('=') : -1;
+    const name = eq > 0 ? arg.slice(0, eq) : arg;
+    if (VALUE_OPTIONS.has(name)) {
+      const value = eq > 0 ? arg.slice(eq + 1) : args[++i];
+      if (value === undefined || value === '') throw new UsageError(`${name} needs a value`);
+      const key = name === '--out' ? '-o' : name;
+      if (values.has(key)) throw new UsageError(`${name} is given twice`);
+      values.set(key, value);
+    } else if (arg.startsWith('-') && arg !== '-') {
+      throw new UsageError(`unknown option ${arg}`);
+    } else files.push(arg);
+  }
+  if (files.length !== 1) throw new UsageError(files.length === 0 ? 'no ADL file given' : `one ADL file at a time, not ${files.length}`);
+  const out = values.get('-o');
+  if (!out) throw new UsageError('no output file given (-o OUT.tga or -o OUT.png)');
+  const ext = /\.(tga|png)$/i.exec(out)?.[1]?.toLowerCase();
+  if (ext !== 'tga' && ext !== 'png') throw new UsageError(`the output file must end in .tga or .png: ${out}`);
+  const anim = values.get('--anim') ?? null;
+  const frameText = values.get('--frame') ?? null;
+  const skeleton = values.get('--skeleton') ?? null;
+  if ((anim === null) !== (frameText === null)) throw new UsageError('--anim and --frame go together');
+  if (skeleton !== null && anim !== null) throw new UsageError('--skeleton cannot be combined with --anim/--frame');
+  let frame: number | null = null;
+  if (frameText !== null) {
+    if (!/^[0-9]{1,9}$/.test(frameText)) throw new UsageError(`--frame needs a whole number from 1, not ${frameText}`);
+    frame = Number(frameText);
+  }
+  return { file: files[0]!, out, format: ext, assets: values.get('--assets') ?? null, anim, frame, skeleton };
+}
+
+/** Prints diagnostics as FILE:LINE:COL: severity: message [code], one line each. */
+function report(io: CliIo, file: string, text: string, list: Diagnostic[]): void {
+  for (const d of positionDiagnostics(text, list)) {
+    io.stderr(`${file}:${d.line}:${d.column}: ${d.severity}: ${d.message} [${d.code}]\n`);
+  }
+}
+
+/** The view --anim/--frame or --skeleton ask for, or a usage message. */
+function pickView(model: AdlModel, a: ExportArgs): View | null | string {
+  if (a.anim !== null) {
+    const name = a.anim.toUpperCase();
+    const anim = model.animations.get(name);
+    if (!anim) return `there is no animation ${a.anim}; the file has ${[...model.animations.keys()].join(', ')}`;
+    if (a.frame! < 1 || a.frame! > anim.frameCount) return `${name} has frames 1 to ${anim.frameCount}, not ${a.frame}`;
+    return { kind: 'animation', animation: name, frame: a.frame! };
+  }
+  if (a.skeleton !== null) {
+    const name = a.skeleton.toUpperCase();
+    if (!model.skeletons.has(name)) return `there is no skeleton ${a.skeleton}; the file has ${[...model.skeletons.keys()].join(', ') || 'none'}`;
+    return { kind: 'skeleton', skeleton: name };
+  }
+  return null;
+}
+
+/** Writes via a temporary file beside OUT, so a failed write leaves no half-written picture. */
+async function writeAtomically(out: string, bytes: Uint8Array): Promise<void> {
+  const tmp = join(dirname(out), `.${basename(out)}.${process.pid}.tmp`);
+  try {
+    await writeFile(tmp, bytes);
+    await rename(tmp, out);
+  } catch (e) {
+    await rm(tmp, { force: true }).catch(() => undefined);
+    throw e;
+  }
+}
+
+/**
+ * `adl export FILE -o OUT [--assets DIR] [--anim NAME --frame N | --skeleton NAME]`: returns 0
+ * when written, 1 when the ADL has errors (nothing written), 2 for bad usage or I/O problems.
+ */
+export async function runExport(args: string[], io: CliIo): Promise<number> {
+  let a: ExportArgs | 'help';
+  try {
+    a = parseArgs(args);
+  } catch (e) {
+    if (!(e instanceof UsageError)) throw e;
+    io.stderr(`adl export: ${e.message}\n${EXPORT_USAGE}`);
+    return 2;
+  }
+  if (a === 'help') {
+    io.stdout(HELP);
+    return 0;
+  }
+  let text: string;
+  try {
+    text = await readAdlFile(a.file);
+  } catch (e) {
+    io.stderr(`adl export: cannot read ${a.file}: ${(e as Error).message}\n`);
+    return 2;
+  }
+  const doc = loadAdl(text);
+  if (doc.refused) {
+    report(io, a.file, text, doc.diagnostics.filter((d) => d.severity === 'error'));
+    io.stderr(`adl export: the game refuses ${a.file}; nothing written\n`);
+    return 1;
+  }
+  const model = doc.model;
+  const view = pickView(model, a);
+  if (typeof view === 'string') {
+    io.stderr(`adl export: ${view}\n`);
+    return 2;
+  }
+  if (view === null) {
+    const problem = sheetProblem(model);
+    if (problem) {
+      io.stderr(`adl export: no sheet can be built from ${a.file}: ${problem}; nothing written\n`);
+      return 1;
+    }
+  }
+  let assets = a.assets;
+  if (assets !== null) {
+    const info = await stat(assets).catch(() => null);
+    if (!info?.isDirectory()) {
+      io.stderr(`adl export: the assets folder ${assets} does not exist\n`);
+      return 2;
+    }
+  } else assets = await findAssetsDir(a.file, model);
+
+  const { images, statuses } = await loadPartImages(model, assets);
+  report(io, a.file, text, partImageDiagnostics(model, statuses));
+  const picture: RgbaImage | null = view === null ? composeSheet(model, images) : composeFrame(model, view, images);
+  if (!picture) {
+    io.stderr(`adl export: this view cannot be built from ${a.file}; nothing written\n`);
+    return 1;
+  }
+  const bytes = a.format === 'tga' ? encodeTga(picture) : encodePng(picture);
+  try {
+    await writeAtomically(a.out, bytes);
+  } catch (e) {
+    io.stderr(`adl export: cannot write ${a.out}: ${(e as Error).message}\n`);
+    return 2;
+  }
+  const what = view === null ? 'sheet' : view.kind === 'animation' ? `${view.animation} frame ${view.frame}` : `${view.skeleton} rest pose`;
+  io.stdout(`${a.out}: ${what}, ${picture.width} × ${picture.height}, ${a.format.toUpperCase()}\n`);
+  return 0;
+}
