@@ -171,3 +171,23 @@ describe('a valid file', () => {
     expect(froms).toEqual([...froms].sort((a, b) => a - b));
   });
 });
+
+describe('one slip, one report', () => {
+  it('a broken BODYPARTS piece does not also make its joint "without a part"', () => {
+    const doc = loadAdl(variant({ 3: 'BODYPARTS=HEAD 11,11;TORSO 10' }));
+    expect(doc.diagnostics.map((d) => d.code)).toEqual(['vector-expected']);
+  });
+
+  it('a broken skeleton reference does not make every part "unused"', () => {
+    const doc = loadAdl(variant({ 5: 'ANIM_IDLE=DELAY 2;ROW 1;SKELETON SKELETON_RUN' }));
+    expect(doc.diagnostics.filter((d) => d.code === 'bodypart-unused')).toEqual([]);
+  });
+
+  it('a byte-order mark before SPRITESHEET is one error, not also an unused key', () => {
+    expect(loadAdl('\ufeff' + VALID).diagnostics.map((d) => d.code)).toEqual(['missing-reserved-key']);
+  });
+
+  it(';; in a frame is reported once', () => {
+    expect(loadAdl(variant({ 6: 'ANIM_IDLE_1=;' })).diagnostics.map((d) => d.code)).toEqual(['empty-piece']);
+  });
+});

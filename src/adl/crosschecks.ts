@@ -39,6 +39,8 @@ export function crossChecks(model: AdlModel, sink: DiagnosticSink): void {
     }
   }
   const jointsUsed = new Set<string>();
+  // Names written in BODYPARTS, broken pieces included: their own error says what is wrong.
+  const partNames = new Set(model.table.get('BODYPARTS')?.pieces.map((p) => p.name));
   for (const skel of model.skeletons.values()) {
     if (!skel.used) continue;
     const seen = new Set<string>();
@@ -51,7 +53,7 @@ export function crossChecks(model: AdlModel, sink: DiagnosticSink): void {
         sink.add('joint-duplicate', j.piece.nameSpan, `${j.name} is listed twice in ${skel.name}; a frame's move applies only to the copy listed last.`);
       }
       seen.add(j.name);
-      if (model.table.has('BODYPARTS') && !model.partByName.has(j.name) && j.name !== 'ALL') {
+      if (model.table.has('BODYPARTS') && !partNames.has(j.name) && j.name !== 'ALL') {
         sink.add('joint-no-bodypart', j.piece.nameSpan,
           `${j.name} has no BODYPARTS entry, so nothing is drawn there (fine for slots such as HEADGEAR or HAIR that equipment fills).`);
       }
