@@ -1,0 +1,10 @@
+// The text-edit layer: pure functions from an ADL text (and its loaded document) to the changes
+// of one editor transaction. DOM-free like the rest of src/adl.
+export * from './changes.ts';
+export * from './drag.ts';
+export * from './frames.ts';
+export * from './animations.ts';
+export * from './rename.ts';
+export * from './bodyparts.ts';
+export * from './quickfix.ts';
+export { lineEnding } from './text.ts';
