@@ -1,6 +1,7 @@
 // Every diagnostic of the core (ADL-ENGINE.md §6 errors, §7 warnings), with its exact range.
 import { describe, expect, it } from 'vitest';
-import { DIAGNOSTIC_CODES, imageDiagnostics, loadAdl, type Diagnostic, type DiagnosticCode } from '../src/adl/index.ts';
+import { partImageDiagnostics } from '../src/adl/assets.ts';
+import { DIAGNOSTIC_CODES, loadAdl, type Diagnostic, type DiagnosticCode } from '../src/adl/index.ts';
 import { VALID, variant } from './support/adl.ts';
 
 interface Row {
@@ -94,7 +95,11 @@ const WARNINGS: Row[] = [
   { bullet: 'parts', name: 'HAIR has no part', text: variant({ 4: 'SKELETON_STAND=HAIR 0,32;HEAD 0,32;TORSO 0,22' }), code: 'joint-no-bodypart', marked: 'HAIR' },
   {
     bullet: 'parts', name: 'TORSO has no image', text: VALID, code: 'part-image-missing', marked: 'TORSO',
-    run: (text) => imageDiagnostics(loadAdl(text).model, (p) => p.name !== 'TORSO'),
+    run: (text) => partImageDiagnostics(loadAdl(text).model, [{ name: 'TORSO', path: 'mods/basegame/sprites/t/t_torso.tga', status: 'missing' }]),
+  },
+  {
+    bullet: 'parts', name: 'HEAD\'s image cannot be decoded', text: VALID, code: 'part-image-unreadable', marked: 'HEAD', after: 'BODYPARTS',
+    run: (text) => partImageDiagnostics(loadAdl(text).model, [{ name: 'HEAD', path: 'mods/basegame/sprites/t/t_head.tga', status: 'unreadable', error: 'not a TGA' }]),
   },
   // the same key twice, or twice in different case
   { bullet: 'keys', name: 'ANIM_IDLE_2 twice', text: variant({}, 'ANIM_IDLE_2=TORSO 0,1'), code: 'duplicate-key', marked: 'ANIM_IDLE_2' },

@@ -1,5 +1,5 @@
-import { DiagnosticSink, type Diagnostic } from './diagnostics.ts';
-import { RESERVED_KEYS, type AdlModel, type Part } from './model.ts';
+import type { DiagnosticSink } from './diagnostics.ts';
+import { RESERVED_KEYS, type AdlModel } from './model.ts';
 import { printable } from './vectors.ts';
 
 /** Warnings that need the whole model: things that load but surprise (ADL-ENGINE.md §7). */
@@ -66,18 +66,4 @@ export function crossChecks(model: AdlModel, sink: DiagnosticSink): void {
       sink.add('bodypart-unused', part.piece.nameSpan, `${part.name} is in BODYPARTS but no skeleton used by an animation has this joint, so it is never drawn.`);
     }
   }
-}
-
-/**
- * Warnings for parts whose image file is missing (§7): the game skips them silently. The core
- * reads no files, so the caller says which parts have an image.
- */
-export function imageDiagnostics(model: AdlModel, hasImage: (part: Part) => boolean): Diagnostic[] {
-  const sink = new DiagnosticSink();
-  for (const part of model.parts) {
-    if (hasImage(part)) continue;
-    sink.add('part-image-missing', part.piece.nameSpan,
-      `There is no image ${part.file} for ${part.name}: the game skips this part silently, so nothing is drawn there.`);
-  }
-  return sink.list;
 }

@@ -9,8 +9,6 @@ import type { Span } from './span.ts';
 import { checkVectorPiece, printable } from './vectors.ts';
 import { crossChecks } from './crosschecks.ts';
 
-export { imageDiagnostics } from './crosschecks.ts';
-
 const FRAME_SUFFIX = /_[0-9]+/;
 const FRAME_KEY = /^ANIM_[A-Z]+_[0-9]+$/;
 const ANIM_NAME = /^ANIM_[A-Z]+$/;
