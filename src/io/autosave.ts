@@ -1,0 +1,131 @@
+// Debounced autosave: rapid changes coalesce into one write, and no change waits long for one.
+import type { SessionRecord } from './session.ts';
+import type { SessionStore, StorageResult } from './storage.ts';
+
+export interface AutosaverOptions {
+  /** Quiet time after the last change before writing. */
+  delayMs?: number;
+  /** Longest a change waits while changes keep coming (typing never postpones saving forever). */
+  maxWaitMs?: number;
+  /** Told the outcome of every write, for the UI's storage status. */
+  onResult?: (result: StorageResult<void>) => void;
+}
+
+export interface Autosaver {
+  /** Notes a change; snapshot is called once, when the write happens, and the latest one wins. */
+  schedule(snapshot: () => SessionRecord): void;
+  /** Writes any pending change now (for `pagehide`, `visibilitychange`, before a reload); null if none was pending. */
+  flush(): Promise<StorageResult<void> | null>;
+  /** A change is waiting to be written, or being written. */
+  readonly pending: boolean;
+  /** Stops the timer; later schedule() calls are ignored. */
+  dispose(): void;
+}
+
+/**
+ * Writes at most every delayMs of quiet, and at the latest maxWaitMs after the first unsaved
+ * change: with the defaults (300, 500) every change is written within half a second unless the
+ * previous write is still running, in which case the next one starts as soon as it ends.
+ */
+export function createAutosaver(store: Pick<SessionStore, 'save'>, options: AutosaverOptions = {}): Autosaver {
+  const delayMs = options.delayMs ?? 300;
+  const maxWaitMs = Math.max(options.maxWaitMs ?? 500, delayMs);
+  let snapshot: (() => SessionRecord) | null = null;
+  let firstChangeAt = 0;
+  let timer: ReturnType<typeof setTimeout> | null = null;
+  let writing: Promise<StorageResult<void>> | null = null;
+  let writeWhenDone = false;
+  let disposed = false;
+
+  function stopTimer(): void {
+    if (timer !== null) clearTimeout(timer);
+    timer = null;
+  }
+
+  function write(): Promise<StorageResult<void>> {
+    const take = snapshot!;
+    snapshot = null;
+    stopTimer();
+    writing = (async (): Promise<StorageResult<void>> => {
+      let result: StorageResult<void>;
+      try {
+        result = await store.save(take());
+      } catch (e) {
+        result = { ok: false, error: { kind: 'failed', message: `Autosave failed: ${e instanceof Error ? e.message : String(e)}` } };
+      }
+      options.onResult?.(result);
+      return result;
+    })();
+    const mine = writing;
+    void mine.then(() => {
+      if (writing === mine) writing = null;
+      if (writeWhenDone && snapshot && !disposed) {
+        writeWhenDone = false;
+        void write();
+      }
+    });
+    return mine;
+  }
+
+  function due(): void {
+    timer = null;
+    if (!snapshot || disposed) return;
+    if (writing) writeWhenDone = true;
+    else void write();
+  }
+
+  return {
+    schedule(next) {
+      if (disposed) return;
+      const now = Date.now();
+      if (!snapshot) firstChangeAt = now;
+      snapshot = next;
+      stopTimer();
+      const wait = Math.max(0, Math.min(now + delayMs, firstChangeAt + maxWaitMs) - now);
+      timer = setTimeout(due, wait);
+    },
+
+    async flush() {
+      stopTimer();
+      if (writing) {
+        writeWhenDone = false;
+        const last = await writing;
+        if (!snapshot) return last;
+      }
+      if (!snapshot) return null;
+      return write();
+    },
+
+    get pending() {
+      return snapshot !== null || writing !== null;
+    },
+
+    dispose() {
+      disposed = true;
+      stopTimer();
+    },
+  };
+}
+
+/** What `window` and `document` offer for leaving the page, as far as it is used here. */
+export interface HideTargets {
+  window: Pick<EventTarget, 'addEventListener' | 'removeEventListener'>;
+  document: Pick<EventTarget, 'addEventListener' | 'removeEventListener'> & { visibilityState: string };
+}
+
+/**
+ * Flushes when the page is hidden or left (`visibilitychange` to hidden, `pagehide`): the last
+ * moments a browser reliably gives a page, on mobile especially. Returns the uninstaller.
+ */
+export function flushOnHide(saver: Pick<Autosaver, 'flush'>, targets: HideTargets): () => void {
+  const onVisibility = (): void => {
+    if (targets.document.visibilityState === 'hidden') void saver.flush();
+  };
+  const onPageHide = (): void => void saver.flush();
+  targets.document.addEventListener('visibilitychange', onVisibility);
+  targets.window.addEventListener('pagehide', onPageHide);
+  return () => {
+    targets.document.removeEventListener('visibilitychange', onVisibility);
+    targets.window.removeEventListener('pagehide', onPageHide);
+  };
+}

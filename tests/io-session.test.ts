@@ -1,0 +1,193 @@
+import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import { createAutosaver, flushOnHide } from '../src/io/autosave.ts';
+import {
+  buildSessionRecord, hasUnsavedWork, needsRestorePrompt, parseSessionRecord, startupAction, type SessionRecord,
+} from '../src/io/session.ts';
+import type { StorageResult } from '../src/io/storage.ts';
+
+function rec(text: string, lastSavedText: string | null, extra: Partial<SessionRecord> = {}): SessionRecord {
+  return { ...buildSessionRecord({ fileName: 'fofu.properties', text, images: [], history: null, view: { view: null, zoom: 2 }, lastSavedText }, 5), ...extra };
+}
+
+describe('session records', () => {
+  it('stamps version and time', () => {
+    expect(rec('A', 'A')).toMatchObject({ version: 1, savedAt: 5 });
+  });
+
+  it('parses what it wrote and repairs what it can', () => {
+    const good = rec('A=1', null, { images: [{ part: 'HEAD', name: 'h.tga', bytes: new Uint8Array(1) }] });
+    expect(parseSessionRecord(good)).toEqual({ ok: true, record: good });
+    const messy = parseSessionRecord({
+      version: 1, text: 'A=1', savedAt: 'x', fileName: 3, lastSavedText: 7,
+      images: [{ part: 'HEAD', name: 'h', bytes: [1, 2] }, { part: 'TORSO', name: 't', bytes: new Uint8Array(2) }],
+      view: { view: { kind: 'animation', animation: 'ANIM_RUN' }, zoom: -1, pan: { x: 1 } },
+      layers: [{ kind: 'glow', text: 'G', images: 'no' }, { kind: 'other', text: 'X' }],
+      equipment: [{ slot: 'HELD_ITEM', name: 's.png', bytes: new Uint8Array(3) }, null],
+    });
+    expect(messy).toEqual({
+      ok: true,
+      record: {
+        version: 1, savedAt: 0, fileName: null, text: 'A=1', history: null, lastSavedText: null,
+        images: [{ part: 'TORSO', name: 't', bytes: new Uint8Array(2) }],
+        view: { view: null, zoom: 1 },
+        layers: [{ kind: 'glow', fileName: null, text: 'G', images: [], visible: true }],
+        equipment: [{ slot: 'HELD_ITEM', name: 's.png', bytes: new Uint8Array(3) }],
+      },
+    });
+  });
+
+  it('keeps the editor history only when it belongs to the text', () => {
+    const h = { doc: 'A=1', selection: {}, history: { done: [] } };
+    const same = parseSessionRecord({ ...rec('A=1', null), history: h });
+    expect(same.ok && same.record.history).toBe(h);
+    const other = parseSessionRecord({ ...rec('A=2', null), history: h });
+    expect(other.ok && other.record.history).toBeNull();
+  });
+
+  it('refuses what is not a record', () => {
+    expect(parseSessionRecord(null)).toEqual({ ok: false, reason: 'the saved session is unreadable' });
+    expect(parseSessionRecord({ version: 1 })).toEqual({ ok: false, reason: 'the saved session is unreadable' });
+    expect(parseSessionRecord({ version: 2, text: '' })).toEqual({ ok: false, reason: 'the saved session was written by a newer version of ADL Studio' });
+  });
+
+  it('offers a restore only for work never saved to a file', () => {
+    expect(hasUnsavedWork(rec('A=1', 'A=1'))).toBe(false);
+    expect(hasUnsavedWork(rec('A=2', 'A=1'))).toBe(true);
+    expect(hasUnsavedWork(rec('', null))).toBe(false);
+    expect(hasUnsavedWork(rec('A=1', null))).toBe(true);
+    expect(needsRestorePrompt(null)).toBe(false);
+    expect(needsRestorePrompt(rec('A=1', 'A=1'))).toBe(false);
+    expect(needsRestorePrompt(rec('A=2', 'A=1'))).toBe(true);
+    expect(needsRestorePrompt(rec('A=2', 'A=1'), { text: 'A=2' })).toBe(false);
+    expect(needsRestorePrompt(rec('A=2', 'A=1'), { text: 'A=1' })).toBe(true);
+    expect(startupAction(null)).toBe('fresh');
+    expect(startupAction(rec('A=1', 'A=1'))).toBe('restore');
+    expect(startupAction(rec('A=2', 'A=1'))).toBe('prompt');
+  });
+});
+
+describe('createAutosaver', () => {
+  beforeEach(() => { vi.useFakeTimers(); });
+  afterEach(() => { vi.useRealTimers(); });
+
+  /** A store recording when each save started and what it saved; each save takes `ms`. */
+  function slowStore(ms = 0) {
+    const saves: { at: number; text: string }[] = [];
+    const t0 = Date.now();
+    return {
+      saves,
+      save: vi.fn(async (r: SessionRecord): Promise<StorageResult<void>> => {
+        saves.push({ at: Date.now() - t0, text: r.text });
+        if (ms) await new Promise((res) => setTimeout(res, ms));
+        return { ok: true, value: undefined };
+      }),
+    };
+  }
+
+  it('writes one change 300 ms after it', async () => {
+    const store = slowStore();
+    const saver = createAutosaver(store);
+    saver.schedule(() => rec('A', null));
+    expect(saver.pending).toBe(true);
+    await vi.advanceTimersByTimeAsync(299);
+    expect(store.saves).toEqual([]);
+    await vi.advanceTimersByTimeAsync(1);
+    expect(store.saves).toEqual([{ at: 300, text: 'A' }]);
+    expect(saver.pending).toBe(false);
+  });
+
+  it('coalesces rapid changes, yet writes within 500 ms of every change while typing goes on', async () => {
+    const store = slowStore();
+    const saver = createAutosaver(store, { delayMs: 300 });
+    const changes: number[] = [];
+    for (let t = 0; t <= 2000; t += 100) {
+      changes.push(t);
+      const text = `T${t}`;
+      saver.schedule(() => rec(text, null));
+      await vi.advanceTimersByTimeAsync(100);
+    }
+    await vi.advanceTimersByTimeAsync(1000);
+    expect(store.saves.length).toBeLessThanOrEqual(6);
+    for (const c of changes) {
+      const next = store.saves.find((s) => s.at >= c);
+      expect(next, `change at ${c}`).toBeDefined();
+      expect(next!.at - c).toBeLessThanOrEqual(500);
+    }
+    expect(store.saves.at(-1)!.text).toBe('T2000');
+  });
+
+  it('never runs two writes at once, and writes again right after a slow one', async () => {
+    const store = slowStore(1000);
+    const saver = createAutosaver(store);
+    saver.schedule(() => rec('A', null));
+    await vi.advanceTimersByTimeAsync(300);
+    saver.schedule(() => rec('B', null));
+    await vi.advanceTimersByTimeAsync(500);
+    expect(store.saves).toEqual([{ at: 300, text: 'A' }]);
+    await vi.advanceTimersByTimeAsync(500);
+    expect(store.saves).toEqual([{ at: 300, text: 'A' }, { at: 1300, text: 'B' }]);
+  });
+
+  it('flushes at once, and reports nothing to do', async () => {
+    const store = slowStore();
+    const saver = createAutosaver(store);
+    expect(await saver.flush()).toBeNull();
+    saver.schedule(() => rec('A', null));
+    expect(await saver.flush()).toEqual({ ok: true, value: undefined });
+    expect(store.saves).toEqual([{ at: 0, text: 'A' }]);
+    await vi.advanceTimersByTimeAsync(1000);
+    expect(store.saves).toHaveLength(1);
+  });
+
+  it('flush waits for a running write, then writes the newest change', async () => {
+    const store = slowStore(200);
+    const saver = createAutosaver(store);
+    saver.schedule(() => rec('A', null));
+    await vi.advanceTimersByTimeAsync(300);
+    saver.schedule(() => rec('B', null));
+    const done = saver.flush();
+    await vi.advanceTimersByTimeAsync(400);
+    expect(await done).toEqual({ ok: true, value: undefined });
+    expect(store.saves.map((s) => s.text)).toEqual(['A', 'B']);
+  });
+
+  it('reports failures, including a snapshot that throws, and keeps going', async () => {
+    const results: StorageResult<void>[] = [];
+    const store = { save: vi.fn(async (): Promise<StorageResult<void>> => ({ ok: false, error: { kind: 'quota', message: 'full' } })) };
+    const saver = createAutosaver(store, { onResult: (r) => results.push(r) });
+    saver.schedule(() => { throw new Error('boom'); });
+    await vi.advanceTimersByTimeAsync(300);
+    saver.schedule(() => rec('A', null));
+    await vi.advanceTimersByTimeAsync(300);
+    expect(results).toEqual([
+      { ok: false, error: { kind: 'failed', message: 'Autosave failed: boom' } },
+      { ok: false, error: { kind: 'quota', message: 'full' } },
+    ]);
+  });
+
+  it('stops when disposed', async () => {
+    const store = slowStore();
+    const saver = createAutosaver(store);
+    saver.schedule(() => rec('A', null));
+    saver.dispose();
+    saver.schedule(() => rec('B', null));
+    await vi.advanceTimersByTimeAsync(1000);
+    expect(store.saves).toEqual([]);
+  });
+
+  it('flushes on pagehide and when the page is hidden', () => {
+    const win = new EventTarget();
+    const doc = Object.assign(new EventTarget(), { visibilityState: 'visible' });
+    const flush = vi.fn(async () => null);
+    const off = flushOnHide({ flush }, { window: win, document: doc });
+    doc.dispatchEvent(new Event('visibilitychange'));
+    expect(flush).not.toHaveBeenCalled();
+    doc.visibilityState = 'hidden';
+    doc.dispatchEvent(new Event('visibilitychange'));
+    win.dispatchEvent(new Event('pagehide'));
+    expect(flush).toHaveBeenCalledTimes(2);
+    off();
+    win.dispatchEvent(new Event('pagehide'));
+    expect(flush).toHaveBeenCalledTimes(2);
+  });
+});
