@@ -72,6 +72,9 @@ describe('setJointPosition (rest-pose drag)', () => {
     expect(refusal(text, (d) => setJointPosition(d, 'SKELETON_STAND', 'HEAD', 2 ** 31, 0))).toMatch(/whole numbers/);
     const broken = sprite(['ANIM_RUN_1='], 'SKELETON_STAND=HEAD 0,12;TORSO 0,6;LEG 1,2;head 1, 2');
     expect(refusal(broken, (d) => setJointPosition(d, 'SKELETON_STAND', 'HEAD', 0, 0))).toMatch(/lists it again in a form the game rejects/);
+    const huge = sprite(['ANIM_RUN_1='], 'SKELETON_STAND=HEAD 0,99999999999;TORSO 0,6;LEG 1,2');
+    expect(refusal(huge, (d) => setJointPosition(d, 'SKELETON_STAND', 'HEAD', 0, 0))).toBe(
+      'Cannot move HEAD: SKELETON_STAND lists it in a form the game rejects. Fix it first.');
   });
 
   it('edits a healthy joint next to a broken piece, but not across a malformed escape', () => {
@@ -191,6 +194,8 @@ describe('anchors', () => {
   it('setPartAnchor rewrites the BODYPARTS piece', () => {
     expect(edit(text, (d) => setPartAnchor(d, 'TORSO', 6, 6))).toBe(swap(text, 'TORSO 5,6', 'TORSO 6,6'));
     expect(refusal(text, (d) => setPartAnchor(d, 'torso', 6, 6))).toBe('There is no body part torso in BODYPARTS.');
+    expect(refusal(swap(text, 'LEG 2,3', 'LEG 2, 3'), (d) => setPartAnchor(d, 'LEG', 6, 6))).toBe(
+      'Cannot move LEG: its BODYPARTS piece is in a form the game rejects. Fix it first.');
   });
 
   it('anchorForImageMove moves the image, not the joint, as the layout shows', () => {

@@ -2,9 +2,10 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { loadAdl, type AdlDocument } from '../src/adl/index.ts';
 import {
-  addFrameAfter, applyChanges, deleteFrame, duplicateFrame, moveFrame, setFrameMove, setJointPosition, setPartAnchor,
-  type EditResult,
+  addFrameAfter, applyChanges, deleteFrame, duplicateFrame, moveFrame, quickFixes, setFrameMove, setJointPosition,
+  setPartAnchor, type EditResult, type TextChange,
 } from '../src/adl/edit/index.ts';
+import type { DiagnosticCode, Piece } from '../src/adl/index.ts';
 
 /** A small deterministic PRNG, so one fast-check seed gives one file and one list of edits. */
 function rng(seed: number) {
@@ -31,7 +32,7 @@ interface Spec {
 }
 
 function makeSpec(r: Rng): Spec {
-  const parts = POOL.filter(() => r.chance(0.6)).map((n): [string, number, number] => [n, r.int(-5, 30), r.int(-5, 30)]);
+  const parts = POOL.filter((_, i) => i === 0 || r.chance(0.6)).map((n): [string, number, number] => [n, r.int(-5, 30), r.int(-5, 30)]);
   const skeletons = ['SKELETON_A', 'SKELETON_B'].slice(0, r.int(1, 2)).map((name) => ({
     name,
     joints: Array.from({ length: r.int(1, 5) }, (): [string, number, number] => [r.pick(POOL), r.int(-40, 40), r.int(-40, 40)]),
@@ -137,7 +138,7 @@ describe('edits on random files (property)', () => {
         let result: EditResult;
         let entrySpan: { from: number; to: number };
         let numbersOnly = true;
-        if (op === 0 || doc.model.parts.length === 0) {
+        if (op === 0) {
           const skel = r.pick([...doc.model.skeletons.values()]);
           const joint = r.pick(skel.joints).name;
           const [x, y] = [r.int(-60, 60), r.int(-60, 60)];
@@ -219,5 +220,46 @@ describe('edits on random files (property)', () => {
       expect(after.anims.map((a) => a[4])).toEqual(before.anims.map((a) => (a[0] === anim.name ? list.length : a[4])));
       expect([after.parts, after.skeletons, after.codes]).toEqual([before.parts, before.skeletons, before.codes]);
     }), { numRuns: 300 });
+  });
+
+  it('quick fixes undo an injected slip and give back the same model', () => {
+    fc.assert(fc.property(seeds, (seed) => {
+      const r = rng(seed);
+      const text = render(makeSpec(r), r);
+      const doc = loadAdl(text);
+      const want = summary(doc);
+      const pieces: { p: Piece; first: boolean }[] = [];
+      const add = (ps: Piece[]) => ps.forEach((p, i) => pieces.push({ p, first: i === 0 }));
+      add(doc.model.parts.map((p) => p.piece));
+      for (const s of doc.model.skeletons.values()) if (s.used) add(s.joints.map((j) => j.piece));
+      for (const a of doc.model.animations.values()) for (const f of a.frames.values()) add(f.moves.map((m) => m.piece));
+      const { p, first } = r.pick(pieces);
+      const kinds: DiagnosticCode[] = ['space-in-vector', 'tab-in-piece', 'piece-extra-text', 'empty-piece', 'reserved-key-case', 'frame-missing'];
+      if (!first) kinds.push('space-after-semicolon');
+      const code = r.pick(kinds);
+      let slip: TextChange;
+      if (code === 'space-in-vector') slip = { from: p.ySpan!.from, to: p.ySpan!.from, insert: ' ' };
+      else if (code === 'tab-in-piece') slip = { from: p.nameSpan.to, to: p.inputSpan!.from, insert: '\t' };
+      else if (code === 'piece-extra-text') slip = { from: p.ySpan!.to, to: p.ySpan!.to, insert: ' junk' };
+      else if (code === 'empty-piece') slip = { from: p.span.to, to: p.span.to, insert: ';' };
+      // An escaped space: a plain one at the start of a continuation line would be skipped.
+      else if (code === 'space-after-semicolon') slip = { from: p.span.from, to: p.span.from, insert: '\\ ' };
+      else if (code === 'reserved-key-case') slip = { ...doc.props.map.get('CONFIG')!.keySpan, insert: 'Config' };
+      else {
+        const anim = [...doc.model.animations.values()].find((a) => a.frameCount > 1);
+        if (!anim) return;
+        const n = r.int(1, anim.frameCount - 1);
+        const e = anim.frames.get(n)!.entry;
+        slip = { from: e.span.from, to: e.span.to, insert: '' };
+        want.frames[anim.name]![n - 1] = {};
+      }
+      const broken = applyChanges(text, [slip]);
+      const bdoc = loadAdl(broken);
+      const d = bdoc.diagnostics.find((x) => x.code === code);
+      expect(d, `${code} in ${JSON.stringify(broken)}`).toBeDefined();
+      const fix = quickFixes(bdoc, d!)[0];
+      expect(fix).toBeDefined();
+      expect(summary(loadAdl(applyChanges(broken, fix!.changes)))).toEqual(want);
+    }), { numRuns: 400 });
   });
 });

@@ -28,13 +28,14 @@ export function setJointPosition(doc: AdlDocument, skeleton: string, joint: stri
   if (typeof skel === 'string') return fail(skel);
   const name = joint.toUpperCase();
   const target = skel.joints.filter((j) => j.name === name).pop();
+  const pieces = doc.model.table.get(skel.name)!.pieces;
+  const broken = brokenCopies(pieces, skel.joints.map((j) => j.piece), name);
+  if (broken.length > 0) {
+    return fail(`Cannot move ${name}: ${skel.entry.key} lists it ${target ? 'again ' : ''}in a form the game rejects. Fix ${target ? 'that copy' : 'it'} first.`);
+  }
   if (!target) return fail(`${joint} is not a joint of ${skel.name}.`);
   const bad = badNumbers(x, y);
   if (bad) return bad;
-  const pieces = doc.model.table.get(skel.name)!.pieces;
-  if (brokenCopies(pieces, skel.joints.map((j) => j.piece), name).length > 0) {
-    return fail(`Cannot move ${name}: ${skel.entry.key} lists it again in a form the game rejects. Fix that copy first.`);
-  }
   const unsafe = unsafeReason(doc, skel.entry, [target.piece.span], `${name} in ${skel.entry.key}`);
   if (unsafe) return fail(unsafe);
   const changes = vectorChanges(target.piece, x, y);
@@ -145,11 +146,14 @@ export function setFrameMove(doc: AdlDocument, animation: string, frame: number,
 /** Alt+drag: sets a BODYPARTS anchor (pixels from the image's top-left, y down). */
 export function setPartAnchor(doc: AdlDocument, part: string, anchorX: number, anchorY: number): EditResult {
   const p = doc.model.partByName.get(part);
-  if (!p) return fail(`There is no body part ${part} in BODYPARTS.`);
+  const bp = doc.model.table.get('BODYPARTS');
+  if (!p) {
+    const broken = bp?.pieces.some((q) => q.name === part);
+    return fail(broken ? `Cannot move ${part}: its BODYPARTS piece is in a form the game rejects. Fix it first.` : `There is no body part ${part} in BODYPARTS.`);
+  }
   const bad = badNumbers(anchorX, anchorY);
   if (bad) return bad;
-  const entry = doc.model.table.get('BODYPARTS')!.entry;
-  const unsafe = unsafeReason(doc, entry, [p.piece.span], `${part} in BODYPARTS`);
+  const unsafe = unsafeReason(doc, bp!.entry, [p.piece.span], `${part} in BODYPARTS`);
   if (unsafe) return fail(unsafe);
   const changes = vectorChanges(p.piece, anchorX, anchorY);
   return done(changes, mapOffset(changes, p.piece.span.from));
