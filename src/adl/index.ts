@@ -9,3 +9,6 @@ export * from './image.ts';
 export * from './layout.ts';
 export * from './compose.ts';
 export * from './inspect.ts';
+export * from './sheet.ts';
+export * from './assets.ts';
+export * from './codecs/index.ts';
