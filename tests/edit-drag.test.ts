@@ -177,6 +177,9 @@ describe('setFrameMove (drag in a frame)', () => {
     expect(refusal(t, (d) => setFrameMove(d, 'ANIM_RUN', 9, 'HEAD', 0, 0))).toBe('ANIM_RUN_9 does not exist.');
     expect(refusal(t, (d) => setFrameMove(d, 'ANIM_RUN', 0, 'HEAD', 0, 0))).toMatch(/Frame 0 is never shown/);
     expect(refusal(t, (d) => setFrameMove(d, 'ANIM_WALK', 1, 'HEAD', 0, 0))).toBe('There is no animation ANIM_WALK.');
+    // An error about the key (frame 2 is missing) does not stop an edit of the value.
+    const gap = sprite(['ANIM_RUN_1=', 'ANIM_RUN_3']);
+    expect(edit(gap, (d) => setFrameMove(d, 'ANIM_RUN', 3, 'HEAD', 1, 0))).toBe(sprite(['ANIM_RUN_1=', 'ANIM_RUN_3=HEAD 1,0']));
     // A healthy piece in a frame with a broken one stays editable.
     expect(edit(t, (d) => setFrameMove(d, 'ANIM_RUN', 1, 'TORSO', 0, 2))).toBe(swap(t, 'TORSO 0,1', 'TORSO 0,2'));
   });
@@ -238,3 +241,34 @@ describe('dragEdit and moveJointInView', () => {
     expect(edit(text, (d) => moveJointInView(d, frame, 'TORSO', 0, -step))).toBe(swap(text, 'ALL 0,1', 'ALL 0,1;TORSO 0,-10'));
   });
 });
+
+describe('on the game\'s own formatting (fofu excerpt)', () => {
+  const fofu = file([
+    'SPRITESHEET=mods/basegame/sprites/fofu/fofu_', 'EXTENSION=.tga', 'CONFIG=SIZE 48,56;ORIGINX 29',
+    'BODYPARTS=HEAD 11,11;\\', '          ARM_REST_RIGHT 4,2;\\', '          ARM_REST_LEFT 4,2;\\', '          HELD_ITEM 0,0',
+    'SKELETON_STAND=HEAD 0,32;HAIR 0,32;HAIR_FORE 0,32;HEADGEAR 0,32;\\',
+    '               ARM_REST_RIGHT -7,23;HELD_ITEM -6,11;\\', '               ARM_REST_LEFT 5,24',
+    'ANIM_IDLE=DELAY 2;ROW 1;SKELETON SKELETON_STAND', 'ANIM_IDLE_1=',
+    'ANIM_IDLE_2=HEAD 0,-1;HAIR 0,-1;HELD_ITEM 0,-1;\\',
+    '            ARM_REST_LEFT 0,-1;ARM_REST_RIGHT 0,-1;\\',
+    '            HAIR_FORE 0,-1;HEADGEAR 0,-1',
+  ]);
+  const clear = (t: string, joint: string) => edit(t, (d) => setFrameMove(d, 'ANIM_IDLE', 2, joint, 0, 0));
+
+  it('removes pieces anywhere in a continued frame and keeps its lines', () => {
+    expect(clear(fofu, 'HEADGEAR')).toBe(swap(fofu, ';HEADGEAR 0,-1', ''));
+    expect(clear(fofu, 'HELD_ITEM')).toBe(swap(fofu, 'HELD_ITEM 0,-1;', ''));
+    const left = clear(fofu, 'ARM_REST_LEFT');
+    expect(left).toBe(swap(fofu, 'ARM_REST_LEFT 0,-1;', ''));
+    // The line is now only ARM_REST_RIGHT: removing it takes the whole continuation line.
+    expect(clear(left, 'ARM_REST_RIGHT')).toBe(swap(fofu, '            ARM_REST_LEFT 0,-1;ARM_REST_RIGHT 0,-1;\\\n', ''));
+    expect(edit(fofu, (d) => setFrameMove(d, 'ANIM_IDLE', 2, 'HAIR', 0, -2))).toBe(swap(fofu, 'HAIR 0,-1;HELD', 'HAIR 0,-2;HELD'));
+  });
+
+  it('drags a part\'s anchor in BODYPARTS and a joint in the skeleton', () => {
+    const rest = { kind: 'skeleton', skeleton: 'SKELETON_STAND' } as const;
+    expect(edit(fofu, (d) => dragEdit(d, rest, { kind: 'anchor', part: 'ARM_REST_LEFT' }, 1, 1))).toBe(swap(fofu, 'ARM_REST_LEFT 4,2', 'ARM_REST_LEFT 3,3'));
+    expect(edit(fofu, (d) => moveJointInView(d, rest, 'ARM_REST_LEFT', -1, 1))).toBe(swap(fofu, 'ARM_REST_LEFT 5,24', 'ARM_REST_LEFT 4,25'));
+  });
+});
+

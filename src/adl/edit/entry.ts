@@ -25,7 +25,9 @@ export function errorsAt(doc: AdlDocument, spans: Span[]): Diagnostic[] {
 export function unsafeReason(doc: AdlDocument, entry: PropEntry, spans: Span[], what: string): string | null {
   const bad = doc.diagnostics.find((d) => d.code === 'bad-unicode-escape' && touches(d, entry.span));
   if (bad) return `Cannot edit ${what}: its line has a malformed \\u escape. Fix that first.`;
-  const err = errorsAt(doc, spans)[0];
+  // Errors about the key (a missing frame, a missing DELAY) do not concern the value's text.
+  const inKey = (d: Diagnostic) => d.from >= entry.keySpan.from && d.to <= entry.keySpan.to;
+  const err = errorsAt(doc, spans).find((d) => !inKey(d));
   if (err) return `Cannot edit ${what}: ${err.message}`;
   return null;
 }
