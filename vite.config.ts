@@ -15,6 +15,9 @@ export const CSP = [
   "frame-ancestors 'none'",
 ].join('; ');
 
+// frame-ancestors only works as a header; in a <meta> the browser ignores it and logs an error.
+const CSP_META = CSP.split('; ').filter((d) => !d.startsWith('frame-ancestors')).join('; ');
+
 function cspMeta(): Plugin {
   return {
     name: 'adl-csp-meta',
@@ -22,7 +25,7 @@ function cspMeta(): Plugin {
     transformIndexHtml(html) {
       return html.replace(
         '<meta charset="UTF-8" />',
-        `<meta charset="UTF-8" />\n    <meta http-equiv="Content-Security-Policy" content="${CSP}" />`,
+        `<meta charset="UTF-8" />\n    <meta http-equiv="Content-Security-Policy" content="${CSP_META}" />`,
       );
     },
   };

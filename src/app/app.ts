@@ -1,0 +1,187 @@
+// Wiring: the editor (text → model), the stage, the panels and the commands. Text changes and UI
+// changes both end in refresh(), which redraws the stage synchronously and updates the panels.
+import { EditorState } from '@codemirror/state';
+import { EditorView, type ViewUpdate } from '@codemirror/view';
+import { editorExtensions, setAssets, studioField, studioOf, type AssetSet } from '../editor/index.ts';
+import { entryAt, entryKind, frameAnimation } from '../editor/context.ts';
+import { loadDemo, type Demo } from '../io/demo.ts';
+import { NEW_TEMPLATE } from '../io/templates.ts';
+import { frameAt } from '../stage/playback.ts';
+import { registerActions } from './actions.ts';
+import { isTextTarget } from './commands.ts';
+import { h, icon, ICONS } from './dom.ts';
+import { installHook } from './hook.ts';
+import { mountProblems } from './problems.ts';
+import { defaultView, viewOptions, withFrame } from './selection.ts';
+import { buildShell } from './shell.ts';
+import { mountSplit } from './split.ts';
+import { StageView } from './stage-view.ts';
+import { mountStatusBar } from './statusbar.ts';
+import { mountTimeline } from './timeline.ts';
+import { mountToolbar } from './toolbar.ts';
+import { createUi, type UiState } from './ui.ts';
+
+export async function startApp(parent: HTMLElement): Promise<void> {
+  const demoPromise = loadDemo().catch((e: unknown) => e instanceof Error ? e : new Error(String(e)));
+  const shell = buildShell(parent);
+  const ui = createUi();
+  let editor: EditorView | null = null;
+  let demo: Demo | null = null;
+  const studio = () => studioOf(editor!.state);
+
+  const stage = new StageView(shell.stage, shell.stageCanvasHost, ui, studio, () => commands.run('play-pause'));
+  const commands = registerActions({
+    ui,
+    resolved: () => stage.resolved(),
+    zoomTo: (level) => stage.zoomTo(level),
+    fit: () => stage.fit(),
+    newFile: () => replaceText(NEW_TEMPLATE, 'untitled.properties'),
+    openDemo: () => demo && replaceText(demo.text, demo.path.split('/').pop()!),
+    now: () => performance.now(),
+  });
+
+  const updateToolbar = mountToolbar(shell.toolbar, commands, (level) => stage.zoomTo(level));
+  const updateTimeline = mountTimeline(shell.timeline, ui, commands, (value) => {
+    const opt = viewOptions(studio().doc.model).find((o) => o.value === value);
+    if (!opt) return;
+    const s = ui.get();
+    ui.set({ picked: opt.view, selectedPart: null, run: s.playing ? { startedAt: performance.now(), startFrame: 1 } : null });
+  });
+  const updateProblems = mountProblems(shell.problems, () => editor!);
+  const updateStatus = mountStatusBar(shell.status);
+  mountSplit(shell.workspace, shell.splitter, () => undefined);
+
+  const newButton = h('button', { type: 'button', class: 'tool', title: 'Start from a minimal template (undo brings the text back)' }, icon(ICONS.file), h('span', { text: 'New' }));
+  newButton.addEventListener('click', () => commands.run('new-file'));
+  const demoButton = h('button', { type: 'button', class: 'tool', title: 'Open the demo character again' }, icon(ICONS.demo), h('span', { text: 'Demo' }));
+  demoButton.addEventListener('click', () => commands.run('open-demo'));
+  shell.headerActions.append(newButton, demoButton);
+
+  function replaceText(text: string, name: string) {
+    const view = editor!;
+    view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: text }, userEvent: 'input.replace', scrollIntoView: true });
+    shell.fileName.textContent = name;
+    ui.set({ picked: defaultView(studio().doc.model), selectedPart: null, run: ui.get().playing ? { startedAt: performance.now(), startFrame: 1 } : null });
+    stage.fit();
+  }
+
+  function refresh() {
+    if (!editor) return;
+    const st = studio();
+    const s = ui.get();
+    const res = stage.resolved();
+    stage.render();
+    updateToolbar(s);
+    updateTimeline(st, s, res);
+    updateProblems(st.diagnostics, (pos) => editor!.state.doc.lineAt(Math.min(pos, editor!.state.doc.length)).number);
+    updateStatus(st, s);
+    const errors = st.diagnostics.filter((d) => d.severity === 'error').length;
+    shell.loadState.className = `load-state ${st.refused ? 'refused' : 'ok'}`;
+    shell.loadState.textContent = st.refused ? `Game would refuse · ${errors} error${errors === 1 ? '' : 's'}` : 'Game loads this file';
+    const stale = stage.drawn?.stale ?? false;
+    const notes: string[] = [];
+    if (st.refused) notes.push(`The game would refuse this file (${errors} error${errors === 1 ? '' : 's'}, see Problems). The stage shows what the text still defines.`);
+    if (stale) notes.push(`${res.title} cannot be built from the text right now; showing the last frame that could.`);
+    shell.stageBanner.hidden = notes.length === 0;
+    shell.stageBanner.textContent = notes.join(' ');
+    shell.stageBanner.classList.toggle('error', st.refused);
+    shell.stageEmpty.hidden = stage.drawn !== null;
+    shell.stageEmpty.textContent = stage.drawn ? '' : 'Nothing to draw yet: the text needs CONFIG (SIZE and ORIGINX) and an animation or skeleton.';
+  }
+
+  // Playback runs on animation frames, only while playing; the frame is a pure function of time.
+  let raf = 0;
+  let lastDelay: number | null | undefined;
+  function tick() {
+    raf = 0;
+    const s = ui.get();
+    if (!s.playing || !s.picked) return;
+    const res = stage.resolved();
+    if (!res.view || res.view.kind !== 'animation' || res.count < 2) {
+      ui.set({ playing: false, run: null });
+      return;
+    }
+    const now = performance.now();
+    let run = s.run ?? { startedAt: now, startFrame: res.view.frame };
+    if (lastDelay !== undefined && lastDelay !== res.delay) run = { startedAt: now, startFrame: res.view.frame };
+    lastDelay = res.delay;
+    const step = frameAt(run, now, res.delay, s.speed, res.count, s.loop);
+    ui.set({ run, picked: step.frame !== res.view.frame ? withFrame(s.picked, step.frame) : s.picked, ...(step.ended ? { playing: false, run: null } : {}) });
+    if (ui.get().playing) raf = requestAnimationFrame(tick);
+  }
+
+  ui.subscribe((s: UiState, prev: UiState) => {
+    if (!s.playing) lastDelay = undefined;
+    if (s.playing && !raf) raf = requestAnimationFrame(tick);
+    const onlyPointer = Object.keys(s).every((k) => k === 'pointer' || s[k as keyof UiState] === prev[k as keyof UiState]);
+    if (onlyPointer && editor) updateStatus(studio(), s);
+    else refresh();
+  });
+
+  // An edit inside an animation's frame brings that animation (and, paused, that frame) on stage.
+  function followEdit(u: ViewUpdate) {
+    if (!u.docChanged || !u.transactions.some((t) => t.isUserEvent('input') || t.isUserEvent('delete'))) return;
+    if (u.transactions.some((t) => t.isUserEvent('input.replace'))) return;
+    const doc = studioOf(u.state).doc;
+    const entry = entryAt(doc, u.state.selection.main.head);
+    if (!entry) return;
+    const s = ui.get();
+    const kind = entryKind(doc, entry);
+    const animName = kind === 'frame' ? frameAnimation(entry.key) : kind === 'animation' ? entry.key.toUpperCase() : null;
+    const anim = animName ? doc.model.animations.get(animName) : undefined;
+    if (!anim || anim.frameCount < 1) return;
+    const frameNo = kind === 'frame' ? Number(entry.key.slice(entry.key.lastIndexOf('_') + 1)) : 1;
+    const same = s.picked?.kind === 'animation' && s.picked.animation === anim.name;
+    if (same && (s.playing || kind === 'animation')) return;
+    const frame = s.playing ? 1 : Math.min(Math.max(1, frameNo), anim.frameCount);
+    ui.set({ picked: { kind: 'animation', animation: anim.name, frame }, run: s.playing ? { startedAt: performance.now(), startFrame: frame } : null });
+  }
+
+  document.addEventListener('keydown', (e) => {
+    if (e.defaultPrevented || e.ctrlKey || e.metaKey || e.altKey || isTextTarget(e.target)) return;
+    const inStage = shell.stage.contains(document.activeElement);
+    const c = commands.forKey(e.key, inStage);
+    if (!c || (e.key === ' ' && !inStage)) return;
+    e.preventDefault();
+    commands.run(c.id);
+  });
+
+  const [loaded] = await Promise.all([demoPromise, stage.start()]);
+  let text = NEW_TEMPLATE;
+  let assets: AssetSet = { images: new Map(), unreadable: new Map(), ready: false };
+  if (loaded instanceof Error) {
+    shell.fileName.textContent = 'untitled.properties';
+    shell.stageBanner.textContent = `The demo could not be loaded (${loaded.message}); starting from the template.`;
+  } else {
+    demo = loaded;
+    text = loaded.text;
+    assets = { images: loaded.images, unreadable: loaded.unreadable, ready: true };
+    shell.fileName.textContent = loaded.path.split('/').pop()!;
+  }
+  const shadow = shell.editorHost.attachShadow({ mode: 'open' });
+  const mount = document.createElement('div');
+  mount.className = 'cm-mount';
+  mount.style.height = '100%';
+  shadow.append(mount);
+  editor = new EditorView({
+    parent: mount,
+    root: shadow,
+    state: EditorState.create({
+      doc: text,
+      extensions: editorExtensions({
+        label: 'ADL text',
+        currentView: () => stage.resolved().view,
+        onUpdate: (u) => {
+          if (u.state.field(studioField) === u.startState.field(studioField)) return;
+          followEdit(u);
+          refresh();
+        },
+      }),
+    }),
+  });
+  editor.dispatch({ effects: setAssets.of({ ...assets, ready: true }) });
+  ui.set({ picked: defaultView(studio().doc.model) });
+  stage.refit(true);
+  refresh();
+  installHook({ editor, ui, stage, commands });
+}

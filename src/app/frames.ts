@@ -1,0 +1,83 @@
+// Composing what the stage and the thumbnails show, from the model, the images and the UI state.
+import { composeFrame, type PartImages } from '../adl/compose.ts';
+import type { RgbaImage } from '../adl/image.ts';
+import { layoutFrame, type FrameLayout, type View } from '../adl/layout.ts';
+import type { AdlModel } from '../adl/model.ts';
+import { displayImage, ghost, GHOST_TINT, makeBackdrop, mirror, type BackdropOptions } from '../stage/composite.ts';
+import { stepFrame } from '../stage/playback.ts';
+
+export interface FrameGeometryFull {
+  frameWidth: number;
+  frameHeight: number;
+  originX: number;
+  sizeW: number;
+  sizeH: number;
+}
+
+export function geometryOf(model: AdlModel): FrameGeometryFull | null {
+  if (model.frameWidth <= 0 || model.frameHeight <= 0) return null;
+  return {
+    frameWidth: model.frameWidth, frameHeight: model.frameHeight, originX: model.originX ?? 0,
+    sizeW: model.sizeW ?? model.frameWidth - 32, sizeH: model.sizeH ?? model.frameHeight - 16,
+  };
+}
+
+const backdrops = new Map<string, RgbaImage>();
+
+/** Backdrops are reused: they only depend on size and options. */
+export function backdropFor(w: number, h: number, o: BackdropOptions): RgbaImage {
+  const key = `${w}x${h}:${o.checker ? 1 : 0}${o.headroom ? 1 : 0}:${o.cell}`;
+  let b = backdrops.get(key);
+  if (!b) {
+    if (backdrops.size > 32) backdrops.clear();
+    b = makeBackdrop(w, h, o);
+    backdrops.set(key, b);
+  }
+  return b;
+}
+
+export interface OnionOptions {
+  range: number;
+  opacity: number;
+  loop: boolean;
+}
+
+export interface Composed {
+  /** The game's frame, straight RGBA, exactly as composeFrame builds it. */
+  frame: RgbaImage;
+  /** What is uploaded: opaque, ghosts included, mirrored when flipped. */
+  display: RgbaImage;
+  layout: FrameLayout | null;
+}
+
+/** The ghost frames around frame n of an animation, farthest first. */
+function ghosts(model: AdlModel, view: View, images: PartImages, count: number, onion: OnionOptions): RgbaImage[] {
+  if (view.kind !== 'animation' || count < 2) return [];
+  const out: RgbaImage[] = [];
+  for (let k = Math.min(onion.range, count - 1); k >= 1; k--) {
+    const fade = onion.opacity * (1 - (k - 1) / (onion.range + 1));
+    for (const [dir, tint] of [[-1, GHOST_TINT.before], [1, GHOST_TINT.after]] as const) {
+      const raw = view.frame + dir * k;
+      if (!onion.loop && (raw < 1 || raw > count)) continue;
+      const n = stepFrame(view.frame, dir * k, count);
+      if (n === view.frame) continue;
+      const f = composeFrame(model, { ...view, frame: n }, images);
+      if (f) out.push(ghost(f, tint, fade));
+    }
+  }
+  return out;
+}
+
+/** Composes a view for display; null when the model cannot build it. */
+export function composeForDisplay(
+  model: AdlModel, view: View, images: PartImages, backdrop: BackdropOptions,
+  options: { flip: boolean; onion: OnionOptions | null; count: number },
+): Composed | null {
+  const frame = composeFrame(model, view, images);
+  if (!frame) return null;
+  const bd = backdropFor(frame.width, frame.height, backdrop);
+  const gh = options.onion ? ghosts(model, view, images, options.count, options.onion) : [];
+  let display = displayImage(frame, bd, gh);
+  if (options.flip) display = mirror(display);
+  return { frame, display, layout: layoutFrame(model, view) };
+}

@@ -1,0 +1,46 @@
+// A small read-only window into the running app for end-to-end tests and benchmarks: what was
+// composed and drawn, and where. Nothing here changes state.
+import type { EditorView } from '@codemirror/view';
+import { studioOf } from '../editor/state.ts';
+import type { Commands } from './commands.ts';
+import type { StageView } from './stage-view.ts';
+import type { Ui } from './ui.ts';
+
+export interface StudioHook {
+  text(): string;
+  ui(): Record<string, unknown>;
+  /** The core's composed frame (straight RGBA) and the uploaded display image (opaque). */
+  frame(): { width: number; height: number; data: number[] } | null;
+  display(): { width: number; height: number; data: number[] } | null;
+  transform(): { zoom: number; offsetX: number; offsetY: number; flip: boolean; originX: number; dpr: number; width: number; height: number; stale: boolean } | null;
+  draws(): number;
+  lastDrawAt(): number;
+  diagnostics(): { severity: string; code: string; from: number; to: number }[];
+  commands(): string[];
+}
+
+declare global {
+  interface Window {
+    __adlStudio?: StudioHook;
+  }
+}
+
+const copy = (img: { width: number; height: number; data: Uint8Array }) => ({ width: img.width, height: img.height, data: Array.from(img.data) });
+
+export function installHook(app: { editor: EditorView; ui: Ui; stage: StageView; commands: Commands }): void {
+  const { editor, ui, stage, commands } = app;
+  window.__adlStudio = Object.freeze({
+    text: () => editor.state.doc.toString(),
+    ui: () => ({ ...ui.get() }),
+    frame: () => (stage.drawn ? copy(stage.drawn.frame) : null),
+    display: () => (stage.drawn ? copy(stage.drawn.display) : null),
+    transform: () => {
+      const d = stage.drawn;
+      return d ? { ...d.transform, dpr: d.viewport.dpr, width: d.viewport.width, height: d.viewport.height, stale: d.stale } : null;
+    },
+    draws: () => stage.draws,
+    lastDrawAt: () => stage.lastDrawAt,
+    diagnostics: () => studioOf(editor.state).diagnostics.map(({ severity, code, from, to }) => ({ severity, code, from, to })),
+    commands: () => commands.list().map((c) => c.id),
+  });
+}

@@ -1,0 +1,51 @@
+// The Problems panel: every diagnostic with severity, line and message; clicking one puts the
+// editor's cursor on it.
+import type { EditorView } from '@codemirror/view';
+import type { Diagnostic } from '../adl/diagnostics.ts';
+import { h } from './dom.ts';
+
+/** More than this many are summarised; a 5,000-line file should not build 5,000 list items. */
+const LIMIT = 400;
+const SEVERITY_LABEL = { error: 'Error', warning: 'Warning', info: 'Info' } as const;
+
+export function mountProblems(el: HTMLElement, editor: () => EditorView) {
+  const count = h('span', { class: 'count' });
+  const list = h('ul', { class: 'problem-list' });
+  const empty = h('p', { class: 'problems-empty', text: 'No problems: the game loads this file as it is.' });
+  el.append(h('div', { class: 'pane-head' }, h('h2', { text: 'Problems' }), count), list, empty);
+  let shown: readonly Diagnostic[] | null = null;
+
+  function jump(d: Diagnostic) {
+    const view = editor();
+    const len = view.state.doc.length;
+    const from = Math.min(d.from, len), to = Math.min(Math.max(d.to, from), len);
+    view.dispatch({ selection: { anchor: from, head: to }, scrollIntoView: true, userEvent: 'select.problem' });
+    view.focus();
+  }
+
+  return (diagnostics: readonly Diagnostic[], lineOf: (pos: number) => number) => {
+    if (diagnostics === shown) return;
+    shown = diagnostics;
+    const errors = diagnostics.filter((d) => d.severity === 'error').length;
+    const warnings = diagnostics.filter((d) => d.severity === 'warning').length;
+    const infos = diagnostics.length - errors - warnings;
+    count.textContent = diagnostics.length === 0 ? 'none'
+      : [errors && `${errors} error${errors > 1 ? 's' : ''}`, warnings && `${warnings} warning${warnings > 1 ? 's' : ''}`, infos && `${infos} info`]
+        .filter(Boolean).join(' · ');
+    count.className = `count ${errors ? 'has-error' : warnings ? 'has-warning' : ''}`;
+    const items = diagnostics.slice(0, LIMIT).map((d) => {
+      const line = lineOf(d.from);
+      const b = h('button', { type: 'button', class: 'problem', title: `Go to line ${line}` },
+        h('span', { class: `sev sev-${d.severity}`, text: SEVERITY_LABEL[d.severity] }),
+        h('span', { class: 'where', text: `Line ${line}` }),
+        h('span', { class: 'message', text: d.message }),
+        h('span', { class: 'code', text: d.code }),
+      );
+      b.addEventListener('click', () => jump(d));
+      return h('li', { class: `problem-item sev-${d.severity}` }, b);
+    });
+    if (diagnostics.length > LIMIT) items.push(h('li', { class: 'problem-more', text: `…and ${diagnostics.length - LIMIT} more` }));
+    list.replaceChildren(...items);
+    empty.hidden = diagnostics.length > 0;
+  };
+}

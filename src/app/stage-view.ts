@@ -1,0 +1,220 @@
+// The stage panel: turns the model and UI state into a scene for the PixiJS renderer, and turns
+// pointer, wheel and Space input into camera moves, the cursor position and part selection.
+import type { RgbaImage } from '../adl/image.ts';
+import type { FrameLayout } from '../adl/layout.ts';
+import type { Studio } from '../editor/state.ts';
+import { deviceBox, fitCamera, panBy, viewTransform, zoomAt, type Viewport } from '../stage/camera.ts';
+import { cssPoint, cssToDevice, devicePoint, deviceToFrame, type ViewTransform } from '../stage/coords.ts';
+import { IDLE, panStep, type PanEvent, type PanState } from '../stage/gestures.ts';
+import { partAt } from '../stage/hit.ts';
+import { StageRenderer, type StageScene } from '../stage/renderer.ts';
+import { composeForDisplay, geometryOf, type FrameGeometryFull } from './frames.ts';
+import { resolveView, type Resolved } from './selection.ts';
+import type { Ui, UiState } from './ui.ts';
+
+/** What was last drawn, for the test hook and for redrawing while the text cannot be built. */
+export interface Drawn {
+  frame: RgbaImage;
+  display: RgbaImage;
+  layout: FrameLayout | null;
+  geometry: FrameGeometryFull;
+  transform: ViewTransform;
+  /** The view is not what the text currently defines (shown from before the breaking edit). */
+  stale: boolean;
+  viewport: Viewport;
+  textVersion: number;
+}
+
+export class StageView {
+  private renderer: StageRenderer | null = null;
+  private viewport: Viewport = { width: 1, height: 1, dpr: 1 };
+  private pan: PanState = IDLE;
+  private panStart: UiState['camera'] | null = null;
+  private pointerDownAt: { x: number; y: number } | null = null;
+  drawn: Drawn | null = null;
+  /** Ms timestamp (performance.now) of the last draw, for benchmarks. */
+  lastDrawAt = 0;
+
+  constructor(
+    private readonly host: HTMLElement,
+    private readonly canvasHost: HTMLElement,
+    private readonly ui: Ui,
+    private readonly studio: () => Studio,
+    private readonly onTap: () => void,
+  ) {}
+
+  async start(): Promise<void> {
+    this.measure();
+    const vp = this.viewport;
+    this.renderer = await StageRenderer.create(vp.width / vp.dpr, vp.height / vp.dpr, vp.dpr);
+    const canvas = this.renderer.canvas;
+    canvas.setAttribute('aria-hidden', 'true');
+    this.canvasHost.append(canvas);
+    new ResizeObserver(() => this.onResize()).observe(this.canvasHost);
+    addEventListener('resize', () => this.onResize());
+    this.listen(canvas);
+  }
+
+  get draws(): number {
+    return this.renderer?.draws ?? 0;
+  }
+
+  private measure(): boolean {
+    const dpr = window.devicePixelRatio || 1;
+    const r = this.canvasHost.getBoundingClientRect();
+    const box = deviceBox(r.width, r.height, dpr);
+    const changed = box.width !== this.viewport.width || box.height !== this.viewport.height || dpr !== this.viewport.dpr;
+    this.viewport = { width: box.width, height: box.height, dpr };
+    return changed;
+  }
+
+  private onResize() {
+    if (!this.renderer || !this.measure()) return;
+    const vp = this.viewport;
+    this.renderer.resize(vp.width / vp.dpr, vp.height / vp.dpr, vp.dpr);
+    this.refit();
+    this.render();
+  }
+
+  /** Fit the frame if the user has not zoomed or panned yet. */
+  refit(force = false): void {
+    const s = this.ui.get();
+    const g = geometryOf(this.studio().doc.model);
+    if (!g || (!s.autoFit && !force)) return;
+    this.ui.set({ camera: fitCamera(this.viewport, g), autoFit: true });
+  }
+
+  fit(): void {
+    this.refit(true);
+  }
+
+  /** Zoom to a level about the stage centre (buttons, keys, the Zoom control). */
+  zoomTo(level: number, at?: { x: number; y: number }): void {
+    const p = at ?? devicePoint(this.viewport.width / 2, this.viewport.height / 2);
+    const camera = zoomAt(this.ui.get().camera, level, devicePoint(p.x, p.y), this.viewport);
+    this.ui.set({ camera, autoFit: false });
+  }
+
+  resolved(): Resolved {
+    return resolveView(this.studio().doc.model, this.ui.get().picked);
+  }
+
+  /** Draws the current state; called synchronously after every change that affects the stage. */
+  render(): void {
+    const r = this.renderer;
+    if (!r) return;
+    const studio = this.studio();
+    const s = this.ui.get();
+    const model = studio.doc.model;
+    const res = this.resolved();
+    const geometry = geometryOf(model);
+    let composed = null;
+    if (res.view && geometry) {
+      composed = composeForDisplay(model, res.view, studio.partImages,
+        { checker: s.checker, headroom: s.frameBox, cell: Math.max(1, Math.round(12 / s.camera.level)) },
+        { flip: s.flip, count: res.count, onion: s.onion ? { range: s.onionRange, opacity: s.onionOpacity, loop: s.loop } : null });
+    }
+    if (composed && geometry) {
+      const transform = viewTransform(s.camera, this.viewport, geometry, s.flip);
+      this.drawn = { ...composed, geometry, transform, stale: false, viewport: this.viewport, textVersion: studio.version };
+    } else if (this.drawn) {
+      // Keep showing the last frame that could be built, placed by the current camera.
+      const g = this.drawn.geometry;
+      this.drawn = { ...this.drawn, transform: viewTransform(s.camera, this.viewport, g, this.drawn.transform.flip), stale: true, textVersion: studio.version };
+    } else {
+      r.clear();
+      this.lastDrawAt = performance.now();
+      return;
+    }
+    const d = this.drawn;
+    r.draw(this.sceneOf(d, s, studio.refused));
+    this.lastDrawAt = performance.now();
+  }
+
+  private sceneOf(d: Drawn, s: UiState, refused: boolean): StageScene {
+    let selectionBox: StageScene['selectionBox'] = null;
+    const j = s.selectedPart ? d.layout?.joints.find((k) => k.part?.name === s.selectedPart) : undefined;
+    const img = j?.part ? this.studio().partImages.get(j.part.name) : undefined;
+    if (j && img) selectionBox = { left: j.left, top: j.top, width: img.width, height: img.height };
+    return {
+      display: d.display, transform: d.transform, geometry: d.geometry, layout: d.layout,
+      overlays: { frameBox: s.frameBox, origin: s.origin, joints: s.joints || s.selectedPart !== null, grid: s.grid },
+      selectedPart: s.selectedPart, selectionBox, refused,
+    };
+  }
+
+  private devicePos(e: PointerEvent | WheelEvent, canvas: HTMLCanvasElement) {
+    const r = canvas.getBoundingClientRect();
+    return cssToDevice(cssPoint(e.clientX - r.left, e.clientY - r.top), this.viewport.dpr);
+  }
+
+  private step(e: PanEvent) {
+    const out = panStep(this.pan, e);
+    this.pan = out.state;
+    this.host.classList.toggle('panning', out.state.kind === 'panning');
+    this.host.classList.toggle('pan-ready', out.state.kind === 'spaceHeld');
+    if (out.began) this.panStart = this.ui.get().camera;
+    if (out.pan) this.ui.set({ camera: panBy(this.ui.get().camera, out.pan.dx, out.pan.dy), autoFit: false });
+    if (out.restore && this.panStart) this.ui.set({ camera: this.panStart });
+    if (out.tap) this.onTap();
+    return out;
+  }
+
+  private listen(canvas: HTMLCanvasElement) {
+    canvas.addEventListener('pointerdown', (e) => {
+      this.host.focus({ preventScroll: true });
+      const at = this.devicePos(e, canvas);
+      const out = this.step({ type: 'down', button: e.button, at });
+      if (out.began) {
+        canvas.setPointerCapture(e.pointerId);
+        e.preventDefault();
+      } else if (e.button === 0) {
+        this.pointerDownAt = { x: e.clientX, y: e.clientY };
+      }
+    });
+    canvas.addEventListener('pointermove', (e) => {
+      const at = this.devicePos(e, canvas);
+      this.step({ type: 'move', at });
+      if (this.drawn) this.ui.set({ pointer: deviceToFrame(at, this.drawn.transform) });
+    });
+    canvas.addEventListener('pointerup', (e) => {
+      this.step({ type: 'up' });
+      const down = this.pointerDownAt;
+      this.pointerDownAt = null;
+      if (e.button === 0 && down && Math.hypot(e.clientX - down.x, e.clientY - down.y) < 4) this.select(this.devicePos(e, canvas));
+    });
+    canvas.addEventListener('pointerleave', () => {
+      if (this.pan.kind !== 'panning') this.ui.set({ pointer: null });
+    });
+    canvas.addEventListener('auxclick', (e) => e.preventDefault());
+    canvas.addEventListener('wheel', (e) => {
+      e.preventDefault();
+      if (!this.drawn) return;
+      const steps = Math.sign(e.deltaY);
+      if (steps !== 0) this.zoomTo(this.ui.get().camera.level - steps, this.devicePos(e, canvas));
+    }, { passive: false });
+    this.host.addEventListener('keydown', (e) => {
+      if (e.key === ' ' && e.target === this.host) {
+        e.preventDefault();
+        if (!e.repeat) this.step({ type: 'spaceDown' });
+      } else if (e.key === 'Escape') {
+        this.step({ type: 'escape' });
+        if (this.ui.get().selectedPart) this.ui.set({ selectedPart: null });
+      }
+    });
+    this.host.addEventListener('keyup', (e) => {
+      if (e.key === ' ') this.step({ type: 'spaceUp' });
+    });
+    this.host.addEventListener('blur', () => {
+      if (this.pan.kind === 'spaceHeld') this.pan = IDLE;
+    });
+  }
+
+  /** Selects the topmost part under a point (or clears the selection on empty pixels). */
+  private select(at: ReturnType<typeof cssToDevice>) {
+    const d = this.drawn;
+    if (!d?.layout) return;
+    const j = partAt(d.layout, this.studio().partImages, deviceToFrame(at, d.transform));
+    this.ui.set({ selectedPart: j?.part?.name ?? null });
+  }
+}

@@ -1,0 +1,147 @@
+// The timeline: which animation (or rest pose), play/pause/step/loop/speed, the frame counter,
+// and a strip of frame thumbnails (redrawn after the stage, off the keystroke path).
+import type { AdlModel } from '../adl/model.ts';
+import { frameSeconds } from '../adl/layout.ts';
+import type { Studio } from '../editor/state.ts';
+import { SPEEDS } from '../stage/playback.ts';
+import type { Commands } from './commands.ts';
+import { h, icon, ICONS } from './dom.ts';
+import { composeForDisplay } from './frames.ts';
+import { viewOptions, viewValue, withFrame, type Resolved } from './selection.ts';
+import { mountOnion } from './toolbar.ts';
+import type { Ui, UiState } from './ui.ts';
+
+const THUMB_HEIGHT = 60;
+
+export function mountTimeline(el: HTMLElement, ui: Ui, commands: Commands, onPick: (value: string, model: AdlModel) => void) {
+  const select = h('select', { id: 'anim-select', class: 'select select-wide' });
+  let lastModel: AdlModel | null = null;
+  select.addEventListener('change', () => lastModel && onPick(select.value, lastModel));
+  const btn = (id: string, label: string, path: string, keys: string) => {
+    const b = h('button', { type: 'button', class: 'tool transport', title: `${label} (${keys})` }, icon(path), h('span', { class: 'btn-text', text: label }));
+    b.addEventListener('click', () => commands.run(id));
+    return b;
+  };
+  const prev = btn('prev-frame', 'Previous frame', ICONS.prev, ',');
+  const play = btn('play-pause', 'Play', ICONS.play, 'Space on the stage');
+  play.classList.add('primary');
+  const next = btn('next-frame', 'Next frame', ICONS.next, '.');
+  const loop = h('button', { type: 'button', class: 'toggle', 'aria-pressed': 'true', title: 'Loop playback' }, icon(ICONS.loop), h('span', { text: 'Loop' }));
+  loop.addEventListener('click', () => commands.run('toggle-loop'));
+  const speed = h('select', { id: 'speed-select', class: 'select' });
+  for (const s of SPEEDS) speed.append(h('option', { value: s, text: `${s}×` }));
+  speed.addEventListener('change', () => commands.run(`speed-${speed.value}`));
+  const counter = h('output', { class: 'frame-counter', 'aria-label': 'Frame', 'aria-live': 'off', text: '– / –' });
+  const hold = h('span', { class: 'hold', text: '' });
+  const strip = h('div', { class: 'strip', role: 'group', 'aria-label': 'Thumbnails' });
+  const onionSlot = h('div', { class: 'onion-slot' });
+  const updateOnion = mountOnion(onionSlot, ui, commands);
+
+  el.append(
+    h('div', { class: 'timeline-bar' },
+      h('label', { class: 'field', for: 'anim-select' }, h('span', { class: 'field-label', text: 'Animation' })), select,
+      h('div', { class: 'group transport-group' }, prev, play, next),
+      h('div', { class: 'group' }, h('span', { class: 'field-label', 'aria-hidden': 'true', text: 'Frame' }), counter),
+    ),
+    h('div', { class: 'timeline-body' },
+      strip,
+      h('div', { class: 'timeline-settings' },
+        hold,
+        h('div', { class: 'group' }, loop,
+          h('label', { class: 'field', for: 'speed-select' }, h('span', { class: 'field-label', text: 'Speed' })), speed),
+        onionSlot,
+      ),
+    ),
+  );
+
+  let optionsKey = '';
+  let stripKey = '';
+  let stripJob = 0;
+  const thumbs: HTMLButtonElement[] = [];
+
+  function fillOptions(model: AdlModel, s: UiState, res: Resolved) {
+    const opts = viewOptions(model);
+    const picked = s.picked ? viewValue(s.picked) : '';
+    const missing = picked !== '' && !opts.some((o) => o.value === picked);
+    const key = opts.map((o) => o.value).join('|') + (missing ? `|!${picked}` : '');
+    if (key !== optionsKey) {
+      optionsKey = key;
+      select.replaceChildren(...opts.map((o) => h('option', { value: o.value, text: o.label })));
+      if (missing) select.append(h('option', { value: picked, disabled: true, text: `${res.title} (not in the file)` }));
+    }
+    if (select.value !== picked) select.value = picked;
+    select.disabled = opts.length === 0;
+  }
+
+  function fillStrip(studio: Studio, s: UiState, res: Resolved) {
+    const view = res.view;
+    const key = view ? `${studio.version}|${viewValue(view)}|${res.count}|${s.checker}|${s.flip}` : 'none';
+    if (key !== stripKey) {
+      stripKey = key;
+      cancelAnimationFrame(stripJob);
+      // Thumbnails are drawn on the next frame so typing never waits for them.
+      stripJob = requestAnimationFrame(() => drawStrip(studio, s, res));
+    }
+    thumbs.forEach((b, i) => b.setAttribute('aria-pressed', String(view?.kind === 'animation' ? view.frame === i + 1 : i === 0)));
+  }
+
+  function drawStrip(studio: Studio, s: UiState, res: Resolved) {
+    const view = res.view;
+    thumbs.length = 0;
+    if (!view) {
+      strip.replaceChildren(h('span', { class: 'strip-empty', text: 'No frames to show.' }));
+      return;
+    }
+    const model = studio.doc.model;
+    const items: HTMLElement[] = [];
+    for (let n = 1; n <= res.count; n++) {
+      const v = withFrame(view, n);
+      const c = composeForDisplay(model, v, studio.partImages, { checker: s.checker, headroom: false, cell: 4 }, { flip: s.flip, onion: null, count: res.count });
+      const canvas = h('canvas', { class: 'thumb', 'aria-hidden': 'true' });
+      if (c) {
+        canvas.width = c.display.width;
+        canvas.height = c.display.height;
+        const scale = c.display.height <= THUMB_HEIGHT ? Math.max(1, Math.floor(THUMB_HEIGHT / c.display.height)) : THUMB_HEIGHT / c.display.height;
+        canvas.style.width = `${c.display.width * scale}px`;
+        canvas.style.height = `${c.display.height * scale}px`;
+        const ctx = canvas.getContext('2d');
+        ctx?.putImageData(new ImageData(new Uint8ClampedArray(c.display.data), c.display.width, c.display.height), 0, 0);
+      }
+      const current = view.kind === 'animation' ? view.frame === n : true;
+      // Named by its number only, so "Frame" labels exactly one element (the counter).
+      const b = h('button', { type: 'button', class: 'thumb-button', title: `Show frame ${n}`, 'aria-pressed': String(current) },
+        canvas, h('span', { class: 'thumb-number', text: String(n) }));
+      b.addEventListener('click', () => {
+        const p = ui.get().picked;
+        if (p) ui.set({ picked: withFrame(p, n), playing: false, run: null });
+      });
+      thumbs.push(b);
+      items.push(b);
+    }
+    strip.replaceChildren(...items);
+  }
+
+  return (studio: Studio, s: UiState, res: Resolved) => {
+    lastModel = studio.doc.model;
+    fillOptions(studio.doc.model, s, res);
+    const frame = res.view?.kind === 'animation' ? res.view.frame : res.view ? 1 : 0;
+    counter.textContent = res.count > 0 ? `${frame} / ${res.count}` : '– / –';
+    const label = s.playing ? 'Pause' : 'Play';
+    const text = play.querySelector('.btn-text')!;
+    if (text.textContent !== label) {
+      text.textContent = label;
+      play.replaceChild(icon(s.playing ? ICONS.pause : ICONS.play), play.querySelector('svg')!);
+    }
+    play.setAttribute('aria-keyshortcuts', 'Space');
+    const canPlay = res.view?.kind === 'animation' && res.count > 1;
+    play.disabled = !canPlay && !s.playing;
+    prev.disabled = next.disabled = !canPlay;
+    loop.setAttribute('aria-pressed', String(s.loop));
+    if (speed.value !== String(s.speed)) speed.value = String(s.speed);
+    hold.textContent = res.view?.kind === 'animation'
+      ? `${frameSeconds(res.delay).toFixed(3).replace(/0+$/, '').replace(/\.$/, '')} s per frame${s.speed !== 1 ? ` at ${s.speed}×` : ''}`
+      : res.view ? 'rest pose' : '';
+    updateOnion(s);
+    fillStrip(studio, s, res);
+  };
+}

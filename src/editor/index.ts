@@ -1,0 +1,63 @@
+// The ADL source editor: CodeMirror with the model field, core-driven colouring, live lint
+// marks, completion and joint hover. Everything here edits only through transactions.
+import { autocompletion, completionKeymap } from '@codemirror/autocomplete';
+import { defaultKeymap, history, historyKeymap } from '@codemirror/commands';
+import { lintGutter, lintKeymap } from '@codemirror/lint';
+import { highlightSelectionMatches, searchKeymap } from '@codemirror/search';
+import { EditorState, type Extension } from '@codemirror/state';
+import {
+  drawSelection, EditorView, highlightActiveLine, highlightActiveLineGutter, highlightSpecialChars, keymap, lineNumbers,
+  type ViewUpdate,
+} from '@codemirror/view';
+import type { View } from '../adl/index.ts';
+import { adlCompletions } from './complete.ts';
+import { adlHighlight } from './highlight.ts';
+import { jointHover } from './hover.ts';
+import { diagnosticsSync } from './lint.ts';
+import { studioState } from './state.ts';
+import { adlTheme } from './theme.ts';
+
+export { adlField, assetsField, setAssets, studioField, studioOf, EMPTY_ASSETS, type AssetSet, type Studio } from './state.ts';
+
+export interface EditorOptions {
+  /** What the stage shows, for joint hover. */
+  currentView: () => View | null;
+  /** Called after every update (the app looks at what changed). */
+  onUpdate?: (update: ViewUpdate) => void;
+  /** Accessible label of the text area. */
+  label?: string;
+}
+
+/** The ADL language support without the view-independent state (usable in tests with a state). */
+export function adlLanguage(options: EditorOptions): Extension {
+  return [
+    studioState,
+    adlHighlight,
+    diagnosticsSync,
+    lintGutter(),
+    jointHover(options.currentView),
+    autocompletion({ override: [adlCompletions], activateOnTyping: true, icons: false }),
+  ];
+}
+
+export function editorExtensions(options: EditorOptions): Extension {
+  return [
+    lineNumbers(),
+    highlightActiveLineGutter(),
+    highlightSpecialChars(),
+    history(),
+    drawSelection(),
+    highlightActiveLine(),
+    highlightSelectionMatches(),
+    EditorState.tabSize.of(4),
+    keymap.of([...completionKeymap, ...defaultKeymap, ...searchKeymap, ...historyKeymap, ...lintKeymap]),
+    adlLanguage(options),
+    adlTheme,
+    EditorView.contentAttributes.of({ 'aria-label': options.label ?? 'ADL text', spellcheck: 'false', autocapitalize: 'off', autocorrect: 'off' }),
+    EditorView.updateListener.of((u) => options.onUpdate?.(u)),
+  ];
+}
+
+export function createEditor(parent: HTMLElement, text: string, options: EditorOptions): EditorView {
+  return new EditorView({ parent, state: EditorState.create({ doc: text, extensions: editorExtensions(options) }) });
+}

@@ -1,0 +1,14 @@
+// Entry point: styles, then the app. Nothing runs inline in index.html (strict CSP).
+import './app/styles.css';
+import { startApp } from './app/app.ts';
+
+const root = document.getElementById('app');
+if (root) {
+  startApp(root).catch((e: unknown) => {
+    // The page must never go blank: say what failed where the app would be.
+    const p = document.createElement('p');
+    p.className = 'fatal';
+    p.textContent = `ADL Studio could not start: ${e instanceof Error ? e.message : String(e)}`;
+    root.replaceChildren(p);
+  });
+}

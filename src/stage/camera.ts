@@ -1,0 +1,81 @@
+// Pan and zoom as pure functions of a small camera record, computed in device pixels so every
+// frame pixel covers a whole number of device pixels at any devicePixelRatio.
+import { type DevicePoint, type FrameGeometry, type ViewTransform } from './coords.ts';
+
+export const MIN_ZOOM = 1;
+export const MAX_ZOOM = 12;
+
+/** What the user controls: a zoom level (1–12×) and how far the frame is panned from centre. */
+export interface Camera {
+  level: number;
+  /** Device pixels from the viewport's centre to the frame's centre; whole numbers. */
+  panX: number;
+  panY: number;
+}
+
+/** The canvas in device pixels. */
+export interface Viewport {
+  width: number;
+  height: number;
+  dpr: number;
+}
+
+export const clampLevel = (level: number) => Math.min(MAX_ZOOM, Math.max(MIN_ZOOM, Math.round(level)));
+
+/**
+ * Device pixels per frame pixel for a zoom level: the level in CSS pixels, rounded to whole device
+ * pixels (at dpr 1.25, 3× is 4 device pixels), never less than one.
+ */
+export function deviceZoom(level: number, dpr: number): number {
+  return Math.max(1, Math.round(clampLevel(level) * dpr));
+}
+
+/** Where the frame goes on the canvas for this camera. */
+export function viewTransform(camera: Camera, viewport: Viewport, g: FrameGeometry, flip: boolean): ViewTransform {
+  const zoom = deviceZoom(camera.level, viewport.dpr);
+  const offsetX = Math.round((viewport.width - g.frameWidth * zoom) / 2 + camera.panX);
+  const offsetY = Math.round((viewport.height - g.frameHeight * zoom) / 2 + camera.panY);
+  return { zoom, offsetX, offsetY, flip, originX: g.originX };
+}
+
+/** The largest level at which the whole frame fits in the viewport with a margin. */
+export function fitLevel(viewport: Viewport, g: FrameGeometry): number {
+  if (g.frameWidth <= 0 || g.frameHeight <= 0) return MIN_ZOOM;
+  for (let level = MAX_ZOOM; level > MIN_ZOOM; level--) {
+    const z = deviceZoom(level, viewport.dpr);
+    if (g.frameWidth * z <= viewport.width * 0.92 && g.frameHeight * z <= viewport.height * 0.92) return level;
+  }
+  return MIN_ZOOM;
+}
+
+/** Fit and centre. */
+export function fitCamera(viewport: Viewport, g: FrameGeometry): Camera {
+  return { level: fitLevel(viewport, g), panX: 0, panY: 0 };
+}
+
+/** Changes the level keeping the frame point under `at` (device pixels) where it is. */
+export function zoomAt(camera: Camera, level: number, at: DevicePoint, viewport: Viewport): Camera {
+  const next = clampLevel(level);
+  if (next === camera.level) return camera;
+  const z0 = deviceZoom(camera.level, viewport.dpr), z1 = deviceZoom(next, viewport.dpr);
+  // The frame centre sits at viewport centre + pan; scale its distance from `at` by z1 / z0.
+  const cx = viewport.width / 2 + camera.panX, cy = viewport.height / 2 + camera.panY;
+  const nx = at.x + (cx - at.x) * (z1 / z0), ny = at.y + (cy - at.y) * (z1 / z0);
+  return { level: next, panX: Math.round(nx - viewport.width / 2), panY: Math.round(ny - viewport.height / 2) };
+}
+
+/** Zoom about the viewport centre (buttons and keys). */
+export function zoomCentred(camera: Camera, level: number, viewport: Viewport): Camera {
+  return zoomAt(camera, level, { x: viewport.width / 2, y: viewport.height / 2 } as DevicePoint, viewport);
+}
+
+export function panBy(camera: Camera, dx: number, dy: number): Camera {
+  return { ...camera, panX: Math.round(camera.panX + dx), panY: Math.round(camera.panY + dy) };
+}
+
+/** Device size of a CSS box, and the CSS size that maps back to exactly that many device pixels. */
+export function deviceBox(cssWidth: number, cssHeight: number, dpr: number): Viewport & { cssWidth: number; cssHeight: number } {
+  const width = Math.max(1, Math.floor(cssWidth * dpr));
+  const height = Math.max(1, Math.floor(cssHeight * dpr));
+  return { width, height, dpr, cssWidth: width / dpr, cssHeight: height / dpr };
+}

@@ -1,0 +1,56 @@
+// Panning as a small state machine: middle-drag, or Space held + drag. A Space press with no drag
+// is a tap (play/pause). Escape during a drag asks to restore the camera it started from.
+import type { DevicePoint } from './coords.ts';
+
+export type PanState =
+  | { kind: 'idle' }
+  | { kind: 'spaceHeld'; panned: boolean }
+  | { kind: 'panning'; last: DevicePoint; space: boolean; panned: boolean };
+
+export type PanEvent =
+  | { type: 'spaceDown' }
+  | { type: 'spaceUp' }
+  | { type: 'down'; button: number; at: DevicePoint }
+  | { type: 'move'; at: DevicePoint }
+  | { type: 'up' }
+  | { type: 'escape' };
+
+export interface PanStep {
+  state: PanState;
+  /** Move the camera by this many device pixels. */
+  pan?: { dx: number; dy: number };
+  /** A drag started: remember the camera, to restore it on escape. */
+  began?: boolean;
+  /** Put the camera back where the drag began. */
+  restore?: boolean;
+  /** Space was pressed and released without a drag. */
+  tap?: boolean;
+}
+
+export const IDLE: PanState = { kind: 'idle' };
+
+export function panStep(state: PanState, e: PanEvent): PanStep {
+  switch (e.type) {
+    case 'spaceDown':
+      if (state.kind === 'idle') return { state: { kind: 'spaceHeld', panned: false } };
+      return { state };
+    case 'spaceUp':
+      if (state.kind === 'spaceHeld') return { state: IDLE, tap: !state.panned };
+      if (state.kind === 'panning' && state.space) return { state: { ...state, space: false } };
+      return { state };
+    case 'down':
+      if (state.kind === 'panning') return { state };
+      if (e.button === 1) return { state: { kind: 'panning', last: e.at, space: state.kind === 'spaceHeld', panned: state.kind === 'spaceHeld' && state.panned }, began: true };
+      if (e.button === 0 && state.kind === 'spaceHeld') return { state: { kind: 'panning', last: e.at, space: true, panned: state.panned }, began: true };
+      return { state };
+    case 'move':
+      if (state.kind !== 'panning') return { state };
+      return { state: { ...state, last: e.at, panned: true }, pan: { dx: e.at.x - state.last.x, dy: e.at.y - state.last.y } };
+    case 'up':
+      if (state.kind !== 'panning') return { state };
+      return { state: state.space ? { kind: 'spaceHeld', panned: true } : IDLE };
+    case 'escape':
+      if (state.kind !== 'panning') return { state };
+      return { state: state.space ? { kind: 'spaceHeld', panned: true } : IDLE, restore: true };
+  }
+}
