@@ -11,6 +11,8 @@ export interface SessionImage {
   /** The dropped file's path or name, for the parts panel. */
   name: string;
   bytes: Uint8Array;
+  /** Matching's naming warning, kept for the parts panel. */
+  warning?: string;
 }
 
 /** An equipment preview image (HELD_ITEM, HEADGEAR): shown, never part of the document. */
@@ -83,7 +85,9 @@ function parseImages<T extends 'part' | 'slot'>(x: unknown, keyField: T): ({ [K 
   const out: ({ [K in T]: string } & { name: string; bytes: Uint8Array })[] = [];
   for (const i of x) {
     if (isObj(i) && isStr(i[keyField]) && isStr(i.name) && i.bytes instanceof Uint8Array) {
-      out.push({ [keyField]: i[keyField], name: i.name, bytes: i.bytes } as { [K in T]: string } & { name: string; bytes: Uint8Array });
+      const item = { [keyField]: i[keyField], name: i.name, bytes: i.bytes } as { [K in T]: string } & { name: string; bytes: Uint8Array; warning?: string };
+      if (isStr(i.warning)) item.warning = i.warning;
+      out.push(item);
     }
   }
   return out;

@@ -106,7 +106,7 @@ interface StoredRecord extends Omit<SessionRecord, 'images' | 'layers' | 'equipm
   layers?: (Omit<NonNullable<SessionRecord['layers']>[number], 'images'> & { images: StoredImage[] })[];
   equipment?: { slot: string; name: string; ref: string }[];
 }
-interface StoredImage { part: string; name: string; ref: string }
+interface StoredImage { part: string; name: string; ref: string; warning?: string }
 
 const list = (x: unknown): unknown[] => (Array.isArray(x) ? x : []);
 const field = (x: unknown, name: string): unknown => (x && typeof x === 'object' ? (x as Record<string, unknown>)[name] : undefined);
@@ -195,7 +195,7 @@ export function openSessionStore(options: StoreOptions = {}): SessionStore {
           pairs.set(bytes, ref);
           return ref;
         };
-        const toStored = (images: SessionImage[]): StoredImage[] => images.map((i) => ({ part: i.part, name: i.name, ref: refOf(i.bytes) }));
+        const toStored = (images: SessionImage[]): StoredImage[] => images.map(({ bytes, ...i }) => ({ ...i, ref: refOf(bytes) }));
         const { images, layers, equipment, ...rest } = record;
         const out: StoredRecord = { ...rest, images: toStored(images) };
         if (layers) out.layers = layers.map((l) => ({ ...l, images: toStored(l.images) }));
