@@ -12,3 +12,4 @@ export * from './inspect.ts';
 export * from './sheet.ts';
 export * from './assets.ts';
 export * from './codecs/index.ts';
+export * from './animexport.ts';
