@@ -1,5 +1,4 @@
 import type { Diagnostic, Severity } from './diagnostics.ts';
-import { lineFinder } from './load.ts';
 import type { AdlDocument } from './model.ts';
 
 /** A diagnostic with 1-based line and column positions, as the CLI prints it. */
@@ -28,16 +27,20 @@ export interface InspectModel {
 
 /** Returns a converter from source offsets to 1-based line and column (UTF-16 columns). */
 export function positioner(text: string): (offset: number) => { line: number; column: number } {
-  const lineOf = lineFinder(text);
+  // Line starts once, then a binary search per offset: a 5 MB line with many marks stays fast.
+  const starts = [0];
+  for (let i = 0; i < text.length; i++) {
+    const c = text.charCodeAt(i);
+    if (c === 10 || (c === 13 && text.charCodeAt(i + 1) !== 10)) starts.push(i + 1);
+  }
   return (offset: number) => {
-    const line = lineOf(offset);
-    let start = offset;
-    while (start > 0) {
-      const c = text.charCodeAt(start - 1);
-      if (c === 10 || c === 13) break;
-      start--;
+    let lo = 0, hi = starts.length - 1;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >> 1;
+      if (starts[mid]! <= offset) lo = mid;
+      else hi = mid - 1;
     }
-    return { line, column: offset - start + 1 };
+    return { line: lo + 1, column: offset - starts[lo]! + 1 };
   };
 }
 

@@ -58,6 +58,9 @@ export function layoutFrame(model: AdlModel, view: View, options: LayoutOptions 
   const skeleton = skeletonName ? model.skeletons.get(skeletonName) : undefined;
   if (!skeleton) return null;
   const joints = skeleton.joints.slice().reverse().map((j) => ({ joint: j.name, x: j.x, y: j.y }));
+  // The engine searches the reversed list, so a twice-listed joint moves its last copy.
+  const byName = new Map<string, (typeof joints)[number]>();
+  for (const j of joints) if (!byName.has(j.joint)) byName.set(j.joint, j);
   for (const m of moves) {
     if (m.joint === 'ALL') {
       for (const j of joints) {
@@ -65,8 +68,7 @@ export function layoutFrame(model: AdlModel, view: View, options: LayoutOptions 
         j.y += m.dy;
       }
     } else {
-      // The engine searches the reversed list, so a twice-listed joint moves its last copy.
-      const j = joints.find((k) => k.joint === m.joint);
+      const j = byName.get(m.joint);
       if (j) {
         j.x += m.dx;
         j.y += m.dy;
@@ -97,7 +99,8 @@ export function layoutFrame(model: AdlModel, view: View, options: LayoutOptions 
 export function listViews(model: AdlModel): View[] {
   const views: View[] = [];
   for (const anim of model.animations.values()) {
-    for (let n = 1; n <= anim.frameCount; n++) views.push({ kind: 'animation', animation: anim.name, frame: n });
+    // The frames that exist (all of 1..frameCount in a file the game loads).
+    for (const n of anim.frames.keys()) views.push({ kind: 'animation', animation: anim.name, frame: n });
   }
   for (const s of model.skeletons.keys()) views.push({ kind: 'skeleton', skeleton: s });
   return views;

@@ -1,18 +1,15 @@
 import { DiagnosticSink, sortDiagnostics } from './diagnostics.ts';
 import {
-  RESERVED_KEYS, type AdlDocument, type AdlModel, type Animation, type Frame, type FrameMove,
-  type Joint, type Part, type Skeleton,
+  RESERVED_KEYS, type AdlDocument, type AdlModel, type Animation, type Joint, type Part, type Skeleton,
 } from './model.ts';
 import { floatToInt, splitPieces, type Piece } from './pieces.ts';
 import { parseProperties, type PropEntry } from './properties.ts';
 import type { Span } from './span.ts';
 import { checkVectorPiece, printable } from './vectors.ts';
 import { crossChecks } from './crosschecks.ts';
+import { firstWithPrefix, readFrames, scanFrameKeys, type FrameScan } from './frame-scan.ts';
 
-const FRAME_SUFFIX = /_[0-9]+/;
-const FRAME_KEY = /^ANIM_[A-Z]+_[0-9]+$/;
 const ANIM_NAME = /^ANIM_[A-Z]+$/;
-const JAVA_INT = /^[+-]?[0-9]+$/;
 
 /**
  * Reads an ADL text as the game's loader (ADProperties) does, building as much of the model as
@@ -49,8 +46,8 @@ export function loadAdl(text: string): AdlDocument {
   checkReserved(props.entries, props.map, sink, text);
   readHeader(model, sink);
   readBodyparts(model, sink);
-  const frameCounts = scanFrameKeys(model, sink);
-  readAnimations(model, frameCounts, sink);
+  const scan = scanFrameKeys(model, sink);
+  readAnimations(model, scan, sink);
   readUnusedSkeletons(model);
   crossChecks(model, sink);
   if (model.animations.size === 0) {
@@ -213,29 +210,19 @@ function readBodyparts(model: AdlModel, sink: DiagnosticSink) {
   });
 }
 
-/** Every key with `_digits` is scanned for a frame number; this sets cols and frame counts. */
-function scanFrameKeys(model: AdlModel, sink: DiagnosticSink): Map<string, number> {
-  const counts = new Map<string, number>();
-  for (const { key, entry } of model.table.values()) {
-    if (!FRAME_SUFFIX.test(key)) continue;
-    const cut = key.lastIndexOf('_');
-    const tail = key.slice(cut + 1);
-    const n = JAVA_INT.test(tail) ? Number(tail) : NaN;
-    if (!(n >= -2147483648 && n <= 2147483647)) {
-      const tailSpan = entry.keyMap.span(cut + 1, key.length);
-      sink.add('frame-number-invalid', tailSpan.from < tailSpan.to ? tailSpan : entry.keySpan,
-        `The game reads every key containing "_" and digits as a frame, and "${printable(key.slice(cut + 1))}" after the last "_" of ${printable(entry.key)} is not a whole number, so it fails to load this file. Rename the key.`);
-      continue;
-    }
-    const anim = FRAME_KEY.test(key) ? key.slice(0, cut) : key;
-    counts.set(anim, Math.max(counts.get(anim) ?? n, n));
-    model.cols = Math.max(model.cols, n);
-  }
-  return counts;
+/**
+ * A cheap exact pre-check for a piece named SKELETON in any case, so frames skip building a map:
+ * a name starting with an ASCII character other than s/S cannot upper-case to SKELETON.
+ */
+function mayBeSkeleton(p: Piece): boolean {
+  const c = p.text.charCodeAt(0);
+  if (c === 0x53 || c === 0x73 || c >= 0x80) return p.name.toUpperCase() === 'SKELETON';
+  return false;
 }
 
-function readAnimations(model: AdlModel, frameCounts: Map<string, number>, sink: DiagnosticSink) {
+function readAnimations(model: AdlModel, scan: FrameScan, sink: DiagnosticSink) {
   for (const keyed of model.table.values()) {
+    if (!keyed.pieces.some(mayBeSkeleton)) continue;
     // The engine keeps the last piece of each name (any case).
     const byName = new Map<string, Piece>();
     for (const p of keyed.pieces) byName.set(p.name.toUpperCase(), p);
@@ -265,9 +252,9 @@ function readAnimations(model: AdlModel, frameCounts: Map<string, number>, sink:
       if (anim.row < 1) sink.add('row-below-one', row.inputSpan!, `Rows start at 1; ROW ${anim.row} lies above the sheet and is never drawn.`);
       model.rows = Math.max(model.rows, anim.row);
     }
-    const count = frameCounts.get(keyed.key);
+    const count = scan.counts.get(keyed.key);
     if (count === undefined) {
-      const lookalike = [...model.table.keys()].find((k) => k.startsWith(keyed.key + '_') && FRAME_SUFFIX.test(k));
+      const lookalike = firstWithPrefix(scan.sorted, keyed.key + '_');
       if (!ANIM_NAME.test(keyed.key) && lookalike) {
         sink.add('anim-bad-name', keyed.entry.keySpan,
           `The game finds frames only for animations named ANIM_ followed by letters (no digits, no second "_"); ${label} never finds ${lookalike}, so the game fails to load this file. Rename it, e.g. ANIM_${keyed.key.replace(/^ANIM_/, '').replace(/[^A-Z]/g, '')}.`);
@@ -277,7 +264,7 @@ function readAnimations(model: AdlModel, frameCounts: Map<string, number>, sink:
       continue;
     }
     anim.frameCount = Math.max(count, 0);
-    readFrames(model, anim, sink);
+    readFrames(model, anim, scan.frames.get(keyed.key), sink);
   }
 }
 
@@ -296,44 +283,10 @@ function readSkeletonRef(model: AdlModel, anim: Animation, skel: Piece, sink: Di
   if (model.skeletons.has(name)) return;
   const skeleton: Skeleton = { name, entry: keyed.entry, joints: [], used: true };
   keyed.pieces.forEach((p, i) => {
-    if (!checkVectorPiece(p, i === keyed.pieces.length - 1, `skeleton ${printable(keyed.entry.key)}`, sink)) return;
+    if (!checkVectorPiece(p, i === keyed.pieces.length - 1, () => `skeleton ${printable(keyed.entry.key)}`, sink)) return;
     skeleton.joints.push({ name: p.name.toUpperCase(), x: p.x, y: p.y, piece: p });
   });
   model.skeletons.set(name, skeleton);
-}
-
-function readFrames(model: AdlModel, anim: Animation, sink: DiagnosticSink) {
-  const joints = anim.skeleton ? model.skeletons.get(anim.skeleton)!.joints : null;
-  const missing: number[] = [];
-  for (let n = 1; n <= anim.frameCount; n++) {
-    const keyed = model.table.get(`${anim.name}_${n}`);
-    if (!keyed) {
-      missing.push(n);
-      continue;
-    }
-    const frame: Frame = { key: keyed.key, number: n, entry: keyed.entry, moves: [] };
-    anim.frames.set(n, frame);
-    const pieces = keyed.pieces;
-    if (pieces.length === 1 && pieces[0]!.name === '') continue; // an empty frame: no change
-    pieces.forEach((p, i) => {
-      if (!checkVectorPiece(p, i === pieces.length - 1, `frame ${printable(keyed.entry.key)}`, sink)) return;
-      const joint = p.name.toUpperCase();
-      if (joint !== 'ALL' && joints && !joints.some((j) => j.name === joint)) {
-        sink.add('frame-unknown-joint', p.nameSpan,
-          `${p.name} is not a joint of ${anim.skeleton}: the game fails to load this file. Use one of: ${joints.map((j) => j.name).join(', ')}, or ALL.`);
-        return;
-      }
-      const move: FrameMove = { joint, dx: p.x, dy: p.y, piece: p };
-      frame.moves.push(move);
-    });
-  }
-  if (missing.length > 0) {
-    const last = anim.frames.get(anim.frameCount);
-    const names = missing.map((n) => `${anim.name}_${n}`);
-    const list = names.length > 3 ? `${names.slice(0, 3).join(', ')} and ${names.length - 3} more` : names.join(', ');
-    sink.add('frame-missing', last ? last.entry.keySpan : anim.entry.keySpan,
-      `${list} ${missing.length === 1 ? 'is' : 'are'} missing: the game needs every frame from 1 to ${anim.frameCount} and fails to load this file. Add ${names[0]}= (empty is fine).`);
-  }
 }
 
 /** Keys named SKELETON_* that no animation uses still get a rest pose in the editor. */

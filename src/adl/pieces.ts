@@ -1,5 +1,5 @@
 import type { PropEntry } from './properties.ts';
-import type { Span } from './span.ts';
+import type { Span, TextMap } from './span.ts';
 
 /** How the engine types a piece's input (ADPropertyObject). */
 export type InputKind = 'none' | 'ivec2' | 'float' | 'string';
@@ -31,15 +31,6 @@ export interface Piece {
   restSpan: Span | null;
 }
 
-const IVEC2 = /^(-?[0-9]+),(-?[0-9]+)$/;
-const FLOAT = /^-?[0-9]+(\.[0-9]*)?$/;
-
-/** Integer.parseInt's range; anything outside it makes the engine throw. */
-function toInt(s: string): number {
-  const v = Number(s);
-  // `| 0` because a Java int has no -0 ("-0" is 0).
-  return v >= -2147483648 && v <= 2147483647 ? v | 0 : NaN;
-}
 
 /** Java Float.parseFloat on text the float regex accepted, rounded to 32 bits. */
 export function toFloat32(s: string): number {
@@ -62,52 +53,160 @@ export function splitPieces(entry: PropEntry): Piece[] {
   for (;;) {
     let end = v.indexOf(';', start);
     if (end < 0) end = v.length;
-    pieces.push(makePiece(v, start, end, (a, b) => map.span(a, b)));
+    pieces.push(makePiece(v, start, end, map));
     if (end >= v.length) break;
     start = end + 1;
   }
   return pieces;
 }
 
-function makePiece(v: string, from: number, to: number, span: (a: number, b: number) => Span): Piece {
+const isDigit = (c: number) => c >= 48 && c <= 57;
+
+/** Index past an optional `-` and one or more digits from i (before end), or -1. */
+function digitsEnd(s: string, i: number, end: number): number {
+  if (i < end && s.charCodeAt(i) === 45 /* - */) i++;
+  const start = i;
+  while (i < end && isDigit(s.charCodeAt(i))) i++;
+  return i > start ? i : -1;
+}
+
+/** The comma's offset from `from` when s[from, to) is `-?[0-9]+,-?[0-9]+` completely, or -1 (no regex: this is hot). */
+function ivec2Comma(s: string, from: number, to: number): number {
+  const comma = digitsEnd(s, from, to);
+  if (comma < 0 || comma >= to || s.charCodeAt(comma) !== 44 /* , */) return -1;
+  return digitsEnd(s, comma + 1, to) === to ? comma - from : -1;
+}
+
+/** Whether s[from, to) is `-?[0-9]+(\.[0-9]*)?` completely. */
+function isFloat(s: string, from: number, to: number): boolean {
+  let i = digitsEnd(s, from, to);
+  if (i < 0) return false;
+  if (i < to && s.charCodeAt(i) === 46 /* . */) {
+    i++;
+    while (i < to && isDigit(s.charCodeAt(i))) i++;
+  }
+  return i === to;
+}
+
+/** Integer.parseInt of `-?[0-9]+` in s[from, to); NaN outside the int range (the engine throws). */
+function parseInt32(s: string, from: number, to: number): number {
+  const neg = s.charCodeAt(from) === 45;
+  let v = 0;
+  for (let i = neg ? from + 1 : from; i < to; i++) {
+    v = v * 10 + (s.charCodeAt(i) - 48);
+    if (v > 2147483648) return NaN;
+  }
+  if (neg) return v === 0 ? 0 : -v; // a Java int has no -0
+  return v > 2147483647 ? NaN : v;
+}
+
+/**
+ * A piece that keeps only its text and a few offsets, computing its parts when asked: a large file
+ * has hundreds of thousands of pieces, and holding each part and span as its own object made
+ * loading several times slower (nearly all of it garbage collection). Reading a span returns a
+ * fresh object; reading a string part slices it anew.
+ */
+class ParsedPiece implements Piece {
+  readonly kind: InputKind;
+  /** ivec2 components (0 unless ivec2); `bad` has bit 1 for x, 2 for y out of the int range. */
+  private readonly ix: number;
+  private readonly iy: number;
+  private readonly bad: number;
+
+  constructor(
+    readonly text: string,
+    readonly from: number,
+    readonly to: number,
+    private readonly map: TextMap,
+    /** Offsets in text: the first space (-1 for a bare name), the input's start and end, its comma. */
+    private readonly sp: number,
+    private readonly inStart: number,
+    private readonly inEnd: number,
+    private readonly comma: number,
+    /** For an empty piece of a non-empty value: the `;` next to it. */
+    private readonly emptyMark: Span | null,
+  ) {
+    let ix = 0, iy = 0, bad = 0;
+    if (sp < 0) this.kind = 'none';
+    else if (comma >= 0) {
+      this.kind = 'ivec2';
+      ix = parseInt32(text, inStart, inStart + comma);
+      iy = parseInt32(text, inStart + comma + 1, inEnd);
+      if (Number.isNaN(ix)) {
+        ix = 0;
+        bad |= 1;
+      }
+      if (Number.isNaN(iy)) {
+        iy = 0;
+        bad |= 2;
+      }
+    } else this.kind = isFloat(text, inStart, inEnd) ? 'float' : 'string';
+    this.ix = ix;
+    this.iy = iy;
+    this.bad = bad;
+  }
+
+  get name(): string {
+    return this.sp < 0 ? this.text : this.text.slice(0, this.sp);
+  }
+
+  get input(): string | null {
+    return this.sp < 0 ? null : this.text.slice(this.inStart, this.inEnd);
+  }
+
+  get x(): number {
+    return this.kind !== 'ivec2' || this.bad & 1 ? NaN : this.ix;
+  }
+
+  get y(): number {
+    return this.kind !== 'ivec2' || this.bad & 2 ? NaN : this.iy;
+  }
+
+  get num(): number {
+    return this.kind === 'float' ? toFloat32(this.text.slice(this.inStart, this.inEnd)) : NaN;
+  }
+
+  get span(): Span {
+    return this.map.span(this.from, this.to);
+  }
+
+  get mark(): Span {
+    return this.emptyMark ?? this.span;
+  }
+
+  get nameSpan(): Span {
+    return this.sp < 0 ? this.span : this.map.span(this.from, this.from + this.sp);
+  }
+
+  get inputSpan(): Span | null {
+    return this.sp < 0 ? null : this.map.span(this.from + this.inStart, this.from + this.inEnd);
+  }
+
+  get xSpan(): Span | null {
+    return this.comma < 0 ? null : this.map.span(this.from + this.inStart, this.from + this.inStart + this.comma);
+  }
+
+  get ySpan(): Span | null {
+    return this.comma < 0 ? null : this.map.span(this.from + this.inStart + this.comma + 1, this.from + this.inEnd);
+  }
+
+  get restSpan(): Span | null {
+    if (this.sp < 0) return null;
+    let r = this.inEnd;
+    while (r < this.text.length && this.text.charCodeAt(r) === 0x20) r++;
+    return r < this.text.length ? this.map.span(this.from + r, this.to) : null;
+  }
+}
+
+function makePiece(v: string, from: number, to: number, map: TextMap): Piece {
   const text = v.slice(from, to);
   const sp = text.indexOf(' ');
-  const piece: Piece = {
-    text, from, to, span: span(from, to), mark: span(from, to),
-    name: text, nameSpan: span(from, to),
-    kind: 'none', input: null, inputSpan: null,
-    x: NaN, y: NaN, xSpan: null, ySpan: null, num: NaN, restSpan: null,
-  };
-  if (text === '' && v.length > 0) piece.mark = from > 0 ? span(from - 1, from) : span(0, 1);
-  if (sp < 0) return piece;
+  const emptyMark = text === '' && v.length > 0 ? (from > 0 ? map.span(from - 1, from) : map.span(0, 1)) : null;
+  if (sp < 0) return new ParsedPiece(text, from, to, map, -1, 0, 0, -1, emptyMark);
   // Kotlin's split(Regex(" +")) keeps empty parts; only the first two count.
   let inStart = sp;
   while (inStart < text.length && text.charCodeAt(inStart) === 0x20) inStart++;
   let inEnd = text.indexOf(' ', inStart);
   if (inEnd < 0) inEnd = text.length;
-  piece.name = text.slice(0, sp);
-  piece.nameSpan = span(from, from + sp);
-  const input = text.slice(inStart, inEnd);
-  piece.input = input;
-  piece.inputSpan = span(from + inStart, from + inEnd);
-  if (inEnd < text.length) {
-    let restStart = inEnd;
-    while (restStart < text.length && text.charCodeAt(restStart) === 0x20) restStart++;
-    if (restStart < text.length) piece.restSpan = span(from + restStart, to);
-  }
-  const m = IVEC2.exec(input);
-  if (m) {
-    piece.kind = 'ivec2';
-    piece.x = toInt(m[1]!);
-    piece.y = toInt(m[2]!);
-    const comma = input.indexOf(',');
-    piece.xSpan = span(from + inStart, from + inStart + comma);
-    piece.ySpan = span(from + inStart + comma + 1, from + inEnd);
-  } else if (FLOAT.test(input)) {
-    piece.kind = 'float';
-    piece.num = toFloat32(input);
-  } else {
-    piece.kind = 'string';
-  }
-  return piece;
+  return new ParsedPiece(text, from, to, map, sp, inStart, inEnd, ivec2Comma(text, inStart, inEnd), emptyMark);
 }

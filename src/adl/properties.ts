@@ -39,6 +39,13 @@ const BACKSLASH = 0x5c, HASH = 0x23, BANG = 0x21, EQ = 0x3d, COLON = 0x3a;
 
 const isWs = (c: number) => c === SPACE || c === TAB || c === FF;
 
+/** A string from UTF-16 code units, in chunks small enough for fromCharCode's argument list. */
+function fromCodes(codes: Uint16Array, n: number): string {
+  let s = '';
+  for (let i = 0; i < n; i += 8192) s += String.fromCharCode.apply(null, codes.subarray(i, Math.min(n, i + 8192)) as unknown as number[]);
+  return s;
+}
+
 /**
  * Reads a .properties text exactly as `java.util.Properties.load(Reader)` does
  * (the logic of its LineReader.readLine and load0), keeping source spans. Never throws.
@@ -56,12 +63,27 @@ export function parseProperties(text: string): PropertiesResult {
   let lineFrom = 0;
   let lineTo = 0;
 
+  // The next LF, CR and backslash at or after some offset, cached so that finding them is linear
+  // over the whole text (-1: none left; -2: not looked for yet).
+  let nextLf = -2, nextCr = -2, nextBs = -2;
+  const lineEndFrom = (i: number): number => {
+    if (nextLf !== -1 && nextLf < i) nextLf = text.indexOf('\n', i);
+    if (nextCr !== -1 && nextCr < i) nextCr = text.indexOf('\r', i);
+    const e = nextLf < 0 ? n : nextLf;
+    return nextCr >= 0 && nextCr < e ? nextCr : e;
+  };
+  const backslashIn = (i: number, e: number): boolean => {
+    if (nextBs !== -1 && nextBs < i) nextBs = text.indexOf('\\', i);
+    return nextBs >= 0 && nextBs < e;
+  };
+
   // Returns the logical line's length, or -1 at the end of input.
   const readLine = (): number => {
     let len = 0;
     let skipWhiteSpace = true;
     let appendedLineBegin = false;
     let precedingBackslash = false;
+    let continued = false;
     for (;;) {
       if (off >= n) {
         if (len === 0) return -1;
@@ -77,12 +99,7 @@ export function parseProperties(text: string): PropertiesResult {
       }
       if (len === 0 && (c === HASH || c === BANG)) {
         // A comment: consume through the end of the physical line.
-        let e = off;
-        while (e < n) {
-          const d = text.charCodeAt(e);
-          if (d === CR || d === LF) break;
-          e++;
-        }
+        const e = lineEndFrom(off);
         comments.push({ from: at, to: e });
         if (e >= n) {
           off = n;
@@ -93,6 +110,19 @@ export function parseProperties(text: string): PropertiesResult {
         continue;
       }
       if (c !== LF && c !== CR) {
+        if (len === 0 && !continued) {
+          // Fast path: a fresh line with no backslash is exactly its physical line.
+          const e = lineEndFrom(at);
+          if (!backslashIn(at, e)) {
+            len = e - at;
+            if (len > src.length) src = new Int32Array(Math.max(len, src.length * 2));
+            for (let k = 0; k < len; k++) src[k] = at + k;
+            lineFrom = at;
+            lineTo = e;
+            off = e < n ? e + 1 : n;
+            return len;
+          }
+        }
         if (len === src.length) {
           const bigger = new Int32Array(len * 2);
           bigger.set(src);
@@ -113,6 +143,7 @@ export function parseProperties(text: string): PropertiesResult {
       if (!precedingBackslash) return len;
       // A continuation: the backslash is dropped, the next line's leading whitespace skipped.
       len -= 1;
+      continued = true;
       skipWhiteSpace = true;
       appendedLineBegin = true;
       precedingBackslash = false;
@@ -140,36 +171,38 @@ export function parseProperties(text: string): PropertiesResult {
       }
     }
     if (plain) return { s: text.slice(first, first + len), map: TextMap.linear(first, len) };
-    const out: string[] = [];
-    const starts: number[] = [];
-    const ends: number[] = [];
+    // Typed buffers: a multi-megabyte escaped line must not become millions of small strings.
+    const codes = new Uint16Array(len);
+    const starts = new Int32Array(len);
+    const ends = new Int32Array(len);
+    let k = 0;
+    const emit = (code: number, from: number, end: number) => {
+      codes[k] = code;
+      starts[k] = from;
+      ends[k++] = end;
+    };
     let i = from;
     while (i < to) {
       const at = src[i]!;
       let c = charAt(i++);
       if (c !== BACKSLASH) {
-        out.push(String.fromCharCode(c));
-        starts.push(at);
-        ends.push(at + 1);
+        emit(c, at, at + 1);
         continue;
       }
       if (i >= to) {
         // Cannot happen in Java (readLine drops an unpaired trailing backslash); keep it literal.
-        out.push('\\');
-        starts.push(at);
-        ends.push(at + 1);
+        emit(BACKSLASH, at, at + 1);
         continue;
       }
       c = charAt(i++);
       if (c === 0x75 /* u */) {
         let value = 0;
         let ok = i + 4 <= to;
-        let k = 0;
-        for (; ok && k < 4; k++) {
-          const h = charAt(i + k);
-          const d = h >= 48 && h <= 57 ? h - 48 : h >= 97 && h <= 102 ? h - 87 : h >= 65 && h <= 70 ? h - 55 : -1;
-          if (d < 0) ok = false;
-          else value = (value << 4) + d;
+        for (let d = 0; ok && d < 4; d++) {
+          const h = charAt(i + d);
+          const v = h >= 48 && h <= 57 ? h - 48 : h >= 97 && h <= 102 ? h - 87 : h >= 65 && h <= 70 ? h - 55 : -1;
+          if (v < 0) ok = false;
+          else value = (value << 4) + v;
         }
         if (!ok) {
           const end = Math.min(to, i + 4);
@@ -181,24 +214,16 @@ export function parseProperties(text: string): PropertiesResult {
             span: { from: at, to: src[end - 1]! + 1 },
           });
           // Keep the text literally so the rest can still be previewed.
-          out.push('u');
-          starts.push(at);
-          ends.push(src[i - 1]! + 1);
+          emit(0x75, at, src[i - 1]! + 1);
           continue;
         }
-        out.push(String.fromCharCode(value));
-        starts.push(at);
-        ends.push(src[i + 3]! + 1);
+        emit(value, at, src[i + 3]! + 1);
         i += 4;
         continue;
       }
-      const ch = c === 0x74 ? '\t' : c === 0x72 ? '\r' : c === 0x6e ? '\n' : c === 0x66 ? '\f' : String.fromCharCode(c);
-      out.push(ch);
-      starts.push(at);
-      ends.push(src[i - 1]! + 1);
+      emit(c === 0x74 ? TAB : c === 0x72 ? CR : c === 0x6e ? LF : c === 0x66 ? FF : c, at, src[i - 1]! + 1);
     }
-    const s = out.join('');
-    return { s, map: new TextMap(first, s.length, Int32Array.from(starts), Int32Array.from(ends), src[to - 1]! + 1) };
+    return { s: fromCodes(codes, k), map: new TextMap(first, k, starts.slice(0, k), ends.slice(0, k), src[to - 1]! + 1) };
   };
 
   let lineEnd = 0;

@@ -5,9 +5,10 @@ import type { Span } from './span.ts';
 /**
  * Checks that a piece is `NAME x,y` as the engine demands in BODYPARTS, skeletons and frames,
  * and explains the usual slips precisely. Returns true when the engine accepts the piece.
- * `what` names the place for messages, e.g. "BODYPARTS" or "frame ANIM_RUN_2".
+ * `label` names the place for messages, e.g. "BODYPARTS" or "frame ANIM_RUN_2"; it is a function
+ * because valid pieces, by far the most common, never need it.
  */
-export function checkVectorPiece(p: Piece, isLast: boolean, what: string, sink: DiagnosticSink): boolean {
+export function checkVectorPiece(p: Piece, isLast: boolean, label: string | (() => string), sink: DiagnosticSink): boolean {
   if (p.kind === 'ivec2') {
     if (Number.isNaN(p.x) || Number.isNaN(p.y)) {
       const bad = Number.isNaN(p.x) ? p.xSpan : p.ySpan;
@@ -21,6 +22,7 @@ export function checkVectorPiece(p: Piece, isLast: boolean, what: string, sink: 
     }
     return true;
   }
+  const what = typeof label === 'string' ? label : label();
   if (p.text === '') {
     const where = isLast ? 'a trailing ";"' : 'two ";" in a row';
     sink.add('empty-piece', p.mark,
