@@ -5,7 +5,7 @@ import {
   adlPoint, adlToFrame, cssPoint, cssToDevice, devicePoint, deviceToFrame, framePixel, frameToAdl, frameToDevice,
   insideFrame, type ViewTransform,
 } from '../src/stage/coords.ts';
-import { deviceBox, deviceZoom, fitLevel, panBy, viewTransform, zoomAt } from '../src/stage/camera.ts';
+import { deviceBox, devicePixelStart, deviceZoom, fitLevel, panBy, viewTransform, zoomAt } from '../src/stage/camera.ts';
 import { frameAt, msUntilNextFrame, stepFrame } from '../src/stage/playback.ts';
 import { BACKDROP, displayImage, ghost, isHeadroom, makeBackdrop, mirror } from '../src/stage/composite.ts';
 
@@ -83,11 +83,33 @@ describe('camera', () => {
   it('pans by whole device pixels', () => {
     expect(panBy({ level: 2, panX: 0, panY: 0 }, 3.4, -2.6)).toEqual({ level: 2, panX: 3, panY: -3 });
   });
-  it('sizes the canvas so its CSS size maps to exactly its device size', () => {
-    const b = deviceBox(640.7, 480.2, 1.5);
-    expect(b.width).toBe(961);
-    expect(b.cssWidth * 1.5).toBeCloseTo(961, 9);
-    expect(Number.isInteger(b.height)).toBe(true);
+  it('sizes the canvas so its CSS size maps to exactly its device size, in lengths layout can hold', () => {
+    for (const dpr of [1, 1.25, 1.5, 1.75, 2, 1.1]) {
+      for (const css of [640.7, 480.2, 533, 101.9]) {
+        const b = deviceBox(css, css, dpr);
+        expect(Number.isInteger(b.width)).toBe(true);
+        expect(b.width).toBeLessThanOrEqual(css * dpr + 1e-9);
+        expect(b.width).toBeGreaterThan(css * dpr - 260);
+        expect(b.cssWidth * dpr).toBeCloseTo(b.width, 9);
+        // A multiple of 1/64 CSS px.
+        expect(Math.abs(b.cssWidth * 64 - Math.round(b.cssWidth * 64))).toBeLessThan(1e-6);
+      }
+    }
+    expect(deviceBox(640.7, 480.2, 1).width).toBe(640);
+    expect(devicePixelStart(479.59375, 1)).toBe(480);
+    expect(devicePixelStart(479.59375, 1.25)).toBe(480);
+    expect(devicePixelStart(93, 1.25)).toBe(96);
+    expect(devicePixelStart(93, 1.5)).toBe(94);
+    for (const dpr of [1, 1.25, 1.5, 1.75, 2, 1.1]) {
+      for (const at of [0, 93, 479.59375, 17.3]) {
+        const c = devicePixelStart(at, dpr);
+        expect(c).toBeGreaterThanOrEqual(at - 1e-9);
+        expect(Math.abs(c * dpr - Math.round(c * dpr))).toBeLessThan(1e-6);
+        expect(Number.isInteger(c * 64)).toBe(true);
+      }
+    }
+    expect(deviceBox(640.7, 480.2, 1.25).width).toBe(800);
+    expect(deviceBox(640.7, 480.2, 1.5).width).toBe(960);
   });
 });
 

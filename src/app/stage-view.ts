@@ -3,7 +3,7 @@
 import type { RgbaImage } from '../adl/image.ts';
 import type { FrameLayout } from '../adl/layout.ts';
 import type { Studio } from '../editor/state.ts';
-import { deviceBox, fitCamera, panBy, viewTransform, zoomAt, type Viewport } from '../stage/camera.ts';
+import { deviceBox, devicePixelStart, fitCamera, panBy, viewTransform, zoomAt, type Viewport } from '../stage/camera.ts';
 import { cssPoint, cssToDevice, devicePoint, deviceToFrame, type ViewTransform } from '../stage/coords.ts';
 import { IDLE, panStep, type PanEvent, type PanState } from '../stage/gestures.ts';
 import { partAt } from '../stage/hit.ts';
@@ -50,6 +50,7 @@ export class StageView {
     const canvas = this.renderer.canvas;
     canvas.setAttribute('aria-hidden', 'true');
     this.canvasHost.append(canvas);
+    this.measure();
     new ResizeObserver(() => this.onResize()).observe(this.canvasHost);
     addEventListener('resize', () => this.onResize());
     this.listen(canvas);
@@ -62,7 +63,15 @@ export class StageView {
   private measure(): boolean {
     const dpr = window.devicePixelRatio || 1;
     const r = this.canvasHost.getBoundingClientRect();
-    const box = deviceBox(r.width, r.height, dpr);
+    // Put the canvas on a whole device pixel at a position layout holds exactly; otherwise the
+    // compositor shifts it by a fraction of a pixel and blurs every edge.
+    const x = devicePixelStart(r.left, dpr), y = devicePixelStart(r.top, dpr);
+    const canvas = this.renderer?.canvas;
+    if (canvas) {
+      canvas.style.left = `${x - r.left}px`;
+      canvas.style.top = `${y - r.top}px`;
+    }
+    const box = deviceBox(r.right - x, r.bottom - y, dpr);
     const changed = box.width !== this.viewport.width || box.height !== this.viewport.height || dpr !== this.viewport.dpr;
     this.viewport = { width: box.width, height: box.height, dpr };
     return changed;

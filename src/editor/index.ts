@@ -13,7 +13,7 @@ import type { View } from '../adl/index.ts';
 import { adlCompletions } from './complete.ts';
 import { adlHighlight } from './highlight.ts';
 import { jointHover } from './hover.ts';
-import { diagnosticsSync } from './lint.ts';
+import { adlLint } from './lint.ts';
 import { studioState } from './state.ts';
 import { adlTheme } from './theme.ts';
 
@@ -33,7 +33,7 @@ export function adlLanguage(options: EditorOptions): Extension {
   return [
     studioState,
     adlHighlight,
-    diagnosticsSync,
+    adlLint,
     lintGutter(),
     jointHover(options.currentView),
     autocompletion({ override: [adlCompletions], activateOnTyping: true, icons: false }),
@@ -53,7 +53,7 @@ export function editorExtensions(options: EditorOptions): Extension {
     keymap.of([...completionKeymap, ...defaultKeymap, ...searchKeymap, ...historyKeymap, ...lintKeymap]),
     adlLanguage(options),
     adlTheme,
-    EditorView.contentAttributes.of({ 'aria-label': options.label ?? 'ADL text', spellcheck: 'false', autocapitalize: 'off', autocorrect: 'off' }),
+    EditorView.contentAttributes.of({ 'aria-label': options.label ?? 'ADL text', spellcheck: 'false', autocapitalize: 'off', autocorrect: 'off', tabindex: '0' }),
     EditorView.updateListener.of((u) => options.onUpdate?.(u)),
   ];
 }

@@ -1,7 +1,9 @@
 // The ADL model lives in the editor state: derived from the text on every change, so the text
 // stays the single source of truth and undo covers everything that edits it.
 import { StateEffect, StateField, type EditorState } from '@codemirror/state';
-import { loadAdl, sortDiagnostics, type AdlDocument, type Diagnostic, type Part, type RgbaImage } from '../adl/index.ts';
+import {
+  loadAdl, partImageDiagnostics, sortDiagnostics, type AdlDocument, type Diagnostic, type PartImageStatus, type RgbaImage,
+} from '../adl/index.ts';
 
 /** Part images the app could find, keyed by file path (SPRITESHEET + lower-case name + EXTENSION). */
 export interface AssetSet {
@@ -25,10 +27,21 @@ export const assetsField = StateField.define<AssetSet>({
   },
 });
 
+let cachedText: string | null = null;
+let cachedDoc: AdlDocument | null = null;
+
+/** loadAdl, remembering the last text: the lint extender and the field share one parse. */
+export function parseAdl(text: string): AdlDocument {
+  if (cachedDoc && text === cachedText) return cachedDoc;
+  cachedDoc = loadAdl(text);
+  cachedText = text;
+  return cachedDoc;
+}
+
 /** The core's reading of the current text. */
 export const adlField = StateField.define<AdlDocument>({
-  create: (state) => loadAdl(state.doc.toString()),
-  update: (value, tr) => (tr.docChanged ? loadAdl(tr.newDoc.toString()) : value),
+  create: (state) => parseAdl(state.doc.toString()),
+  update: (value, tr) => (tr.docChanged ? parseAdl(tr.newDoc.toString()) : value),
 });
 
 /** Everything the editor, stage and panels need, derived from the text and the images. */
@@ -46,36 +59,26 @@ export interface Studio {
 }
 
 let versions = 0;
+let lastStudio: Studio | null = null;
 
-/** Joints that some skeleton an animation uses actually has, so a missing image matters. */
-function drawnParts(doc: AdlDocument): Part[] {
-  const used = new Set<string>();
-  for (const s of doc.model.skeletons.values()) if (s.used) for (const j of s.joints) used.add(j.name);
-  return doc.model.parts.filter((p) => used.has(p.name));
-}
-
+/** The derived view of a document and images (the same inputs give the same object). */
 export function deriveStudio(doc: AdlDocument, assets: AssetSet): Studio {
+  if (lastStudio && lastStudio.doc === doc && lastStudio.assets === assets) return lastStudio;
   const partImages = new Map<string, RgbaImage>();
-  const extra: Diagnostic[] = [];
+  const statuses: PartImageStatus[] = [];
   for (const part of doc.model.parts) {
     const image = assets.images.get(part.file);
     if (image) partImages.set(part.name, image);
+    const error = assets.unreadable.get(part.file);
+    statuses.push(image ? { name: part.name, path: part.file, status: 'loaded' }
+      : error ? { name: part.name, path: part.file, status: 'unreadable', error }
+      : { name: part.name, path: part.file, status: 'missing' });
   }
-  if (assets.ready) {
-    for (const part of drawnParts(doc)) {
-      if (partImages.has(part.name)) continue;
-      const why = assets.unreadable.get(part.file);
-      const span = part.piece.nameSpan;
-      extra.push({
-        severity: 'warning', code: 'part-image-missing', from: span.from, to: span.to,
-        message: why
-          ? `The image for ${part.name}, ${part.file}, cannot be read (${why}); the game skips this part.`
-          : `No image for ${part.name}: the game looks for ${part.file} and skips the part when it is missing.`,
-      });
-    }
-  }
+  // Until images have loaded, a missing one is not yet known to be missing.
+  const extra = assets.ready ? partImageDiagnostics(doc.model, statuses) : [];
   const diagnostics = extra.length ? sortDiagnostics([...doc.diagnostics, ...extra]) : doc.diagnostics;
-  return { doc, assets, partImages, diagnostics, refused: doc.refused, version: ++versions };
+  lastStudio = { doc, assets, partImages, diagnostics, refused: doc.refused, version: ++versions };
+  return lastStudio;
 }
 
 export const studioField = StateField.define<Studio>({

@@ -73,9 +73,37 @@ export function panBy(camera: Camera, dx: number, dy: number): Camera {
   return { ...camera, panX: Math.round(camera.panX + dx), panY: Math.round(camera.panY + dy) };
 }
 
+/**
+ * The largest whole number of device pixels that fits in a CSS length and whose CSS length
+ * (device / dpr) the browser can hold exactly: layout keeps lengths in 1/64 CSS px, so a canvas
+ * of 534.4 CSS px would be laid out 0.008 px off and scaled (blurred) by the compositor.
+ */
+export function deviceLength(css: number, dpr: number): number {
+  const most = Math.max(1, Math.floor(css * dpr + 1e-6));
+  for (let d = most; d > Math.max(0, most - 256); d--) {
+    const units = (d / dpr) * 64;
+    if (Math.abs(units - Math.round(units)) < 1e-6) return d;
+  }
+  return most;
+}
+
+/**
+ * The first CSS position at or after `css` that lies on a whole device pixel and that layout can
+ * hold exactly (a multiple of 1/64 px). Placing the canvas there keeps the compositor from
+ * filtering it by a fraction of a pixel (at dpr 1.25 these are the multiples of 4 CSS px).
+ */
+export function devicePixelStart(css: number, dpr: number): number {
+  const first = Math.ceil(css * dpr - 1e-6);
+  for (let k = first; k < first + 256; k++) {
+    const c = k / dpr;
+    if (Math.abs(c * 64 - Math.round(c * 64)) < 1e-6) return Math.round(c * 64) / 64;
+  }
+  return first / dpr;
+}
+
 /** Device size of a CSS box, and the CSS size that maps back to exactly that many device pixels. */
 export function deviceBox(cssWidth: number, cssHeight: number, dpr: number): Viewport & { cssWidth: number; cssHeight: number } {
-  const width = Math.max(1, Math.floor(cssWidth * dpr));
-  const height = Math.max(1, Math.floor(cssHeight * dpr));
+  const width = deviceLength(cssWidth, dpr);
+  const height = deviceLength(cssHeight, dpr);
   return { width, height, dpr, cssWidth: width / dpr, cssHeight: height / dpr };
 }

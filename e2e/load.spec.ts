@@ -1,0 +1,55 @@
+// Opening the page: the demo character is on stage, alive, with no console error.
+import { expect, test } from '@playwright/test';
+import AxeBuilder from '@axe-core/playwright';
+import { frameCounter, hook, openStudio, screenshot, stage } from './support/studio.ts';
+
+test('loads the demo with no console error, no CSP violation and a non-blank stage', async ({ page }) => {
+  const { problems } = await openStudio(page);
+  await expect(page.getByRole('region', { name: 'ADL source' })).toBeVisible();
+  await expect(stage(page)).toBeVisible();
+  await expect(page.getByRole('region', { name: 'ADL source' }).locator('.cm-line').first()).toContainText('Kit');
+  // The stage shows the character: many distinct colours inside the canvas.
+  const shot = await screenshot(page);
+  const t = (await hook(page, 'transform'))!;
+  const colours = new Set<string>();
+  for (let y = 0; y < t.height; y += 2) {
+    for (let x = 0; x < t.width; x += 2) {
+      const i = ((shot.canvasY + y) * shot.width + shot.canvasX + x) * 4;
+      colours.add(`${shot.data[i]},${shot.data[i + 1]},${shot.data[i + 2]}`);
+    }
+  }
+  expect(colours.size).toBeGreaterThan(20);
+  // The demo has no error (infos are fine) and the game would load it.
+  const diagnostics = await hook(page, 'diagnostics');
+  expect(diagnostics.filter((d) => d.severity === 'error')).toEqual([]);
+  await expect(page.locator('.load-state')).toHaveText('Game loads this file');
+  expect(problems).toEqual([]);
+});
+
+test('opens on a running character', async ({ page }) => {
+  await openStudio(page);
+  await expect(page.getByRole('button', { name: 'Pause' })).toBeVisible();
+  await expect(page.getByLabel('Animation')).toHaveValue('anim:ANIM_RUN');
+  const first = await frameCounter(page).textContent();
+  await expect(frameCounter(page)).not.toHaveText(first!);
+  await expect(frameCounter(page)).toHaveText(/^[1-4] \/ 4$/);
+});
+
+test('exposes the named controls the tests and screen readers rely on', async ({ page }) => {
+  await openStudio(page);
+  const options = await page.getByLabel('Animation').locator('option').allTextContents();
+  expect(options).toEqual(['ANIM_IDLE', 'ANIM_WALK', 'ANIM_RUN', 'Rest pose: SKELETON_STAND']);
+  for (const name of ['Previous frame', 'Next frame']) await expect(page.getByRole('button', { name })).toBeVisible();
+  await expect(page.getByLabel('Zoom', { exact: true })).toBeVisible();
+  await expect(page.getByRole('region', { name: 'Problems' })).toBeVisible();
+  await expect(page.getByLabel('Cursor position')).toBeAttached();
+  await expect(frameCounter(page)).toHaveText(/^\d+ \/ 4$/);
+});
+
+test('has no serious accessibility violations', async ({ page }) => {
+  await openStudio(page);
+  // @axe-core/playwright types its page with its own copy of playwright-core: same object.
+  const result = await new AxeBuilder({ page: page as unknown as ConstructorParameters<typeof AxeBuilder>[0]['page'] }).analyze();
+  const serious = result.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
+  expect(serious.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`)).toEqual([]);
+});

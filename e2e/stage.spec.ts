@@ -1,0 +1,121 @@
+// The stage draws exactly what the game composes, crisp at every zoom, for every view picked.
+import { expect, test, type Page } from '@playwright/test';
+import { blendOnto } from '../src/adl/compose.ts';
+import { makeBackdrop } from '../src/stage/composite.ts';
+import { demoText, expectedFrame } from './support/core.ts';
+import {
+  frameCounter, hook, openStudio, pause, pickAnimation, pixel, plainStage, screenshot, setZoom, type Shot,
+} from './support/studio.ts';
+
+/** Mismatches between the screen and the display image if the canvas sits at (x0, y0) in the shot. */
+function mismatches(shot: Shot, t: Transform, display: Image, x0: number, y0: number, limit: number): string[] {
+  const bad: string[] = [];
+  // The display image is already mirrored when flipped, so its columns run left to right.
+  const left = t.flip ? t.offsetX + (2 * t.originX - (display.width - 1)) * t.zoom : t.offsetX;
+  for (let row = 0; row < display.height; row++) {
+    for (let col = 0; col < display.width; col++) {
+      const i = (row * display.width + col) * 4;
+      const want = [display.data[i]!, display.data[i + 1]!, display.data[i + 2]!];
+      for (let dy = 0; dy < t.zoom; dy++) {
+        for (let dx = 0; dx < t.zoom; dx++) {
+          const got = pixel(shot, x0 + left + col * t.zoom + dx, y0 + t.offsetY + row * t.zoom + dy);
+          if (got.some((v, k) => v !== want[k])) {
+            bad.push(`pixel ${col},${row} (+${dx},${dy}): ${got} != ${want}`);
+            if (bad.length >= limit) return bad;
+          }
+        }
+      }
+    }
+  }
+  return bad;
+}
+
+type Transform = NonNullable<Awaited<ReturnType<typeof hook<'transform'>>>>;
+type Image = NonNullable<Awaited<ReturnType<typeof hook<'display'>>>>;
+
+/**
+ * Every frame pixel on screen covers zoom × zoom device pixels of exactly its display colour: no
+ * blur, no half pixels, at the place the view transform says.
+ */
+async function expectStageMatches(page: Page, shot: Shot) {
+  const t = (await hook(page, 'transform'))!;
+  const display = (await hook(page, 'display'))!;
+  expect(mismatches(shot, t, display, shot.canvasX, shot.canvasY, 5)).toEqual([]);
+}
+
+test('the stage shows the core\'s composed frame pixel for pixel at zoom 1 and 3', async ({ page }) => {
+  await openStudio(page);
+  await pause(page);
+  await pickAnimation(page, 'ANIM_RUN');
+  await page.getByRole('button', { name: 'Next frame' }).click();
+  await expect(frameCounter(page)).toHaveText('2 / 4');
+  await plainStage(page);
+  // The core run in Node on the same text and images composes the same frame.
+  const frame = (await hook(page, 'frame'))!;
+  const expected = expectedFrame(demoText(), { kind: 'animation', animation: 'ANIM_RUN', frame: 2 });
+  expect(frame.data).toEqual(Array.from(expected.data));
+  // On screen: the frame blended with the game's SourceOver onto the plain backdrop.
+  const backdrop = makeBackdrop(expected.width, expected.height, { checker: false, headroom: false, cell: 1 });
+  blendOnto(backdrop, expected, 0, 0);
+  expect((await hook(page, 'display'))!.data).toEqual(Array.from(backdrop.data));
+  const translucent = Array.from({ length: expected.width * expected.height }, (_, i) => expected.data[i * 4 + 3]!).filter((a) => a > 0 && a < 255);
+  expect(translucent.length).toBeGreaterThan(10);
+  for (const level of [1, 3]) {
+    await setZoom(page, level);
+    expect((await hook(page, 'transform'))!.zoom).toBe(level);
+    await expectStageMatches(page, await screenshot(page));
+  }
+});
+
+for (const dpr of [1.25, 1.5]) {
+  test.describe(`at devicePixelRatio ${dpr}`, () => {
+    test.use({ deviceScaleFactor: dpr });
+    test('every frame pixel is a whole block of device pixels of one colour', async ({ page }) => {
+      await openStudio(page);
+      await pause(page);
+      await plainStage(page);
+      for (const level of [1, 2, 3, 5]) {
+        await setZoom(page, level);
+        const t = (await hook(page, 'transform'))!;
+        expect(t.dpr).toBe(dpr);
+        expect(t.zoom).toBe(Math.max(1, Math.round(level * dpr)));
+        const box = (await page.locator('.stage-canvas canvas').boundingBox())!;
+        // The canvas's CSS size is exactly its backing size in device pixels.
+        expect(Math.abs(box.width * dpr - t.width)).toBeLessThan(1 / 16); // layout keeps 1/64 px
+        expect(Math.abs(box.height * dpr - t.height)).toBeLessThan(1 / 16);
+        await expectStageMatches(page, await screenshot(page));
+      }
+    });
+  });
+}
+
+test('choosing an animation, a frame or a rest pose changes the stage', async ({ page }) => {
+  await openStudio(page);
+  await pause(page);
+  await pickAnimation(page, 'ANIM_WALK');
+  await expect(frameCounter(page)).toHaveText('1 / 8');
+  const walk1 = await hook(page, 'frame');
+  await page.getByRole('button', { name: 'Next frame' }).click();
+  await expect(frameCounter(page)).toHaveText('2 / 8');
+  const walk2 = await hook(page, 'frame');
+  expect(walk2).not.toEqual(walk1);
+  expect(walk2!.data).toEqual(Array.from(expectedFrame(demoText(), { kind: 'animation', animation: 'ANIM_WALK', frame: 2 }).data));
+  await page.getByRole('button', { name: 'Previous frame' }).click();
+  await page.getByRole('button', { name: 'Previous frame' }).click();
+  await expect(frameCounter(page)).toHaveText('8 / 8');
+  // A thumbnail in the strip picks its frame.
+  await page.getByRole('group', { name: 'Thumbnails' }).getByRole('button', { name: '5', exact: true }).click();
+  await expect(frameCounter(page)).toHaveText('5 / 8');
+  // Keys , and . step too (outside the text).
+  await page.getByRole('region', { name: 'Character stage' }).focus();
+  await page.keyboard.press('.');
+  await expect(frameCounter(page)).toHaveText('6 / 8');
+  await page.keyboard.press(',');
+  await page.keyboard.press(',');
+  await expect(frameCounter(page)).toHaveText('4 / 8');
+  await pickAnimation(page, 'Rest pose: SKELETON_STAND');
+  await expect(frameCounter(page)).toHaveText('1 / 1');
+  const rest = await hook(page, 'frame');
+  expect(rest!.data).toEqual(Array.from(expectedFrame(demoText(), { kind: 'skeleton', skeleton: 'SKELETON_STAND' }).data));
+  await expect(page.getByRole('button', { name: 'Play' })).toBeDisabled();
+});

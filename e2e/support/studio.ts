@@ -1,0 +1,123 @@
+// Shared steps for the editor's end-to-end tests: open the app, watch the console, read the
+// stage's pixels from a real screenshot, and act on controls the way a user does.
+import { expect, type Locator, type Page } from '@playwright/test';
+import { decode } from 'fast-png';
+import type { StudioHook } from '../../src/app/hook.ts';
+
+export interface Opened {
+  /** Console errors, page errors and CSP violations seen so far. */
+  problems: string[];
+}
+
+/** Loads the app, waits for the first drawn frame and records anything that reaches the console. */
+export async function openStudio(page: Page): Promise<Opened> {
+  const problems: string[] = [];
+  page.on('console', (m) => {
+    // Chromium's software GL reports its own stalls when a screenshot reads pixels back.
+    if (m.type() === 'warning' && m.text().includes('GL Driver Message')) return;
+    if (m.type() === 'error' || m.type() === 'warning') problems.push(`${m.type()}: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  await page.addInitScript(() => {
+    document.addEventListener('securitypolicyviolation', (e) => {
+      console.error(`CSP violation: ${e.violatedDirective} ${e.blockedURI}`);
+    });
+  });
+  await page.goto('./');
+  await page.waitForFunction(() => (window.__adlStudio?.draws() ?? 0) > 0 && window.__adlStudio?.frame() !== null);
+  return { problems };
+}
+
+/** Calls one read-only function of the app's test hook (window.__adlStudio). */
+export function hook<K extends keyof StudioHook>(page: Page, name: K): Promise<ReturnType<StudioHook[K]>> {
+  return page.evaluate((n) => (window.__adlStudio as unknown as Record<string, () => unknown>)[n]!(), name) as Promise<ReturnType<StudioHook[K]>>;
+}
+
+export function stage(page: Page): Locator {
+  return page.getByRole('region', { name: 'Character stage' });
+}
+
+export function frameCounter(page: Page): Locator {
+  return page.getByLabel('Frame', { exact: true });
+}
+
+/** Stops playback with the Pause button if the demo is playing. */
+export async function pause(page: Page): Promise<void> {
+  const b = page.getByRole('button', { name: 'Pause' });
+  if (await b.isVisible()) await b.click();
+  await expect(page.getByRole('button', { name: 'Play' })).toBeVisible();
+}
+
+export async function pickAnimation(page: Page, label: string): Promise<void> {
+  await page.getByLabel('Animation').selectOption({ label });
+}
+
+/** Sets a toolbar toggle (aria-pressed) to the wanted state by clicking it. */
+export async function setToggle(page: Page, name: string, on: boolean): Promise<void> {
+  const b = page.getByRole('toolbar', { name: 'Stage tools' }).getByRole('button', { name, exact: true })
+    .or(page.getByRole('group', { name: 'Onion skin' }).getByRole('button', { name, exact: true }));
+  if ((await b.getAttribute('aria-pressed')) !== String(on)) await b.click();
+  await expect(b).toHaveAttribute('aria-pressed', String(on));
+}
+
+/** Turns off everything drawn over the frame, leaving the frame on a plain backdrop. */
+export async function plainStage(page: Page): Promise<void> {
+  for (const name of ['Checker', 'Frame', 'Origin', 'Joints', 'Grid']) await setToggle(page, name, false);
+}
+
+export async function setZoom(page: Page, level: number): Promise<void> {
+  await page.getByLabel('Zoom', { exact: true }).selectOption(String(level));
+  await expect.poll(() => hook(page, 'ui').then((u) => (u.camera as { level: number }).level)).toBe(level);
+}
+
+export interface Shot {
+  width: number;
+  height: number;
+  data: Uint8Array;
+  /** Device pixel of the canvas's top-left corner in the screenshot. */
+  canvasX: number;
+  canvasY: number;
+}
+
+/** A screenshot of the whole page in device pixels (no clipping, so no resampling). */
+export async function screenshot(page: Page): Promise<Shot> {
+  const dpr = await page.evaluate(() => devicePixelRatio);
+  const box = await page.locator('.stage-canvas canvas').boundingBox();
+  if (!box) throw new Error('no stage canvas');
+  const png = decode(await page.screenshot({ animations: 'disabled', caret: 'hide' }));
+  const channels = png.channels;
+  const src = png.data as Uint8Array;
+  const data = new Uint8Array(png.width * png.height * 4);
+  for (let i = 0, j = 0; i < data.length; i += 4, j += channels) {
+    data[i] = src[j]!;
+    data[i + 1] = src[j + 1]!;
+    data[i + 2] = src[j + 2]!;
+    data[i + 3] = channels === 4 ? src[j + 3]! : 255;
+  }
+  return { width: png.width, height: png.height, data, canvasX: Math.round(box.x * dpr), canvasY: Math.round(box.y * dpr) };
+}
+
+export function pixel(s: Shot, x: number, y: number): [number, number, number] {
+  const i = (y * s.width + x) * 4;
+  return [s.data[i]!, s.data[i + 1]!, s.data[i + 2]!];
+}
+
+/** CSS page position of the centre of a frame pixel, from the app's view transform. */
+export async function framePixelOnPage(page: Page, col: number, row: number): Promise<{ x: number; y: number }> {
+  const t = await hook(page, 'transform');
+  const box = await page.locator('.stage-canvas canvas').boundingBox();
+  if (!t || !box) throw new Error('nothing drawn');
+  const shown = t.flip ? 2 * t.originX - col : col;
+  return { x: box.x + (t.offsetX + shown * t.zoom + t.zoom / 2) / t.dpr, y: box.y + (t.offsetY + row * t.zoom + t.zoom / 2) / t.dpr };
+}
+
+/** The editor's text area (inside the editor's shadow root, which locators pierce). */
+export function editorContent(page: Page): Locator {
+  return page.getByRole('region', { name: 'ADL source' }).locator('.cm-content');
+}
+
+/** Puts the cursor at the end of the first line containing `text`, with a real click and End. */
+export async function cursorAtEndOf(page: Page, text: string): Promise<void> {
+  await editorContent(page).locator('.cm-line', { hasText: text }).first().click();
+  await page.keyboard.press('End');
+}
