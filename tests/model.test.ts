@@ -195,3 +195,19 @@ describe('frames', () => {
     expect(errors(doc)).toEqual(['no-animation']);
   });
 });
+
+describe('frame values', () => {
+  it('one piece with an empty name is no change, even with an input (ANIM_IDLE_2=\\ 1,1)', () => {
+    const doc = loadAdl(variant({ 7: 'ANIM_IDLE_2=\\ 1,1' }));
+    expect(errors(doc)).toEqual([]);
+    expect(doc.model.animations.get('ANIM_IDLE')!.frames.get(2)!.moves).toEqual([]);
+  });
+
+  it('moves keep the skeleton\'s joint names and skip what the game refuses', () => {
+    const doc = loadAdl(variant({ 7: 'ANIM_IDLE_2=head 0,1;TAIL 1,1;torso 2,2' }));
+    expect(errors(doc)).toEqual(['frame-unknown-joint']);
+    expect(doc.model.animations.get('ANIM_IDLE')!.frames.get(2)!.moves.map((m) => [m.joint, m.dx, m.dy, m.piece.text])).toEqual([
+      ['HEAD', 0, 1, 'head 0,1'], ['TORSO', 2, 2, 'torso 2,2'],
+    ]);
+  });
+});

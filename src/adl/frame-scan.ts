@@ -1,5 +1,7 @@
 import type { DiagnosticSink } from './diagnostics.ts';
 import type { AdlModel, Animation, Frame, FrameMove, KeyedEntry } from './model.ts';
+import type { Piece } from './pieces.ts';
+import type { PropEntry } from './properties.ts';
 import { checkVectorPiece, printable } from './vectors.ts';
 
 // Frames as the engine finds them: every key with `_digits` is scanned (ADL-ENGINE.md §3).
@@ -60,33 +62,68 @@ export function firstWithPrefix(sorted: string[], prefix: string): string | unde
   return k !== undefined && k.startsWith(prefix) ? k : undefined;
 }
 
+/**
+ * A frame whose moves are built when first read: the checks run at load, but a large file has
+ * hundreds of thousands of moves and the editor looks at a few frames at a time.
+ */
+class LoadedFrame implements Frame {
+  private built: FrameMove[] | null = null;
+
+  constructor(
+    readonly key: string,
+    readonly number: number,
+    readonly entry: PropEntry,
+    /** The pieces the game accepts as moves, in order. */
+    private readonly accepted: readonly Piece[],
+    /** Upper-cased joint name to the skeleton's own string, shared by the moves. */
+    private readonly jointNames: ReadonlyMap<string, string> | null,
+  ) {}
+
+  get moves(): FrameMove[] {
+    if (!this.built) {
+      this.built = this.accepted.map((p) => {
+        const upper = p.name.toUpperCase();
+        return { joint: upper === 'ALL' ? 'ALL' : this.jointNames?.get(upper) ?? upper, dx: p.x, dy: p.y, piece: p };
+      });
+    }
+    return this.built;
+  }
+}
+
+const NO_PIECES: readonly Piece[] = [];
+
 /** Reads an animation's frames 1..frameCount, checking each move against its skeleton. */
 export function readFrames(model: AdlModel, anim: Animation, found: Map<number, KeyedEntry> | undefined, sink: DiagnosticSink) {
   const joints = anim.skeleton ? model.skeletons.get(anim.skeleton)!.joints : null;
-  // Upper-cased name to the skeleton's own string, so moves share it instead of holding copies.
   const jointNames = joints ? new Map(joints.map((j) => [j.name, j.name])) : null;
   // Walk the frames that exist, not 1..count: a stray `_2147483647` makes the count huge.
   const numbers = [...(found?.keys() ?? [])].filter((n) => n >= 1 && n <= anim.frameCount).sort((a, b) => a - b);
   for (const n of numbers) {
     const keyed = found!.get(n)!;
-    const frame: Frame = { key: keyed.key, number: n, entry: keyed.entry, moves: [] };
-    anim.frames.set(n, frame);
     const pieces = keyed.pieces;
-    if (pieces.length === 1 && pieces[0]!.name === '') continue; // an empty frame: no change
-    const label = () => `frame ${printable(keyed.entry.key)}`;
-    for (let i = 0; i < pieces.length; i++) {
-      const p = pieces[i]!;
-      if (!checkVectorPiece(p, i === pieces.length - 1, label, sink)) continue;
-      const upper = p.name.toUpperCase();
-      const joint = upper === 'ALL' ? 'ALL' : jointNames ? jointNames.get(upper) : upper;
-      if (joint === undefined) {
-        sink.add('frame-unknown-joint', p.nameSpan,
-          `${p.name} is not a joint of ${anim.skeleton}: the game fails to load this file. Use one of: ${[...jointNames!.keys()].join(', ')}, or ALL.`);
-        continue;
+    // One piece with an empty name is no change; otherwise each must be JOINT dx,dy or ALL dx,dy.
+    const empty = pieces.length === 1 && pieces[0]!.name === '';
+    let accepted: Piece[] | null = null;
+    if (!empty) {
+      const label = () => `frame ${printable(keyed.entry.key)}`;
+      for (let i = 0; i < pieces.length; i++) {
+        const p = pieces[i]!;
+        let ok = checkVectorPiece(p, i === pieces.length - 1, label, sink);
+        if (ok && jointNames) {
+          const upper = p.name.toUpperCase();
+          if (upper !== 'ALL' && !jointNames.has(upper)) {
+            sink.add('frame-unknown-joint', p.nameSpan,
+              `${p.name} is not a joint of ${anim.skeleton}: the game fails to load this file. Use one of: ${[...jointNames.keys()].join(', ')}, or ALL.`);
+            ok = false;
+          }
+        }
+        // Keep the list shared with the entry until some piece is left out.
+        if (!ok && !accepted) accepted = pieces.slice(0, i);
+        else if (ok && accepted) accepted.push(p);
       }
-      const move: FrameMove = { joint, dx: p.x, dy: p.y, piece: p };
-      frame.moves.push(move);
     }
+    const moves = empty ? NO_PIECES : accepted ?? pieces;
+    anim.frames.set(n, new LoadedFrame(keyed.key, n, keyed.entry, moves, jointNames));
   }
   const missingCount = anim.frameCount - numbers.length;
   if (missingCount > 0) {

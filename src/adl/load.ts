@@ -2,7 +2,7 @@ import { DiagnosticSink, sortDiagnostics } from './diagnostics.ts';
 import {
   RESERVED_KEYS, type AdlDocument, type AdlModel, type Animation, type Joint, type Part, type Skeleton,
 } from './model.ts';
-import { floatToInt, splitPieces, type Piece } from './pieces.ts';
+import { firstCode, floatToInt, splitPieces, type Piece } from './pieces.ts';
 import { parseProperties, type PropEntry } from './properties.ts';
 import type { Span } from './span.ts';
 import { checkVectorPiece, printable } from './vectors.ts';
@@ -215,7 +215,7 @@ function readBodyparts(model: AdlModel, sink: DiagnosticSink) {
  * a name starting with an ASCII character other than s/S cannot upper-case to SKELETON.
  */
 function mayBeSkeleton(p: Piece): boolean {
-  const c = p.text.charCodeAt(0);
+  const c = firstCode(p);
   if (c === 0x53 || c === 0x73 || c >= 0x80) return p.name.toUpperCase() === 'SKELETON';
   return false;
 }

@@ -114,11 +114,12 @@ class ParsedPiece implements Piece {
   private readonly bad: number;
 
   constructor(
-    readonly text: string,
+    /** The whole decoded value, shared by its pieces (the piece is value[from, to)). */
+    private readonly value: string,
     readonly from: number,
     readonly to: number,
     private readonly map: TextMap,
-    /** Offsets in text: the first space (-1 for a bare name), the input's start and end, its comma. */
+    /** Offsets from `from`: the first space (-1 for a bare name), the input's start and end, its comma. */
     private readonly sp: number,
     private readonly inStart: number,
     private readonly inEnd: number,
@@ -127,11 +128,12 @@ class ParsedPiece implements Piece {
     private readonly emptyMark: Span | null,
   ) {
     let ix = 0, iy = 0, bad = 0;
+    const at = from + inStart;
     if (sp < 0) this.kind = 'none';
     else if (comma >= 0) {
       this.kind = 'ivec2';
-      ix = parseInt32(text, inStart, inStart + comma);
-      iy = parseInt32(text, inStart + comma + 1, inEnd);
+      ix = parseInt32(value, at, at + comma);
+      iy = parseInt32(value, at + comma + 1, from + inEnd);
       if (Number.isNaN(ix)) {
         ix = 0;
         bad |= 1;
@@ -140,18 +142,27 @@ class ParsedPiece implements Piece {
         iy = 0;
         bad |= 2;
       }
-    } else this.kind = isFloat(text, inStart, inEnd) ? 'float' : 'string';
+    } else this.kind = isFloat(value, at, from + inEnd) ? 'float' : 'string';
     this.ix = ix;
     this.iy = iy;
     this.bad = bad;
   }
 
+  get text(): string {
+    return this.value.slice(this.from, this.to);
+  }
+
+  /** The first UTF-16 unit of the text, NaN when empty, without slicing. */
+  firstCode(): number {
+    return this.from < this.to ? this.value.charCodeAt(this.from) : NaN;
+  }
+
   get name(): string {
-    return this.sp < 0 ? this.text : this.text.slice(0, this.sp);
+    return this.value.slice(this.from, this.sp < 0 ? this.to : this.from + this.sp);
   }
 
   get input(): string | null {
-    return this.sp < 0 ? null : this.text.slice(this.inStart, this.inEnd);
+    return this.sp < 0 ? null : this.value.slice(this.from + this.inStart, this.from + this.inEnd);
   }
 
   get x(): number {
@@ -163,7 +174,7 @@ class ParsedPiece implements Piece {
   }
 
   get num(): number {
-    return this.kind === 'float' ? toFloat32(this.text.slice(this.inStart, this.inEnd)) : NaN;
+    return this.kind === 'float' ? toFloat32(this.value.slice(this.from + this.inStart, this.from + this.inEnd)) : NaN;
   }
 
   get span(): Span {
@@ -192,21 +203,28 @@ class ParsedPiece implements Piece {
 
   get restSpan(): Span | null {
     if (this.sp < 0) return null;
-    let r = this.inEnd;
-    while (r < this.text.length && this.text.charCodeAt(r) === 0x20) r++;
-    return r < this.text.length ? this.map.span(this.from + r, this.to) : null;
+    let r = this.from + this.inEnd;
+    while (r < this.to && this.value.charCodeAt(r) === 0x20) r++;
+    return r < this.to ? this.map.span(r, this.to) : null;
   }
 }
 
 function makePiece(v: string, from: number, to: number, map: TextMap): Piece {
-  const text = v.slice(from, to);
-  const sp = text.indexOf(' ');
-  const emptyMark = text === '' && v.length > 0 ? (from > 0 ? map.span(from - 1, from) : map.span(0, 1)) : null;
-  if (sp < 0) return new ParsedPiece(text, from, to, map, -1, 0, 0, -1, emptyMark);
+  // Scan by hand within the piece: indexOf could run on through every later piece.
+  let sp = from;
+  while (sp < to && v.charCodeAt(sp) !== 0x20) sp++;
+  const emptyMark = from === to && v.length > 0 ? (from > 0 ? map.span(from - 1, from) : map.span(0, 1)) : null;
+  if (sp === to) return new ParsedPiece(v, from, to, map, -1, 0, 0, -1, emptyMark);
   // Kotlin's split(Regex(" +")) keeps empty parts; only the first two count.
   let inStart = sp;
-  while (inStart < text.length && text.charCodeAt(inStart) === 0x20) inStart++;
-  let inEnd = text.indexOf(' ', inStart);
-  if (inEnd < 0) inEnd = text.length;
-  return new ParsedPiece(text, from, to, map, sp, inStart, inEnd, ivec2Comma(text, inStart, inEnd), emptyMark);
+  while (inStart < to && v.charCodeAt(inStart) === 0x20) inStart++;
+  let inEnd = inStart;
+  while (inEnd < to && v.charCodeAt(inEnd) !== 0x20) inEnd++;
+  const comma = ivec2Comma(v, inStart, inEnd);
+  return new ParsedPiece(v, from, to, map, sp - from, inStart - from, inEnd - from, comma, emptyMark);
+}
+
+/** A piece's first UTF-16 unit (NaN when empty), without slicing its text when it can. */
+export function firstCode(p: Piece): number {
+  return p instanceof ParsedPiece ? p.firstCode() : p.text.charCodeAt(0);
 }

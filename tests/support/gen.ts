@@ -128,10 +128,13 @@ export function renderAdl(m: GenModel, seed: number): string {
   const pick = <T>(xs: readonly T[]): T => xs[Math.floor(r() * xs.length)]!;
   const nl = pick(['\n', '\r\n', '\r', 'mixed']);
   const newline = () => (nl === 'mixed' ? pick(['\n', '\r\n', '\r']) : nl);
+  // Some texts are plain, as most real files are; others are dense with escapes and continuations.
+  const escapeRate = pick([0, 0, 0.02, 0.08]);
+  const continueRate = pick([0, 0.3, 0.6]);
   const anyCase = (s: string) => (r() < 0.5 ? s : [...s].map((c) => (r() < 0.5 ? c.toLowerCase() : c)).join(''));
   // Units of text: a raw character or an escape that decodes to it.
   const units = (s: string, escapes: boolean) => [...s].map((c) => {
-    if (!escapes || r() > 0.08) return c;
+    if (!escapes || r() >= escapeRate) return c;
     const hex = c.charCodeAt(0).toString(16).padStart(4, '0');
     return '\\u' + (r() < 0.5 ? hex : hex.toUpperCase());
   });
@@ -140,7 +143,7 @@ export function renderAdl(m: GenModel, seed: number): string {
     const us = units(s, true);
     let out = '';
     us.forEach((u, i) => {
-      if (i > 0 && u !== ' ' && r() < (s[i - 1] === ';' ? 0.3 : 0.02)) out += '\\' + newline() + pick(['', ' ', '    ', '\t', ' \t\f']);
+      if (i > 0 && u !== ' ' && r() < (s[i - 1] === ';' ? continueRate : continueRate / 15)) out += '\\' + newline() + pick(['', ' ', '    ', '\t', ' \t\f']);
       out += u;
     });
     return out;
