@@ -28,7 +28,7 @@ test('loads the demo with no console error, no CSP violation and a non-blank sta
 
 test('opens on a running character', async ({ page }) => {
   await openStudio(page);
-  await expect(page.getByRole('button', { name: 'Pause' })).toBeVisible();
+  await expect(page.getByRole('button', { name: 'Pause', exact: true })).toBeVisible();
   await expect(page.getByLabel('Animation')).toHaveValue('anim:ANIM_RUN');
   const first = await frameCounter(page).textContent();
   await expect(frameCounter(page)).not.toHaveText(first!);

@@ -117,5 +117,5 @@ test('choosing an animation, a frame or a rest pose changes the stage', async ({
   await expect(frameCounter(page)).toHaveText('1 / 1');
   const rest = await hook(page, 'frame');
   expect(rest!.data).toEqual(Array.from(expectedFrame(demoText(), { kind: 'skeleton', skeleton: 'SKELETON_STAND' }).data));
-  await expect(page.getByRole('button', { name: 'Play' })).toBeDisabled();
+  await expect(page.getByRole('button', { name: 'Play', exact: true })).toBeDisabled();
 });

@@ -8,6 +8,7 @@ import {
 import { deviceBox, devicePixelStart, deviceZoom, fitLevel, panBy, viewTransform, zoomAt } from '../src/stage/camera.ts';
 import { frameAt, msUntilNextFrame, stepFrame } from '../src/stage/playback.ts';
 import { BACKDROP, displayImage, ghost, isHeadroom, makeBackdrop, mirror } from '../src/stage/composite.ts';
+import { IDLE, panStep } from '../src/stage/gestures.ts';
 
 const g = { frameWidth: 56, frameHeight: 56, originX: 28 };
 
@@ -188,5 +189,34 @@ describe('compositing for display', () => {
     const img = blankImage(3, 1);
     img.data.set([1, 0, 0, 255, 2, 0, 0, 255, 3, 0, 0, 255]);
     expect([...mirror(img).data].filter((_, i) => i % 4 === 0)).toEqual([3, 2, 1]);
+  });
+});
+
+describe('pan gesture', () => {
+  const at = (x: number, y: number) => devicePoint(x, y);
+  it('pans by middle drag, measured from where the drag began', () => {
+    let s = panStep(IDLE, { type: 'down', button: 1, at: at(10, 10) });
+    expect(s.began).toBe(true);
+    s = panStep(s.state, { type: 'move', at: at(14.4, 7.6) });
+    expect(s.pan).toEqual({ dx: 4.4, dy: -2.4 });
+    s = panStep(s.state, { type: 'move', at: at(20, 30) });
+    expect(s.pan).toEqual({ dx: 10, dy: 20 });
+    expect(panStep(s.state, { type: 'up' }).state).toEqual(IDLE);
+  });
+  it('pans by left drag only while Space is held; a Space press without a drag is a tap', () => {
+    expect(panStep(IDLE, { type: 'down', button: 0, at: at(0, 0) }).began).toBeUndefined();
+    let s = panStep(IDLE, { type: 'spaceDown' });
+    s = panStep(s.state, { type: 'down', button: 0, at: at(0, 0) });
+    expect(s.began).toBe(true);
+    s = panStep(s.state, { type: 'move', at: at(5, 0) });
+    s = panStep(s.state, { type: 'up' });
+    expect(s.state.kind).toBe('spaceHeld');
+    expect(panStep(s.state, { type: 'spaceUp' }).tap).toBe(false);
+    const tap = panStep(panStep(IDLE, { type: 'spaceDown' }).state, { type: 'spaceUp' });
+    expect(tap).toEqual({ state: IDLE, tap: true });
+  });
+  it('Escape during a drag asks to restore the camera', () => {
+    const s = panStep(panStep(IDLE, { type: 'down', button: 1, at: at(0, 0) }).state, { type: 'escape' });
+    expect(s).toEqual({ state: IDLE, restore: true });
   });
 });

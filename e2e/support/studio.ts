@@ -43,9 +43,9 @@ export function frameCounter(page: Page): Locator {
 
 /** Stops playback with the Pause button if the demo is playing. */
 export async function pause(page: Page): Promise<void> {
-  const b = page.getByRole('button', { name: 'Pause' });
+  const b = page.getByRole('button', { name: 'Pause', exact: true });
   if (await b.isVisible()) await b.click();
-  await expect(page.getByRole('button', { name: 'Play' })).toBeVisible();
+  await expect(page.getByRole('button', { name: 'Play', exact: true })).toBeVisible();
 }
 
 export async function pickAnimation(page: Page, label: string): Promise<void> {
@@ -120,4 +120,12 @@ export function editorContent(page: Page): Locator {
 export async function cursorAtEndOf(page: Page, text: string): Promise<void> {
   await editorContent(page).locator('.cm-line', { hasText: text }).first().click();
   await page.keyboard.press('End');
+}
+
+/** Puts the cursor at the start of line n with the keyboard (lines off screen are not in the DOM). */
+export async function goToLine(page: Page, n: number): Promise<void> {
+  await editorContent(page).locator('.cm-line').first().click();
+  await page.keyboard.press('Control+Home');
+  for (let i = 1; i < n; i++) await page.keyboard.press('ArrowDown');
+  await page.keyboard.press('Home');
 }

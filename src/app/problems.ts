@@ -33,12 +33,17 @@ export function mountProblems(el: HTMLElement, editor: () => EditorView) {
       : [errors && `${errors} error${errors > 1 ? 's' : ''}`, warnings && `${warnings} warning${warnings > 1 ? 's' : ''}`, infos && `${infos} info`]
         .filter(Boolean).join(' · ');
     count.className = `count ${errors ? 'has-error' : warnings ? 'has-warning' : ''}`;
-    const items = diagnostics.slice(0, LIMIT).map((d) => {
+    const items = diagnostics.slice(0, LIMIT).map((d, i) => {
       const line = lineOf(d.from);
-      const b = h('button', { type: 'button', class: 'problem', title: `Go to line ${line}` },
+      const id = `problem-${i}`;
+      // A short name (where and how bad); the message is its description.
+      const b = h('button', {
+        type: 'button', class: 'problem', title: `Go to line ${line}`,
+        'aria-label': `${SEVERITY_LABEL[d.severity]}, line ${line}`, 'aria-describedby': id,
+      },
         h('span', { class: `sev sev-${d.severity}`, text: SEVERITY_LABEL[d.severity] }),
         h('span', { class: 'where', text: `Line ${line}` }),
-        h('span', { class: 'message', text: d.message }),
+        h('span', { class: 'message', id, text: d.message }),
         h('span', { class: 'code', text: d.code }),
       );
       b.addEventListener('click', () => jump(d));

@@ -163,7 +163,7 @@ export class StageView {
     this.host.classList.toggle('panning', out.state.kind === 'panning');
     this.host.classList.toggle('pan-ready', out.state.kind === 'spaceHeld');
     if (out.began) this.panStart = this.ui.get().camera;
-    if (out.pan) this.ui.set({ camera: panBy(this.ui.get().camera, out.pan.dx, out.pan.dy), autoFit: false });
+    if (out.pan && this.panStart) this.ui.set({ camera: panBy(this.panStart, out.pan.dx, out.pan.dy), autoFit: false });
     if (out.restore && this.panStart) this.ui.set({ camera: this.panStart });
     if (out.tap) this.onTap();
     return out;

@@ -139,7 +139,7 @@ export function mountTimeline(el: HTMLElement, ui: Ui, commands: Commands, onPic
     loop.setAttribute('aria-pressed', String(s.loop));
     if (speed.value !== String(s.speed)) speed.value = String(s.speed);
     hold.textContent = res.view?.kind === 'animation'
-      ? `${frameSeconds(res.delay).toFixed(3).replace(/0+$/, '').replace(/\.$/, '')} s per frame${s.speed !== 1 ? ` at ${s.speed}×` : ''}`
+      ? `${String(+frameSeconds(res.delay).toFixed(4))} s per frame${s.speed !== 1 ? ` at ${s.speed}×` : ''}`
       : res.view ? 'rest pose' : '';
     updateOnion(s);
     fillStrip(studio, s, res);

@@ -5,7 +5,7 @@ import type { DevicePoint } from './coords.ts';
 export type PanState =
   | { kind: 'idle' }
   | { kind: 'spaceHeld'; panned: boolean }
-  | { kind: 'panning'; last: DevicePoint; space: boolean; panned: boolean };
+  | { kind: 'panning'; origin: DevicePoint; space: boolean; panned: boolean };
 
 export type PanEvent =
   | { type: 'spaceDown' }
@@ -17,7 +17,7 @@ export type PanEvent =
 
 export interface PanStep {
   state: PanState;
-  /** Move the camera by this many device pixels. */
+  /** Move the camera this far (device pixels) from where it was when the drag began. */
   pan?: { dx: number; dy: number };
   /** A drag started: remember the camera, to restore it on escape. */
   began?: boolean;
@@ -40,12 +40,13 @@ export function panStep(state: PanState, e: PanEvent): PanStep {
       return { state };
     case 'down':
       if (state.kind === 'panning') return { state };
-      if (e.button === 1) return { state: { kind: 'panning', last: e.at, space: state.kind === 'spaceHeld', panned: state.kind === 'spaceHeld' && state.panned }, began: true };
-      if (e.button === 0 && state.kind === 'spaceHeld') return { state: { kind: 'panning', last: e.at, space: true, panned: state.panned }, began: true };
+      if (e.button === 1) return { state: { kind: 'panning', origin: e.at, space: state.kind === 'spaceHeld', panned: state.kind === 'spaceHeld' && state.panned }, began: true };
+      if (e.button === 0 && state.kind === 'spaceHeld') return { state: { kind: 'panning', origin: e.at, space: true, panned: state.panned }, began: true };
       return { state };
     case 'move':
       if (state.kind !== 'panning') return { state };
-      return { state: { ...state, last: e.at, panned: true }, pan: { dx: e.at.x - state.last.x, dy: e.at.y - state.last.y } };
+      // The total since the drag began, so rounding never accumulates.
+      return { state: { ...state, panned: true }, pan: { dx: e.at.x - state.origin.x, dy: e.at.y - state.origin.y } };
     case 'up':
       if (state.kind !== 'panning') return { state };
       return { state: state.space ? { kind: 'spaceHeld', panned: true } : IDLE };

@@ -1,0 +1,150 @@
+// The editor's state logic without a view: the model field, the lint extender, completion,
+// colouring ranges and joint hover, all on a plain EditorState.
+import { readFileSync } from 'node:fs';
+import { CompletionContext, type CompletionResult } from '@codemirror/autocomplete';
+import { forEachDiagnostic } from '@codemirror/lint';
+import { EditorState } from '@codemirror/state';
+import { describe, expect, it } from 'vitest';
+import { adlCompletions } from '../src/editor/complete.ts';
+import { adlDecorations } from '../src/editor/highlight.ts';
+import { jointInfo } from '../src/editor/hover.ts';
+import { adlLint } from '../src/editor/lint.ts';
+import { adlField, setAssets, studioField, studioState, type AssetSet } from '../src/editor/state.ts';
+import { blankImage } from '../src/adl/image.ts';
+
+const DEMO = readFileSync(new URL('../public/demo/kit.properties', import.meta.url), 'utf8');
+
+function stateOf(doc: string) {
+  return EditorState.create({ doc, extensions: [studioState, adlLint] });
+}
+
+function lintOf(state: EditorState) {
+  const out: { from: number; to: number; severity: string; source?: string }[] = [];
+  forEachDiagnostic(state, (d, from, to) => out.push({ from, to, severity: d.severity, source: d.source }));
+  return out;
+}
+
+function complete(doc: string, explicit = false): CompletionResult | null {
+  const pos = doc.indexOf('|');
+  const text = doc.slice(0, pos) + doc.slice(pos + 1);
+  const state = stateOf(text);
+  return adlCompletions(new CompletionContext(state, pos, explicit)) as CompletionResult | null;
+}
+
+const labels = (r: CompletionResult | null) => (r ? r.options.map((o) => o.label) : []);
+
+describe('the model field', () => {
+  it('parses the text on creation and on every change, and not otherwise', () => {
+    let state = stateOf(DEMO);
+    const first = state.field(adlField);
+    expect(first.model.animations.size).toBe(3);
+    state = state.update({ selection: { anchor: 3 } }).state;
+    expect(state.field(adlField)).toBe(first);
+    state = state.update({ changes: { from: DEMO.indexOf('ANIM_RUN=DELAY 0.08'), to: DEMO.indexOf('ANIM_RUN=DELAY 0.08') + 8, insert: 'ANIM_RUX' } }).state;
+    expect(state.field(adlField)).not.toBe(first);
+    expect(state.field(adlField).model.animations.has('ANIM_RUX')).toBe(true);
+  });
+  it('adds missing-image warnings only once images have loaded, and undoes cleanly', () => {
+    let state = stateOf(DEMO);
+    expect(state.field(studioField).diagnostics.some((d) => d.code === 'part-image-missing')).toBe(false);
+    const assets: AssetSet = { images: new Map([['demo/kit/kit_head.tga', blankImage(2, 2)]]), unreadable: new Map([['demo/kit/kit_torso.tga', 'truncated']]), ready: true };
+    state = state.update({ effects: setAssets.of(assets) }).state;
+    const studio = state.field(studioField);
+    expect(studio.partImages.has('HEAD')).toBe(true);
+    const codes = studio.diagnostics.map((d) => d.code);
+    expect(codes.filter((c) => c === 'part-image-missing')).toHaveLength(7);
+    expect(codes).toContain('part-image-unreadable');
+    expect(studio.refused).toBe(false);
+  });
+});
+
+describe('lint marks', () => {
+  it('arrive in the same transaction as the change that causes them', () => {
+    let state = stateOf(DEMO);
+    const at = DEMO.indexOf('ANIM_IDLE_2=WISP 0,1;TAIL 0,1') + 'ANIM_IDLE_2=WISP 0,1;TAIL 0,1'.length;
+    state = state.update({ changes: { from: at, insert: ';' } }).state;
+    const errors = lintOf(state).filter((d) => d.severity === 'error');
+    expect(errors).toEqual([{ from: at, to: at + 1, severity: 'error', source: 'empty-piece' }]);
+    state = state.update({ changes: { from: at, to: at + 1 } }).state;
+    expect(lintOf(state).filter((d) => d.severity === 'error')).toEqual([]);
+  });
+  it('show the part-image warnings as soon as the images are known', () => {
+    let state = stateOf(DEMO);
+    state = state.update({ effects: setAssets.of({ images: new Map(), unreadable: new Map(), ready: true }) }).state;
+    expect(lintOf(state).filter((d) => d.source === 'part-image-missing')).toHaveLength(9);
+  });
+});
+
+describe('completion', () => {
+  it('offers the reserved keys a file lacks, SKELETON_, ANIM_ and next frames at the start of a line', () => {
+    const r = complete('SPRITESHEET=a\nANIM_X=DELAY 1;ROW 1;SKELETON S\nANIM_X_1=\n|');
+    expect(labels(r)).toEqual(expect.arrayContaining(['EXTENSION', 'CONFIG', 'BODYPARTS', 'SKELETON_', 'ANIM_', 'ANIM_X_2']));
+    expect(labels(r)).not.toContain('SPRITESHEET');
+  });
+  it('offers the joints of the frame\'s own skeleton, and ALL', () => {
+    const doc = DEMO + 'ANIM_X=DELAY 1;ROW 9;SKELETON SKELETON_TWO\nSKELETON_TWO=A 0,0;B 1,1\nANIM_X_1=A 0,1;|';
+    expect(labels(complete(doc))).toEqual(['A', 'B', 'ALL']);
+    expect(labels(complete(DEMO.replace('ANIM_RUN_4=ALL 0,1;', 'ANIM_RUN_4=ALL 0,1;L|')))).toEqual(
+      expect.arrayContaining(['LEG_FRONT', 'LEG_BACK', 'HELD_ITEM', 'WISP']));
+  });
+  it('offers DELAY, ROW, SKELETON in an animation and skeleton names after SKELETON', () => {
+    expect(labels(complete(DEMO.replace('ANIM_IDLE=DELAY 0.3;', 'ANIM_IDLE=DELAY 0.3;R|')))).toEqual(['DELAY', 'ROW', 'SKELETON']);
+    expect(labels(complete(DEMO.replace('SKELETON SKELETON_STAND\nANIM_IDLE_1', 'SKELETON SK|\nANIM_IDLE_1')))).toEqual(['SKELETON_STAND']);
+  });
+  it('offers SIZE and ORIGINX in CONFIG, and BODYPARTS names in a skeleton', () => {
+    expect(labels(complete(DEMO.replace('CONFIG=SIZE 24,40;', 'CONFIG=SIZE 24,40;O|')))).toEqual(['SIZE', 'ORIGINX']);
+    const r = labels(complete(DEMO.replace('SKELETON_STAND=WISP 13,24;', 'SKELETON_STAND=WISP 13,24;T|')));
+    expect(r).toEqual(expect.arrayContaining(['TORSO', 'TAIL', 'HEADGEAR', 'HELD_ITEM']));
+  });
+  it('offers nothing inside numbers or comments', () => {
+    expect(complete(DEMO.replace('HEAD 6,13;', 'HEAD 6|,13;'))).toBeNull();
+    expect(complete('# a comment|\n')).toBeNull();
+  });
+});
+
+describe('colouring', () => {
+  it('follows the core: a # line reached through a continuation is value, a # line alone a comment', () => {
+    const doc = '# real\nANIM_A_1=\\\n# 1,2\n';
+    const state = stateOf(doc);
+    const ranges = adlDecorations(state.field(adlField), 0, doc.length).map((r) => ({
+      text: doc.slice(r.from, r.to), cls: (r.value.spec as { class: string }).class,
+    }));
+    expect(ranges).toContainEqual({ text: '# real', cls: 'cm-adl-comment' });
+    expect(ranges.filter((r) => r.cls === 'cm-adl-comment')).toHaveLength(1);
+    expect(ranges).toContainEqual({ text: '1', cls: 'cm-adl-number' });
+    expect(ranges).toContainEqual({ text: 'ANIM_A_1', cls: 'cm-adl-frame' });
+  });
+  it('tells keys, reserved words, joints, numbers and references apart', () => {
+    const doc = DEMO;
+    const ranges = adlDecorations(stateOf(doc).field(adlField), 0, doc.length);
+    const cls = (text: string) => new Set(ranges.filter((r) => doc.slice(r.from, r.to) === text).map((r) => (r.value.spec as { class: string }).class));
+    expect(cls('CONFIG')).toEqual(new Set(['cm-adl-reserved']));
+    expect(cls('ORIGINX')).toEqual(new Set(['cm-adl-word']));
+    expect(cls('SKELETON_STAND')).toEqual(new Set(['cm-adl-skeleton', 'cm-adl-ref']));
+    expect(cls('ANIM_WALK')).toEqual(new Set(['cm-adl-anim']));
+    expect(cls('ANIM_WALK_3')).toEqual(new Set(['cm-adl-frame']));
+    expect(cls('LEG_FRONT')).toEqual(new Set(['cm-adl-joint']));
+    expect(cls('demo/kit/kit_')).toEqual(new Set(['cm-adl-path']));
+  });
+});
+
+describe('joint hover', () => {
+  it('tells where a joint sits in the frame on stage', () => {
+    const doc = stateOf(DEMO).field(adlField);
+    const at = DEMO.indexOf('HEAD 0,17') + 1;
+    const rest = jointInfo(doc, at, { kind: 'skeleton', skeleton: 'SKELETON_STAND' });
+    expect(rest?.lines).toEqual([
+      'HEAD in the rest pose of SKELETON_STAND:',
+      'joint at 0,17 from the origin (y up)',
+      'frame pixel column 28, row 38 (from the top)',
+      'image top-left at 22,25; anchor 6,13',
+    ]);
+    // In ANIM_IDLE frame 3 the head moved down one pixel.
+    const moved = jointInfo(doc, at, { kind: 'animation', animation: 'ANIM_IDLE', frame: 3 });
+    expect(moved?.lines[1]).toBe('joint at 0,16 from the origin (y up)');
+    // A frame piece's joint name works too; a number does not.
+    const inFrame = DEMO.indexOf('ANIM_IDLE_2=WISP') + 'ANIM_IDLE_2='.length + 1;
+    expect(jointInfo(doc, inFrame, { kind: 'skeleton', skeleton: 'SKELETON_STAND' })?.lines[0]).toContain('WISP');
+    expect(jointInfo(doc, DEMO.indexOf('HEAD 0,17') + 6, null)).toBeNull();
+  });
+});
