@@ -119,21 +119,19 @@ class ParsedPiece implements Piece {
     readonly from: number,
     readonly to: number,
     private readonly map: TextMap,
-    /** Offsets from `from`: the first space (-1 for a bare name), the input's start and end, its comma. */
+    /** The first space, from `from` (-1 for a bare name). */
     private readonly sp: number,
-    private readonly inStart: number,
-    private readonly inEnd: number,
+    /** The input's comma, from the input's start (-1 unless ivec2). */
     private readonly comma: number,
-    /** For an empty piece of a non-empty value: the `;` next to it. */
-    private readonly emptyMark: Span | null,
+    inStart: number,
+    inEnd: number,
   ) {
     let ix = 0, iy = 0, bad = 0;
-    const at = from + inStart;
     if (sp < 0) this.kind = 'none';
     else if (comma >= 0) {
       this.kind = 'ivec2';
-      ix = parseInt32(value, at, at + comma);
-      iy = parseInt32(value, at + comma + 1, from + inEnd);
+      ix = parseInt32(value, inStart, inStart + comma);
+      iy = parseInt32(value, inStart + comma + 1, inEnd);
       if (Number.isNaN(ix)) {
         ix = 0;
         bad |= 1;
@@ -142,10 +140,23 @@ class ParsedPiece implements Piece {
         iy = 0;
         bad |= 2;
       }
-    } else this.kind = isFloat(value, at, from + inEnd) ? 'float' : 'string';
+    } else this.kind = isFloat(value, inStart, inEnd) ? 'float' : 'string';
     this.ix = ix;
     this.iy = iy;
     this.bad = bad;
+  }
+
+  /** Where the input starts and ends in the value (recomputed: fewer fields, less memory). */
+  private inStart(): number {
+    let i = this.from + this.sp;
+    while (i < this.to && this.value.charCodeAt(i) === 0x20) i++;
+    return i;
+  }
+
+  private inEnd(start: number): number {
+    let i = start;
+    while (i < this.to && this.value.charCodeAt(i) !== 0x20) i++;
+    return i;
   }
 
   get text(): string {
@@ -162,7 +173,9 @@ class ParsedPiece implements Piece {
   }
 
   get input(): string | null {
-    return this.sp < 0 ? null : this.value.slice(this.from + this.inStart, this.from + this.inEnd);
+    if (this.sp < 0) return null;
+    const a = this.inStart();
+    return this.value.slice(a, this.inEnd(a));
   }
 
   get x(): number {
@@ -174,15 +187,17 @@ class ParsedPiece implements Piece {
   }
 
   get num(): number {
-    return this.kind === 'float' ? toFloat32(this.value.slice(this.from + this.inStart, this.from + this.inEnd)) : NaN;
+    return this.kind === 'float' ? toFloat32(this.input!) : NaN;
   }
 
   get span(): Span {
     return this.map.span(this.from, this.to);
   }
 
+  /** Where to mark a problem: for an empty piece of a non-empty value, the `;` next to it. */
   get mark(): Span {
-    return this.emptyMark ?? this.span;
+    if (this.from < this.to || this.value.length === 0) return this.span;
+    return this.from > 0 ? this.map.span(this.from - 1, this.from) : this.map.span(0, 1);
   }
 
   get nameSpan(): Span {
@@ -190,20 +205,26 @@ class ParsedPiece implements Piece {
   }
 
   get inputSpan(): Span | null {
-    return this.sp < 0 ? null : this.map.span(this.from + this.inStart, this.from + this.inEnd);
+    if (this.sp < 0) return null;
+    const a = this.inStart();
+    return this.map.span(a, this.inEnd(a));
   }
 
   get xSpan(): Span | null {
-    return this.comma < 0 ? null : this.map.span(this.from + this.inStart, this.from + this.inStart + this.comma);
+    if (this.comma < 0) return null;
+    const a = this.inStart();
+    return this.map.span(a, a + this.comma);
   }
 
   get ySpan(): Span | null {
-    return this.comma < 0 ? null : this.map.span(this.from + this.inStart + this.comma + 1, this.from + this.inEnd);
+    if (this.comma < 0) return null;
+    const a = this.inStart();
+    return this.map.span(a + this.comma + 1, this.inEnd(a));
   }
 
   get restSpan(): Span | null {
     if (this.sp < 0) return null;
-    let r = this.from + this.inEnd;
+    let r = this.inEnd(this.inStart());
     while (r < this.to && this.value.charCodeAt(r) === 0x20) r++;
     return r < this.to ? this.map.span(r, this.to) : null;
   }
@@ -213,15 +234,13 @@ function makePiece(v: string, from: number, to: number, map: TextMap): Piece {
   // Scan by hand within the piece: indexOf could run on through every later piece.
   let sp = from;
   while (sp < to && v.charCodeAt(sp) !== 0x20) sp++;
-  const emptyMark = from === to && v.length > 0 ? (from > 0 ? map.span(from - 1, from) : map.span(0, 1)) : null;
-  if (sp === to) return new ParsedPiece(v, from, to, map, -1, 0, 0, -1, emptyMark);
+  if (sp === to) return new ParsedPiece(v, from, to, map, -1, -1, to, to);
   // Kotlin's split(Regex(" +")) keeps empty parts; only the first two count.
   let inStart = sp;
   while (inStart < to && v.charCodeAt(inStart) === 0x20) inStart++;
   let inEnd = inStart;
   while (inEnd < to && v.charCodeAt(inEnd) !== 0x20) inEnd++;
-  const comma = ivec2Comma(v, inStart, inEnd);
-  return new ParsedPiece(v, from, to, map, sp - from, inStart - from, inEnd - from, comma, emptyMark);
+  return new ParsedPiece(v, from, to, map, sp - from, ivec2Comma(v, inStart, inEnd), inStart, inEnd);
 }
 
 /** A piece's first UTF-16 unit (NaN when empty), without slicing its text when it can. */
