@@ -3,7 +3,7 @@ import { encodeApng, type ApngOptions } from './apng.ts';
 import { composeFrame, type ComposeOptions, type PartImages } from './compose.ts';
 import { encodeGif, type GifOptions } from './gif.ts';
 import type { RgbaImage } from './image.ts';
-import { frameSeconds } from './layout.ts';
+import { frameNumbers, frameSeconds } from './layout.ts';
 import type { AdlModel } from './model.ts';
 
 export { apngDelay, encodeApng, type ApngOptions } from './apng.ts';
@@ -25,8 +25,9 @@ export function exportAnimation(model: AdlModel, animation: string, images: Part
   if (anim.frameCount < 1) return { ok: false, error: `${animation} has no frames` };
   if (model.frameWidth <= 0 || model.frameHeight <= 0) return { ok: false, error: 'the frame size is unknown (CONFIG SIZE is missing or invalid)' };
   if (!anim.skeleton || !model.skeletons.has(anim.skeleton)) return { ok: false, error: `${animation} has no usable SKELETON` };
+  if (anim.frames.size < anim.frameCount) return { ok: false, error: `${animation} has missing frames (the game would refuse this file)` };
   const frames: RgbaImage[] = [];
-  for (let n = 1; n <= anim.frameCount; n++) {
+  for (const n of frameNumbers(anim)) {
     const frame = composeFrame(model, { kind: 'animation', animation, frame: n }, images, options);
     if (!frame) return { ok: false, error: `frame ${n} of ${animation} cannot be built` };
     frames.push(frame);

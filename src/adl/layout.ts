@@ -1,4 +1,4 @@
-import { HELD_ITEM, type AdlModel, type Part } from './model.ts';
+import { HELD_ITEM, type AdlModel, type Animation, type Part } from './model.ts';
 
 /** What to lay out: an animation's frame, or a skeleton in its rest pose. */
 export type View =
@@ -104,6 +104,14 @@ export function listViews(model: AdlModel): View[] {
   }
   for (const s of model.skeletons.keys()) views.push({ kind: 'skeleton', skeleton: s });
   return views;
+}
+
+/**
+ * The numbers of an animation's frames that exist, ascending (1..frameCount in a file the game
+ * loads). Loop over these, never 1..frameCount: a stray key can make frameCount 2^31 - 1.
+ */
+export function frameNumbers(anim: Animation): number[] {
+  return [...anim.frames.keys()].sort((a, b) => a - b);
 }
 
 /** How long the game holds each frame of an animation, in seconds. */

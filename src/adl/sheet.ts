@@ -1,7 +1,7 @@
 import { blendOnto, visibleSpans, type PartImages } from './compose.ts';
 import { blankImage, type RgbaImage } from './image.ts';
 import { hashMapOrder } from './javaorder.ts';
-import { layoutFrame } from './layout.ts';
+import { frameNumbers, layoutFrame } from './layout.ts';
 import type { AdlModel } from './model.ts';
 
 /** Largest sheet side the exporter builds (a TGA stores 16-bit sizes). */
@@ -49,7 +49,7 @@ export function sheetFrameOrder(model: AdlModel): SheetFrame[] {
   for (const name of hashMapOrder(model.animations.keys())) {
     const anim = model.animations.get(name)!;
     if (anim.row === null || anim.skeleton === null) continue;
-    for (let n = 1; n <= anim.frameCount; n++) {
+    for (const n of frameNumbers(anim)) {
       const key = `${name}_${n}`;
       byKey.set(key, { key, animation: name, frame: n, x: (n - 1) * model.frameWidth, y: (anim.row - 1) * model.frameHeight });
     }

@@ -1,6 +1,7 @@
 import type { AdlDocument, Animation } from '../model.ts';
 import type { PropEntry } from '../properties.ts';
 import type { Span } from '../span.ts';
+import { frameNumbers } from '../layout.ts';
 import { done, fail, mapOffset, type EditResult, type TextChange } from './changes.ts';
 import { emptySeparator, entryLines, indentOf, lineEnding, lineStart, separatorOf } from './text.ts';
 
@@ -21,7 +22,9 @@ export function keyDigits(entry: PropEntry): Span {
 /** Changes giving frames lo..hi of an animation the number m + delta: only the key digits. */
 export function renumberChanges(doc: AdlDocument, anim: string, lo: number, hi: number, delta: number): TextChange[] {
   const changes: TextChange[] = [];
-  for (let m = lo; m <= hi; m++) {
+  const animation = doc.model.animations.get(anim.toUpperCase());
+  const numbers = animation ? frameNumbers(animation).filter((m) => m >= lo && m <= hi) : [];
+  for (const m of numbers) {
     for (const e of frameEntries(doc, anim, m)) changes.push({ ...keyDigits(e), insert: String(m + delta) });
   }
   return changes;

@@ -91,10 +91,14 @@ function pieceFix(doc: AdlDocument, d: Diagnostic): QuickFix[] {
   }
 }
 
+const MAX_INSERTED_FRAMES = 256;
+
 function frameMissingFix(doc: AdlDocument, d: Diagnostic): QuickFix[] {
   for (const anim of doc.model.animations.values()) {
     const at = (anim.frames.get(anim.frameCount)?.entry ?? anim.entry).keySpan;
     if (!same(d, at)) continue;
+    // Thousands of missing frames mean a stray frame number, not frames to write.
+    if (anim.frameCount - anim.frames.size > MAX_INSERTED_FRAMES) return [];
     const missing: number[] = [];
     for (let n = 1; n <= anim.frameCount; n++) if (!anim.frames.has(n)) missing.push(n);
     if (missing.length === 0) continue;
