@@ -81,7 +81,8 @@ export async function startApp(parent: HTMLElement): Promise<void> {
     const stale = stage.drawn?.stale ?? false;
     const notes: string[] = [];
     if (st.refused) notes.push(`The game would refuse this file (${errors} error${errors === 1 ? '' : 's'}, see Problems). The stage shows what the text still defines.`);
-    if (stale) notes.push(`${res.title} cannot be built from the text right now; showing the last frame that could.`);
+    if (stage.tooLarge) notes.push('This frame is too large to preview live (over 2048 × 2048 pixels).');
+    else if (stale) notes.push(`${res.title} cannot be built from the text right now; showing the last frame that could.`);
     shell.stageBanner.hidden = notes.length === 0;
     shell.stageBanner.textContent = notes.join(' ');
     shell.stageBanner.classList.toggle('error', st.refused);

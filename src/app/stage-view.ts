@@ -25,6 +25,9 @@ export interface Drawn {
   textVersion: number;
 }
 
+/** Frames above this many pixels (2048 × 2048) are not recomposed live. */
+export const MAX_LIVE_PIXELS = 2048 * 2048;
+
 export class StageView {
   private renderer: StageRenderer | null = null;
   private viewport: Viewport = { width: 1, height: 1, dpr: 1 };
@@ -32,7 +35,10 @@ export class StageView {
   private panStart: UiState['camera'] | null = null;
   private pointerDownAt: { x: number; y: number } | null = null;
   drawn: Drawn | null = null;
-  /** Ms timestamp (performance.now) of the last draw, for benchmarks. */
+  /** The text defines a frame too large to recompose on every keystroke. */
+  tooLarge = false;
+  /** Ms timestamps (performance.now) of the first and the last draw, for benchmarks. */
+  firstDrawAt = 0;
   lastDrawAt = 0;
 
   constructor(
@@ -118,7 +124,8 @@ export class StageView {
     const res = this.resolved();
     const geometry = geometryOf(model);
     let composed = null;
-    if (res.view && geometry) {
+    this.tooLarge = geometry !== null && geometry.frameWidth * geometry.frameHeight > MAX_LIVE_PIXELS;
+    if (res.view && geometry && !this.tooLarge) {
       composed = composeForDisplay(model, res.view, studio.partImages,
         { checker: s.checker, headroom: s.frameBox, cell: Math.max(1, Math.round(12 / s.camera.level)) },
         { flip: s.flip, count: res.count, onion: s.onion ? { range: s.onionRange, opacity: s.onionOpacity, loop: s.loop } : null });
@@ -138,6 +145,7 @@ export class StageView {
     const d = this.drawn;
     r.draw(this.sceneOf(d, s, studio.refused));
     this.lastDrawAt = performance.now();
+    if (!this.firstDrawAt) this.firstDrawAt = this.lastDrawAt;
   }
 
   private sceneOf(d: Drawn, s: UiState, refused: boolean): StageScene {

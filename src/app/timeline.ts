@@ -12,6 +12,8 @@ import { mountOnion } from './toolbar.ts';
 import type { Ui, UiState } from './ui.ts';
 
 const THUMB_HEIGHT = 60;
+/** Thumbnails drawn at most; a long animation gets a note for the rest. */
+const MAX_THUMBS = 48;
 
 export function mountTimeline(el: HTMLElement, ui: Ui, commands: Commands, onPick: (value: string, model: AdlModel) => void) {
   const select = h('select', { id: 'anim-select', class: 'select select-wide' });
@@ -94,7 +96,7 @@ export function mountTimeline(el: HTMLElement, ui: Ui, commands: Commands, onPic
     }
     const model = studio.doc.model;
     const items: HTMLElement[] = [];
-    for (let n = 1; n <= res.count; n++) {
+    for (let n = 1; n <= Math.min(res.count, MAX_THUMBS); n++) {
       const v = withFrame(view, n);
       const c = composeForDisplay(model, v, studio.partImages, { checker: s.checker, headroom: false, cell: 4 }, { flip: s.flip, onion: null, count: res.count });
       const canvas = h('canvas', { class: 'thumb', 'aria-hidden': 'true' });
@@ -118,6 +120,7 @@ export function mountTimeline(el: HTMLElement, ui: Ui, commands: Commands, onPic
       thumbs.push(b);
       items.push(b);
     }
+    if (res.count > MAX_THUMBS) items.push(h('span', { class: 'strip-empty', text: `+${res.count - MAX_THUMBS} more frames (step with , and .)` }));
     strip.replaceChildren(...items);
   }
 

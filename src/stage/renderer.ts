@@ -1,7 +1,7 @@
 // The PixiJS stage: one nearest-neighbour sprite showing the CPU-composited frame, and overlays
 // drawn in device pixels. Rendering happens on demand, never on a free-running ticker.
 import 'pixi.js/unsafe-eval';
-import { autoDetectRenderer, BufferImageSource, Container, Graphics, Sprite, Texture, type Renderer } from 'pixi.js';
+import { autoDetectRenderer, BufferImageSource, Container, Sprite, Texture, type Renderer } from 'pixi.js';
 import type { RgbaImage } from '../adl/image.ts';
 import type { FrameLayout } from '../adl/layout.ts';
 import { displayColumn, framePixel, frameToDevice, type FrameGeometry, type ViewTransform } from './coords.ts';
@@ -36,14 +36,14 @@ export const GRID_MIN_ZOOM = 6;
 export class StageRenderer {
   private readonly root = new Container();
   private readonly sprite = new Sprite();
-  private readonly lines = new Graphics();
+  private readonly lines = new RectLayer();
   private source: BufferImageSource | null = null;
   private dpr = 1;
   /** Counts draws; the test hook and benchmarks watch it. */
   draws = 0;
 
   private constructor(readonly renderer: Renderer) {
-    this.root.addChild(this.sprite, this.lines);
+    this.root.addChild(this.sprite, this.lines.container);
   }
 
   static async create(width: number, height: number, dpr: number): Promise<StageRenderer> {
@@ -111,44 +111,40 @@ export class StageRenderer {
 
   private drawOverlays(scene: StageScene, leftCol: number) {
     const { transform: t, geometry: g, overlays: o } = scene;
-    const z = t.zoom, gl = this.lines;
-    gl.clear();
+    const z = t.zoom, r = this.lines;
+    r.begin();
     const x0 = t.offsetX + leftCol * z, y0 = t.offsetY, w = g.frameWidth * z, h = g.frameHeight * z;
     if (o.grid && z >= GRID_MIN_ZOOM) {
-      for (let c = 1; c < g.frameWidth; c++) gl.rect(x0 + c * z, y0, 1, h);
-      for (let r = 1; r < g.frameHeight; r++) gl.rect(x0, y0 + r * z, w, 1);
-      gl.fill({ color: 0xffffff, alpha: 0.07 });
+      for (let c = 1; c < g.frameWidth; c++) r.rect(x0 + c * z, y0, 1, h, 0xffffff, 0.07);
+      for (let k = 1; k < g.frameHeight; k++) r.rect(x0, y0 + k * z, w, 1, 0xffffff, 0.07);
     }
     if (o.frameBox) {
+      const colour = scene.refused ? BORDER_REFUSED : BORDER;
       // A ring just outside the frame, so it never covers a frame pixel.
-      ring(gl, x0 - 1, y0 - 1, w + 2, h + 2);
-      gl.fill({ color: scene.refused ? BORDER_REFUSED : BORDER });
+      r.ring(x0 - 1, y0 - 1, w + 2, h + 2, colour, 1);
       // Ticks outside the frame where the headroom meets the SIZE area.
-      const tick = Math.max(4, Math.min(10, z * 2));
+      const tick = Math.max(4, Math.min(10, z * 2)), tickColour = scene.refused ? BORDER_REFUSED : 0x7a86a0;
       for (const col of [16, g.frameWidth - 16]) {
         const x = t.offsetX + (t.flip ? displayColumn(col, t) + 1 : col) * z;
-        gl.rect(x, y0 - 1 - tick, 1, tick);
+        r.rect(x, y0 - 1 - tick, 1, tick, tickColour, 1);
       }
-      for (const side of [x0 - 1 - tick, x0 + w + 1]) gl.rect(side, y0 + 16 * z, tick, 1);
-      gl.fill({ color: scene.refused ? BORDER_REFUSED : 0x7a86a0 });
+      for (const side of [x0 - 1 - tick, x0 + w + 1]) r.rect(side, y0 + 16 * z, tick, 1, tickColour, 1);
     }
     if (o.origin) {
       const p = frameToDevice(framePixel(g.originX, g.frameHeight - 1), t);
-      const cx = p.x + z / 2, by = y0 + h + 3, s = Math.max(4, Math.min(9, z));
-      gl.poly([cx, by, cx - s, by + s, cx + s, by + s]).fill({ color: ACCENT });
-      if (z >= 4) {
-        ring(gl, p.x, p.y, z, z);
-        gl.fill({ color: ACCENT, alpha: 0.9 });
-      }
+      // A small stepped arrow under the origin column, pointing up at it.
+      const cx = p.x + Math.floor(z / 2), by = y0 + h + 3, s = Math.max(3, Math.min(8, z));
+      for (let i = 0; i < s; i++) r.rect(cx - i, by + i, 2 * i + 1, 1, ACCENT, 1);
+      if (z >= 4) r.ring(p.x, p.y, z, z, ACCENT, 0.9);
     }
     if (o.joints && scene.layout) {
-      const r = Math.max(2, Math.min(5, Math.floor(z / 2)));
+      const k = Math.max(2, Math.min(5, Math.floor(z / 2)));
       for (const j of scene.layout.joints) {
         const p = frameToDevice(framePixel(j.col, j.row), t);
         const cx = Math.floor(p.x + z / 2), cy = Math.floor(p.y + z / 2);
         const selected = j.part !== null && j.part.name === scene.selectedPart;
-        gl.rect(cx - r - 1, cy - r - 1, 2 * r + 3, 2 * r + 3).fill({ color: 0x0b0d12, alpha: 0.85 });
-        gl.rect(cx - r, cy - r, 2 * r + 1, 2 * r + 1).fill({ color: selected ? ACCENT : j.part ? JOINT : JOINT_EMPTY });
+        r.rect(cx - k - 1, cy - k - 1, 2 * k + 3, 2 * k + 3, 0x0b0d12, 0.85);
+        r.rect(cx - k, cy - k, 2 * k + 1, 2 * k + 1, selected ? ACCENT : j.part ? JOINT : JOINT_EMPTY, 1);
       }
     }
     if (scene.selectionBox) {
@@ -156,9 +152,9 @@ export class StageRenderer {
       const b = scene.selectionBox;
       const a = frameToDevice(framePixel(b.left, b.top), t);
       const c = frameToDevice(framePixel(b.left + b.width - 1, b.top), t);
-      ring(gl, Math.min(a.x, c.x) - 1, a.y - 1, b.width * z + 2, b.height * z + 2);
-      gl.fill({ color: ACCENT, alpha: 0.9 });
+      r.ring(Math.min(a.x, c.x) - 1, a.y - 1, b.width * z + 2, b.height * z + 2, ACCENT, 0.9);
     }
+    r.end();
   }
 
   destroy(): void {
@@ -166,7 +162,49 @@ export class StageRenderer {
   }
 }
 
-/** A one-device-pixel rectangle outline as four filled strips (crisp, unlike a stroke). */
-function ring(gl: Graphics, x: number, y: number, w: number, h: number) {
-  gl.rect(x, y, w, 1).rect(x, y + h - 1, w, 1).rect(x, y + 1, 1, h - 2).rect(x + w - 1, y + 1, 1, h - 2);
+/**
+ * Overlays are axis-aligned rectangles in device pixels, drawn as tinted white sprites: crisp,
+ * batched, and without PixiJS's Graphics (and its tessellator) in the start-up bundle.
+ */
+class RectLayer {
+  readonly container = new Container();
+  private used = 0;
+
+  begin(): void {
+    this.used = 0;
+  }
+
+  rect(x: number, y: number, w: number, h: number, tint: number, alpha: number): void {
+    if (w <= 0 || h <= 0) return;
+    let s = this.container.children[this.used] as Sprite | undefined;
+    if (!s) {
+      s = new Sprite(Texture.WHITE);
+      this.container.addChild(s);
+    }
+    this.used++;
+    s.visible = true;
+    s.position.set(x, y);
+    s.setSize(w, h);
+    s.tint = tint;
+    s.alpha = alpha;
+  }
+
+  /** A one-device-pixel outline as four strips (crisp, unlike a stroke). */
+  ring(x: number, y: number, w: number, h: number, tint: number, alpha: number): void {
+    this.rect(x, y, w, 1, tint, alpha);
+    this.rect(x, y + h - 1, w, 1, tint, alpha);
+    this.rect(x, y + 1, 1, h - 2, tint, alpha);
+    this.rect(x + w - 1, y + 1, 1, h - 2, tint, alpha);
+  }
+
+  /** Hides the sprites this frame did not use. */
+  end(): void {
+    const kids = this.container.children;
+    for (let i = this.used; i < kids.length; i++) kids[i]!.visible = false;
+  }
+
+  clear(): void {
+    this.begin();
+    this.end();
+  }
 }

@@ -1,0 +1,104 @@
+// Measures what a user feels: keystroke-to-stage latency (demo and a 5,000-line file), time from
+// navigation to the first drawn frame, and the gzipped JavaScript loaded at start. Writes
+// bench/editor.json. Figures, not pass/fail: the goals are p95 < 16 ms, < 1 s, < 350 KB.
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { gzipSync } from 'node:zlib';
+import { test, type Page } from '@playwright/test';
+import { demoText } from '../support/core.ts';
+import { editorContent, hook, openStudio, pause } from '../support/studio.ts';
+
+const results: Record<string, unknown> = { date: new Date().toISOString(), machine: `${process.platform} ${process.arch}, Chromium (software GL)` };
+
+function stats(ms: number[]) {
+  const s = [...ms].sort((a, b) => a - b);
+  const q = (p: number) => s[Math.min(s.length - 1, Math.floor(p * s.length))]!;
+  const r = (v: number) => Math.round(v * 100) / 100;
+  return { n: s.length, p50: r(q(0.5)), p95: r(q(0.95)), max: r(s[s.length - 1]!), mean: r(s.reduce((a, b) => a + b, 0) / s.length) };
+}
+
+/** A valid ADL of about `lines` lines: the demo plus generated animations of 8 frames each. */
+function bigAdl(lines: number): string {
+  const out = [demoText().trimEnd()];
+  let n = out[0]!.split('\n').length;
+  for (let a = 0; n < lines; a++) {
+    const name = 'ANIM_' + [a % 26, Math.floor(a / 26) % 26, Math.floor(a / 676) % 26].map((k) => String.fromCharCode(65 + k)).join('');
+    out.push(`${name}=DELAY 0.1;ROW ${a + 4};SKELETON SKELETON_STAND`);
+    for (let f = 1; f <= 8; f++) out.push(`${name}_${f}=LEG_FRONT ${f % 3},0;LEG_BACK -${f % 2},0;ALL 0,${f % 2}`);
+    n += 9;
+  }
+  return out.join('\n') + '\n';
+}
+
+/** Types `count` keystrokes at the cursor (alternating a digit and Backspace) and times each to the stage draw. */
+async function typeAndTime(page: Page, count: number): Promise<number[]> {
+  await page.evaluate(() => {
+    const w = window as unknown as { __keyAt: number };
+    document.addEventListener('keydown', (e) => { w.__keyAt = e.timeStamp; }, { capture: true });
+  });
+  const out: number[] = [];
+  for (let i = 0; i < count; i++) {
+    const before = await hook(page, 'draws');
+    await page.keyboard.press(i % 2 === 0 ? '1' : 'Backspace');
+    await page.waitForFunction((b) => (window.__adlStudio?.draws() ?? 0) > b, before);
+    out.push(await page.evaluate(() => window.__adlStudio!.lastDrawAt() - (window as unknown as { __keyAt: number }).__keyAt));
+  }
+  return out;
+}
+
+test('startup: first drawn frame and JavaScript loaded at start', async ({ browser }) => {
+  const firsts: number[] = [];
+  let js: { url: string; bytes: number; gzip: number }[] = [];
+  for (let i = 0; i < 5; i++) {
+    const context = await browser.newContext();
+    const page = await context.newPage();
+    const scripts: Promise<{ url: string; bytes: number; gzip: number }>[] = [];
+    page.on('response', (r) => {
+      if (r.request().resourceType() === 'script') {
+        scripts.push(r.body().then((b) => ({ url: new URL(r.url()).pathname, bytes: b.length, gzip: gzipSync(b, { level: 9 }).length })));
+      }
+    });
+    await page.goto('./');
+    await page.waitForFunction(() => (window.__adlStudio?.firstDrawAt() ?? 0) > 0);
+    firsts.push(await hook(page, 'firstDrawAt'));
+    await page.waitForLoadState('networkidle');
+    js = await Promise.all(scripts);
+    await context.close();
+  }
+  results.firstFrameMs = stats(firsts);
+  results.startupJs = { files: js.sort((a, b) => b.gzip - a.gzip), totalBytes: js.reduce((a, b) => a + b.bytes, 0), totalGzip: js.reduce((a, b) => a + b.gzip, 0) };
+});
+
+test('keystroke to stage on the demo', async ({ page }) => {
+  await openStudio(page);
+  await pause(page);
+  await editorContent(page).locator('.cm-line', { hasText: 'ANIM_IDLE_2=WISP 0,1;TAIL 0,1' }).click();
+  await page.keyboard.press('End');
+  await typeAndTime(page, 10); // warm-up
+  results.keystrokeDemoMs = stats(await typeAndTime(page, 120));
+});
+
+test('keystroke to stage on a 5,000-line file', async ({ page, context }) => {
+  const text = bigAdl(5000);
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  await openStudio(page);
+  await pause(page);
+  await editorContent(page).click();
+  // Pasted, as a user would bring a big file in (typing 200 KB would take minutes).
+  await page.evaluate((t) => navigator.clipboard.writeText(t), text);
+  await page.keyboard.press('Control+a');
+  const pasteAt = Date.now();
+  await page.keyboard.press('Control+v');
+  await page.waitForFunction((n) => window.__adlStudio!.text().length === n, text.length);
+  results.paste5000Ms = Date.now() - pasteAt;
+  await page.keyboard.press('Control+End');
+  await page.keyboard.press('ArrowUp');
+  await page.keyboard.press('End');
+  await typeAndTime(page, 6);
+  results.keystroke5000Ms = { lines: text.split('\n').length - 1, ...stats(await typeAndTime(page, 60)) };
+});
+
+test.afterAll(() => {
+  mkdirSync('bench', { recursive: true });
+  writeFileSync('bench/editor.json', JSON.stringify(results, null, 2) + '\n');
+  console.log(JSON.stringify({ ...results, startupJs: { ...(results.startupJs as object), files: undefined } }, null, 2));
+});

@@ -1,0 +1,13 @@
+// The editor benchmark: a separate Playwright run (not part of the test suite) against the built
+// app. Run: npx vite build && npx playwright test -c e2e/bench/playwright.config.ts
+import { defineConfig } from '@playwright/test';
+import base from '../../playwright.config.ts';
+
+export default defineConfig({
+  ...base,
+  testDir: '.',
+  testMatch: '*.bench.ts',
+  fullyParallel: false,
+  workers: 1,
+  timeout: 180000,
+});
