@@ -115,6 +115,7 @@ const WARNINGS: Row[] = [
   { bullet: 'more', name: 'a byte-order mark before a blank line', text: '\ufeff\n' + VALID, code: 'byte-order-mark', marked: '\ufeff' },
   { bullet: 'more', name: 'HEAD twice in a skeleton', text: variant({ 4: 'SKELETON_STAND=HEAD 0,32;TORSO 0,22;HEAD 0,30' }), code: 'joint-duplicate', marked: 'HEAD', after: '0,22' },
   { bullet: 'more', name: 'text after the vector', text: variant({ 3: 'BODYPARTS=HEAD 11,11 (the face);TORSO 10,4' }), code: 'piece-extra-text', marked: '(the face)' },
+  { bullet: 'more', name: 'a tab after ";" keeps the name from matching', text: variant({ 4: 'SKELETON_STAND=HEAD 0,32;\tTORSO 0,22' }), code: 'name-whitespace', marked: '\tTORSO' },
   { bullet: 'more', name: 'an unused key', text: variant({}, 'NOTE=hello'), code: 'key-unused', marked: 'NOTE' },
   { bullet: 'more', name: 'an unused skeleton', text: variant({}, 'SKELETON_SIT=HEAD 0,20'), code: 'key-unused', marked: 'SKELETON_SIT' },
 ];

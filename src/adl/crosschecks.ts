@@ -63,7 +63,7 @@ export function crossChecks(model: AdlModel, sink: DiagnosticSink): void {
   const skeletonsKnown = model.animations.size > 0 && [...model.animations.values()].every((a) => a.skeleton !== null);
   for (const part of model.parts) {
     if (skeletonsKnown && part.name === part.name.toUpperCase() && !jointsUsed.has(part.name)) {
-      sink.add('bodypart-unused', part.piece.nameSpan, `${part.name} is in BODYPARTS but no skeleton used by an animation has this joint, so it is never drawn.`);
+      sink.add('bodypart-unused', part.piece.nameSpan, `${printable(part.name)} is in BODYPARTS but no skeleton used by an animation has this joint, so it is never drawn.`);
     }
   }
 }

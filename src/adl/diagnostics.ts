@@ -10,6 +10,8 @@ export interface Diagnostic {
   message: string;
   from: number;
   to: number;
+  /** What the problem is about, where the code alone does not say (the missing key's name). */
+  subject?: string;
 }
 
 /** Every diagnostic the core can report, with its severity. Errors are what the game refuses. */
@@ -63,6 +65,7 @@ export const DIAGNOSTIC_CODES = {
   'joint-named-all': 'warning',
   'joint-duplicate': 'warning',
   'piece-extra-text': 'warning',
+  'name-whitespace': 'warning',
   'key-unused': 'info',
 } as const satisfies Record<string, Severity>;
 
@@ -74,11 +77,13 @@ export class DiagnosticSink {
   private readonly seen = new Set<string>();
 
   /** Adds a diagnostic; the same code on the same range is reported once (`;;` is one slip). */
-  add(code: DiagnosticCode, span: Span, message: string): void {
+  add(code: DiagnosticCode, span: Span, message: string, subject?: string): void {
     const id = `${code}@${span.from}:${span.to}`;
     if (this.seen.has(id)) return;
     this.seen.add(id);
-    this.list.push({ severity: DIAGNOSTIC_CODES[code], code, message, from: span.from, to: span.to });
+    const d: Diagnostic = { severity: DIAGNOSTIC_CODES[code], code, message, from: span.from, to: span.to };
+    if (subject !== undefined) d.subject = subject;
+    this.list.push(d);
   }
 
   get hasError(): boolean {

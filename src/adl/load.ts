@@ -102,7 +102,7 @@ function checkReserved(entries: PropEntry[], exact: Map<string, PropEntry>, sink
     const bom = text.charCodeAt(0) === 0xfeff ? entries.find((e) => e.index === 0 && e.key === '\ufeff' + name) : undefined;
     if (bom) {
       sink.add('missing-reserved-key', bom.keySpan,
-        `The file starts with an invisible byte-order mark, so the game reads this key as "\\ufeff${name}" and finds no ${name}. Save the file as UTF-8 without BOM.`);
+        `The file starts with an invisible byte-order mark, so the game reads this key as "\\ufeff${name}" and finds no ${name}. Save the file as UTF-8 without BOM.`, name);
       continue;
     }
     const where = placeForMissing(entries, name);
@@ -110,7 +110,7 @@ function checkReserved(entries: PropEntry[], exact: Map<string, PropEntry>, sink
       ? ' List every body-part image with its anchor, e.g. BODYPARTS=HEAD 11,11;TORSO 10,4 (older files without BODYPARTS no longer load).'
       : name === 'CONFIG' ? ' Add e.g. CONFIG=SIZE 48,56;ORIGINX 29.'
       : name === 'EXTENSION' ? ' Add e.g. EXTENSION=.tga.' : ' Add e.g. SPRITESHEET=mods/basegame/sprites/name/name_.';
-    sink.add('missing-reserved-key', where, `${name} is missing: the game refuses a file without it.${hint}`);
+    sink.add('missing-reserved-key', where, `${name} is missing: the game refuses a file without it.${hint}`, name);
   }
   if (text.charCodeAt(0) === 0xfeff && !sinkHasBomError(sink)) {
     sink.add('byte-order-mark', { from: 0, to: Math.min(1, text.length) },

@@ -16,6 +16,10 @@ export function checkVectorPiece(p: Piece, isLast: boolean, label: string | (() 
         `The number is too large: the game reads whole numbers only from -2147483648 to 2147483647 and fails to load this file.`);
       return false;
     }
+    if (/\s/.test(p.name)) {
+      sink.add('name-whitespace', p.nameSpan,
+        `"${printable(p.name)}" contains a tab or other blank, which the game keeps as part of the name, so it never matches. Remove it.`);
+    }
     if (p.restSpan) {
       sink.add('piece-extra-text', p.restSpan,
         `The game ignores this text after "${p.name} ${p.input}". Remove it, or put it in a comment line.`);
@@ -24,7 +28,11 @@ export function checkVectorPiece(p: Piece, isLast: boolean, label: string | (() 
   }
   const what = typeof label === 'string' ? label : label();
   if (p.text === '') {
-    const where = isLast ? 'a trailing ";"' : 'two ";" in a row';
+    if (isLast && p.from === 0) {
+      sink.add('empty-piece', p.mark, `${what} is empty: the game fails to load this file. Give it at least one NAME x,y.`);
+      return false;
+    }
+    const where = isLast ? 'a trailing ";"' : p.from === 0 ? 'a ";" at the start' : 'two ";" in a row';
     sink.add('empty-piece', p.mark,
       `Empty piece in ${what} from ${where}: the game fails to load this file. Remove the extra ";".`);
     return false;

@@ -130,7 +130,7 @@ export function quickFixes(doc: AdlDocument, d: Diagnostic, options: QuickFixOpt
     fixes = e ? [{ title: `Write ${e.key.toUpperCase()}`, changes: [{ ...e.keySpan, insert: e.key.toUpperCase() }] }] : [];
   } else if (d.code === 'missing-reserved-key') {
     // The core names the missing key only in its message.
-    fixes = d.message.startsWith('BODYPARTS is missing') ? bodypartsFixes(doc, options.imageSizes) : [];
+    fixes = d.subject === 'BODYPARTS' ? bodypartsFixes(doc, options.imageSizes) : [];
   } else fixes = pieceFix(doc, d);
   return fixes.map((f) => ({ title: f.title, changes: normalizeChanges(f.changes) })).filter((f) => f.changes.length > 0);
 }
