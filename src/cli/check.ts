@@ -1,9 +1,9 @@
-import { inspectModel, inspectProperties, loadAdl, positionDiagnostics, type PositionedDiagnostic } from '../adl/index.ts';
+import { inspectModel, inspectProperties, loadAdl, positionDiagnostics, type AdlDocument, type PositionedDiagnostic } from '../adl/index.ts';
 import { readAdlFile, type CliIo } from './io.ts';
 
 interface FileReport {
   file: string;
-  text: string;
+  doc: AdlDocument;
   diagnostics: PositionedDiagnostic[];
   error: boolean;
 }
@@ -19,7 +19,7 @@ async function readAll(files: string[], io: CliIo): Promise<FileReport[] | null>
       return null;
     }
     const doc = loadAdl(text);
-    reports.push({ file, text, diagnostics: positionDiagnostics(text, doc.diagnostics), error: doc.refused });
+    reports.push({ file, doc, diagnostics: positionDiagnostics(text, doc.diagnostics), error: doc.refused });
   }
   return reports;
 }
@@ -55,10 +55,9 @@ export async function runInspect(args: string[], io: CliIo): Promise<number> {
   }
   const reports = await readAll(files, io);
   if (!reports) return 2;
-  const out = reports.map((r) => {
-    const doc = loadAdl(r.text);
-    return { file: r.file, properties: inspectProperties(doc), model: inspectModel(doc), diagnostics: r.diagnostics };
-  });
+  const out = reports.map((r) => ({
+    file: r.file, properties: inspectProperties(r.doc), model: inspectModel(r.doc), diagnostics: r.diagnostics,
+  }));
   io.stdout(JSON.stringify(out, null, 2) + '\n');
   return reports.some((r) => r.error) ? 1 : 0;
 }
