@@ -44,6 +44,13 @@ test('exposes the named controls the tests and screen readers rely on', async ({
   await expect(page.getByRole('region', { name: 'Problems' })).toBeVisible();
   await expect(page.getByLabel('Cursor position')).toBeAttached();
   await expect(frameCounter(page)).toHaveText(/^\d+ \/ 4$/);
+  // The plain (substring) lookups find exactly one element each.
+  for (const label of ['Animation', 'Frame', 'Zoom', 'Cursor position', 'ADL source', 'Character stage', 'Problems']) {
+    await expect(page.getByLabel(label), label).toHaveCount(1);
+  }
+  await page.getByRole('button', { name: 'Pause' }).click();
+  for (const name of ['Play', 'Previous frame', 'Next frame']) await expect(page.getByRole('button', { name }), name).toHaveCount(1);
+  await expect(page.getByRole('region', { name: 'Problems' }).getByRole('listitem')).toHaveCount(1);
 });
 
 test('has no serious accessibility violations', async ({ page }) => {

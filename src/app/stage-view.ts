@@ -155,7 +155,7 @@ export class StageView {
     if (j && img) selectionBox = { left: j.left, top: j.top, width: img.width, height: img.height };
     return {
       display: d.display, transform: d.transform, geometry: d.geometry, layout: d.layout,
-      overlays: { frameBox: s.frameBox, origin: s.origin, joints: s.joints || s.selectedPart !== null, grid: s.grid },
+      overlays: { frameBox: s.frameBox, origin: s.origin, joints: s.joints, grid: s.grid },
       selectedPart: s.selectedPart, selectionBox, refused,
     };
   }

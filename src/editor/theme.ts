@@ -8,7 +8,7 @@ export const adlTheme = EditorView.theme(
     '.cm-scroller': { fontFamily: 'ui-monospace, "JetBrains Mono", "Cascadia Mono", Menlo, Consolas, monospace', lineHeight: '1.55' },
     '.cm-content': { caretColor: '#ffcf6e', padding: '6px 0' },
     '&.cm-focused .cm-cursor': { borderLeftColor: '#ffcf6e', borderLeftWidth: '2px' },
-    '&.cm-focused': { outline: 'none' },
+    '&.cm-focused': { outline: '1px solid #6f9bff80', outlineOffset: '-1px' },
     '.cm-gutters': { backgroundColor: '#12151c', color: '#7f889c', border: 'none', borderRight: '1px solid #232835' },
     '.cm-activeLineGutter': { backgroundColor: '#1b2030', color: '#aeb7c8' },
     '.cm-activeLine': { backgroundColor: '#1b20304d' },

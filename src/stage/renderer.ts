@@ -137,9 +137,11 @@ export class StageRenderer {
       for (let i = 0; i < s; i++) r.rect(cx - i, by + i, 2 * i + 1, 1, ACCENT, 1);
       if (z >= 4) r.ring(p.x, p.y, z, z, ACCENT, 0.9);
     }
-    if (o.joints && scene.layout) {
+    if (scene.layout && (o.joints || scene.selectedPart)) {
       const k = Math.max(2, Math.min(5, Math.floor(z / 2)));
       for (const j of scene.layout.joints) {
+        // Without the Joints overlay, only the selected part's joint is marked.
+        if (!o.joints && j.part?.name !== scene.selectedPart) continue;
         const p = frameToDevice(framePixel(j.col, j.row), t);
         const cx = Math.floor(p.x + z / 2), cy = Math.floor(p.y + z / 2);
         const selected = j.part !== null && j.part.name === scene.selectedPart;

@@ -1,0 +1,5 @@
+// Takes the README screenshot from the built app: npx vite build && npx playwright test -c e2e/docs/playwright.config.ts
+import { defineConfig } from '@playwright/test';
+import base from '../../playwright.config.ts';
+
+export default defineConfig({ ...base, testDir: '.', testMatch: '*.doc.ts', workers: 1 });
