@@ -1,5 +1,6 @@
 /// <reference types="vitest/config" />
 import { defineConfig, type Plugin } from 'vite';
+import { offline } from './build/offline.ts';
 
 // The built app runs under this policy: no inline script, no eval, nothing leaves the machine.
 export const CSP = [
@@ -33,7 +34,7 @@ function cspMeta(): Plugin {
 
 export default defineConfig({
   base: './',
-  plugins: [cspMeta()],
+  plugins: [cspMeta(), offline()],
   build: { target: 'es2022', sourcemap: true },
   preview: { headers: { 'Content-Security-Policy': CSP } },
   test: {
