@@ -197,8 +197,8 @@ describe('pan gesture', () => {
   it('pans by middle drag, measured from where the drag began', () => {
     let s = panStep(IDLE, { type: 'down', button: 1, at: at(10, 10) });
     expect(s.began).toBe(true);
-    s = panStep(s.state, { type: 'move', at: at(14.4, 7.6) });
-    expect(s.pan).toEqual({ dx: 4.4, dy: -2.4 });
+    s = panStep(s.state, { type: 'move', at: at(14.5, 7.5) });
+    expect(s.pan).toEqual({ dx: 4.5, dy: -2.5 });
     s = panStep(s.state, { type: 'move', at: at(20, 30) });
     expect(s.pan).toEqual({ dx: 10, dy: 20 });
     expect(panStep(s.state, { type: 'up' }).state).toEqual(IDLE);

@@ -3,8 +3,7 @@
 import { autocompletion, completionKeymap } from '@codemirror/autocomplete';
 import { defaultKeymap, history, historyKeymap } from '@codemirror/commands';
 import { lintGutter, lintKeymap } from '@codemirror/lint';
-import { highlightSelectionMatches, searchKeymap } from '@codemirror/search';
-import { EditorState, type Extension } from '@codemirror/state';
+import { Compartment, EditorState, type Extension } from '@codemirror/state';
 import {
   drawSelection, EditorView, highlightActiveLine, highlightActiveLineGutter, highlightSpecialChars, keymap, lineNumbers,
   type ViewUpdate,
@@ -40,6 +39,17 @@ export function adlLanguage(options: EditorOptions): Extension {
   ];
 }
 
+/** Search is only needed once asked for: it loads on the first Ctrl+F (or Cmd+F). */
+const searchSlot = new Compartment();
+
+function openSearchLazily(view: EditorView): boolean {
+  void import('@codemirror/search').then((m) => {
+    view.dispatch({ effects: searchSlot.reconfigure([m.search({ top: true }), keymap.of(m.searchKeymap), m.highlightSelectionMatches()]) });
+    m.openSearchPanel(view);
+  });
+  return true;
+}
+
 export function editorExtensions(options: EditorOptions): Extension {
   return [
     lineNumbers(),
@@ -48,9 +58,9 @@ export function editorExtensions(options: EditorOptions): Extension {
     history(),
     drawSelection(),
     highlightActiveLine(),
-    highlightSelectionMatches(),
+    searchSlot.of(keymap.of([{ key: 'Mod-f', run: openSearchLazily, preventDefault: true }])),
     EditorState.tabSize.of(4),
-    keymap.of([...completionKeymap, ...defaultKeymap, ...searchKeymap, ...historyKeymap, ...lintKeymap]),
+    keymap.of([...completionKeymap, ...defaultKeymap, ...historyKeymap, ...lintKeymap]),
     adlLanguage(options),
     adlTheme,
     EditorView.contentAttributes.of({ 'aria-label': options.label ?? 'ADL text', spellcheck: 'false', autocapitalize: 'off', autocorrect: 'off', tabindex: '0' }),
