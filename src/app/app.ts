@@ -111,9 +111,12 @@ export async function startApp(parent: HTMLElement): Promise<void> {
     if (ui.get().playing) raf = requestAnimationFrame(tick);
   }
 
+  // While an editor update is handled, UI changes wait for the one refresh that follows it.
+  let batching = false;
   ui.subscribe((s: UiState, prev: UiState) => {
     if (!s.playing) lastDelay = undefined;
     if (s.playing && !raf) raf = requestAnimationFrame(tick);
+    if (batching) return;
     const onlyPointer = Object.keys(s).every((k) => k === 'pointer' || s[k as keyof UiState] === prev[k as keyof UiState]);
     if (onlyPointer && editor) updateStatus(studio(), s);
     else refresh();
@@ -174,7 +177,12 @@ export async function startApp(parent: HTMLElement): Promise<void> {
         currentView: () => stage.resolved().view,
         onUpdate: (u) => {
           if (u.state.field(studioField) === u.startState.field(studioField)) return;
-          followEdit(u);
+          batching = true;
+          try {
+            followEdit(u);
+          } finally {
+            batching = false;
+          }
           refresh();
         },
       }),
