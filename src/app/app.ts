@@ -156,6 +156,7 @@ export async function startApp(parent: HTMLElement): Promise<void> {
   if (loaded instanceof Error) {
     shell.fileName.textContent = 'untitled.properties';
     shell.stageBanner.textContent = `The demo could not be loaded (${loaded.message}); starting from the template.`;
+    demoButton.disabled = true;
   } else {
     demo = loaded;
     text = loaded.text;
