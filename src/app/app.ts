@@ -26,6 +26,8 @@ export async function startApp(parent: HTMLElement): Promise<void> {
   const shell = buildShell(parent);
   const ui = createUi();
   let editor: EditorView | null = null;
+  /** Said on the stage until the text is replaced (e.g. the demo failed to load). */
+  let startupNote = '';
   let demo: Demo | null = null;
   const studio = () => studioOf(editor!.state);
 
@@ -59,6 +61,7 @@ export async function startApp(parent: HTMLElement): Promise<void> {
 
   function replaceText(text: string, name: string) {
     const view = editor!;
+    startupNote = '';
     view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: text }, userEvent: 'input.replace', scrollIntoView: true });
     shell.fileName.textContent = name;
     ui.set({ picked: defaultView(studio().doc.model), selectedPart: null, run: ui.get().playing ? { startedAt: performance.now(), startFrame: 1 } : null });
@@ -79,7 +82,7 @@ export async function startApp(parent: HTMLElement): Promise<void> {
     shell.loadState.className = `load-state ${st.refused ? 'refused' : 'ok'}`;
     shell.loadState.textContent = st.refused ? `Game would refuse · ${errors} error${errors === 1 ? '' : 's'}` : 'Game loads this file';
     const stale = stage.drawn?.stale ?? false;
-    const notes: string[] = [];
+    const notes: string[] = startupNote ? [startupNote] : [];
     if (st.refused) notes.push(`The game would refuse this file (${errors} error${errors === 1 ? '' : 's'}, see Problems). The stage shows what the text still defines.`);
     if (stage.tooLarge) notes.push('This frame is too large to preview live (over 2048 × 2048 pixels).');
     else if (stale) notes.push(`${res.title} cannot be built from the text right now; showing the last frame that could.`);
@@ -155,7 +158,7 @@ export async function startApp(parent: HTMLElement): Promise<void> {
   let assets: AssetSet = { images: new Map(), unreadable: new Map(), ready: false };
   if (loaded instanceof Error) {
     shell.fileName.textContent = 'untitled.properties';
-    shell.stageBanner.textContent = `The demo could not be loaded (${loaded.message}); starting from the template.`;
+    startupNote = `The demo could not be loaded (${loaded.message}); this is the New template.`;
     demoButton.disabled = true;
   } else {
     demo = loaded;
