@@ -39,3 +39,14 @@ test('hostile texts never throw, and the stage never goes blank', async ({ page,
   expect((await hook(page, 'transform'))!.stale).toBe(false);
   expect(problems).toEqual([]);
 });
+
+test('without the demo files the editor opens on the template and says why', async ({ page }) => {
+  await page.route('**/demo/demo.json', (r) => r.fulfill({ status: 404, body: 'not here' }));
+  const { problems } = await openStudio(page);
+  await expect(page.locator('.stage-banner')).toContainText('The demo could not be loaded');
+  await expect(page.locator('.file-name')).toHaveText('untitled.properties');
+  await expect(page.getByRole('button', { name: 'Demo', exact: true })).toBeDisabled();
+  await expect(page.locator('.load-state')).toHaveText('Game loads this file');
+  // Only the refused request itself reaches the console.
+  expect(problems.filter((p) => !p.includes('404'))).toEqual([]);
+});
