@@ -1,0 +1,101 @@
+#!/usr/bin/env node
+// `npm run bench`: runs every benchmark (Vitest benches of the core, Playwright-measured editor
+// figures) and writes bench/results.md with the machine, the date and each figure beside its goal.
+// `--skip-browser` runs only the Vitest benches; `--report-only` rewrites the table from bench/*.json.
+import { execFileSync, spawnSync } from 'node:child_process';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import os from 'node:os';
+
+const args = new Set(process.argv.slice(2));
+mkdirSync('bench', { recursive: true });
+
+function run(cmd, cmdArgs, env = {}) {
+  console.log(`$ ${cmd} ${cmdArgs.join(' ')}`);
+  const r = spawnSync(cmd, cmdArgs, { stdio: 'inherit', env: { ...process.env, ...env } });
+  if (r.status !== 0) {
+    console.error(`bench: ${cmd} ${cmdArgs.join(' ')} failed with status ${r.status}`);
+    process.exitCode = 1;
+  }
+}
+
+if (!args.has('--report-only')) {
+  run('npx', ['vitest', 'bench', '--run', '--outputJson', 'bench/vitest.json']);
+  if (!args.has('--skip-browser')) {
+    run('npx', ['vite', 'build', '--outDir', 'dist-bench', '--emptyOutDir']);
+    run('npx', ['playwright', 'test', '-c', 'e2e/bench/playwright.config.ts'], { E2E_DIST: 'dist-bench', E2E_PORT: '4190' });
+  }
+}
+
+const readJson = (p) => (existsSync(p) ? JSON.parse(readFileSync(p, 'utf8')) : null);
+const vitest = readJson('bench/vitest.json');
+const editor = readJson('bench/editor.json');
+const drag = readJson('bench/drag.json');
+
+/** Every Vitest benchmark as {group, name, mean, p99, hz}. */
+function benches() {
+  const out = [];
+  for (const file of vitest?.files ?? []) {
+    for (const group of file.groups ?? []) {
+      for (const b of group.benchmarks ?? []) out.push({ file: file.filepath, group: group.fullName, ...b });
+    }
+  }
+  return out;
+}
+const all = benches();
+const find = (group, name) => all.find((b) => group.test(b.group) && b.name.startsWith(name));
+
+const ms = (v) => (v === undefined || v === null ? 'not measured' : `${Number(v).toFixed(v < 10 ? 2 : 1)} ms`);
+const verdict = (v, goal) => (v === undefined || v === null ? '–' : v < goal ? 'met' : '**missed**');
+
+const oneMb = find(/> 1 MB \(/, 'loadAdl');
+const sheet = find(/sheet assembly/, 'composeSheet');
+const keystroke = editor?.keystroke5000Ms?.p95;
+const firstFrame = editor?.firstFrameMs?.p50;
+const gzipKb = editor?.startupJs?.totalGzip !== undefined ? editor.startupJs.totalGzip / 1024 : undefined;
+const dragFps = drag?.fps5000?.p5 ?? drag?.fps5000?.min ?? drag?.fps5000 ?? drag?.demo?.fps;
+
+const goals = [
+  ['1 MB ADL: lex + model + diagnostics (mean)', ms(oneMb?.mean), '< 50 ms', verdict(oneMb?.mean, 50)],
+  ['Sheet 8 × 16 frames × 20 parts (mean)', ms(sheet?.mean), '< 30 ms', verdict(sheet?.mean, 30)],
+  ['Keystroke to stage, 5,000-line file (p95)', ms(keystroke), '< 16 ms', verdict(keystroke, 16)],
+  ['Drag frame rate, 5,000-line file', dragFps === undefined ? 'not measured' : `${Number(dragFps).toFixed(1)} fps`, '60 fps', dragFps === undefined ? '–' : dragFps >= 58 ? 'met' : '**missed**'],
+  ['Navigation to first drawn frame (p50)', ms(firstFrame), '< 1 s', verdict(firstFrame, 1000)],
+  ['JavaScript loaded at start (gzip)', gzipKb === undefined ? 'not measured' : `${gzipKb.toFixed(0)} KB`, '< 350 KB', verdict(gzipKb, 350)],
+];
+
+let chromium = 'unknown';
+try {
+  const path = process.env.CHROMIUM_PATH || '/usr/bin/chromium';
+  chromium = execFileSync(path, ['--version'], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'ignore'] }).trim();
+} catch { /* not installed */ }
+
+const lines = [
+  '# Benchmark results',
+  '',
+  `- Date: ${new Date().toISOString()}`,
+  `- Machine: ${os.cpus()[0]?.model ?? 'unknown CPU'}, ${os.cpus().length} cores, ${(os.totalmem() / 2 ** 30).toFixed(0)} GiB, ${os.platform()} ${os.release()}`,
+  `- Node ${process.version}; ${chromium} (software GL)`,
+  `- Load average when written: ${os.loadavg().map((l) => l.toFixed(2)).join(', ')}`,
+  '',
+  'Produced by `npm run bench`. The core figures are Vitest benches (`tests/*.bench.ts`); the',
+  'editor figures are Playwright runs against the built app (`e2e/bench/*.bench.ts`).',
+  '',
+  '## Goals',
+  '',
+  '| figure | measured | goal | |',
+  '| --- | --- | --- | --- |',
+  ...goals.map((g) => `| ${g.join(' | ')} |`),
+  '',
+  '## Every Vitest benchmark',
+  '',
+  '| group | benchmark | mean | p99 | ops/s |',
+  '| --- | --- | --- | --- | --- |',
+  ...all.map((b) => `| ${b.group} | ${b.name} | ${ms(b.mean)} | ${ms(b.p99)} | ${Math.round(b.hz ?? 0)} |`),
+  '',
+];
+if (editor) {
+  lines.push('## Editor (Playwright)', '', '```json', JSON.stringify({ ...editor, startupJs: { ...editor.startupJs, files: undefined } }, null, 2), '```', '');
+}
+if (drag) lines.push('## Drag (Playwright)', '', '```json', JSON.stringify(drag, null, 2), '```', '');
+writeFileSync('bench/results.md', lines.join('\n'));
+console.log(lines.slice(0, 22).join('\n'));
