@@ -5,6 +5,7 @@ import { layoutFrame, type FrameLayout, type View } from '../adl/layout.ts';
 import type { AdlModel } from '../adl/model.ts';
 import { displayImage, ghost, GHOST_TINT, makeBackdrop, mirror, type BackdropOptions } from '../stage/composite.ts';
 import { stepFrame } from '../stage/playback.ts';
+import { composePreview, type PreviewExtras } from '../io/preview.ts';
 
 export interface FrameGeometryFull {
   frameWidth: number;
@@ -71,9 +72,10 @@ function ghosts(model: AdlModel, view: View, images: PartImages, count: number, 
 /** Composes a view for display; null when the model cannot build it. */
 export function composeForDisplay(
   model: AdlModel, view: View, images: PartImages, backdrop: BackdropOptions,
-  options: { flip: boolean; onion: OnionOptions | null; count: number },
+  options: { flip: boolean; onion: OnionOptions | null; count: number; extras?: PreviewExtras | null },
 ): Composed | null {
-  const frame = composeFrame(model, view, images);
+  // Equipment and sibling layers are drawn on stage only; without them this is composeFrame.
+  const frame = composePreview(model, view, images, options.extras);
   if (!frame) return null;
   const bd = backdropFor(frame.width, frame.height, backdrop);
   const gh = options.onion ? ghosts(model, view, images, options.count, options.onion) : [];

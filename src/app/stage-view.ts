@@ -128,7 +128,7 @@ export class StageView {
     if (res.view && geometry && !this.tooLarge) {
       composed = composeForDisplay(model, res.view, studio.partImages,
         { checker: s.checker, headroom: s.frameBox, cell: Math.max(1, Math.round(12 / s.camera.level)) },
-        { flip: s.flip, count: res.count, onion: s.onion ? { range: s.onionRange, opacity: s.onionOpacity, loop: s.loop } : null });
+        { flip: s.flip, count: res.count, onion: s.onion ? { range: s.onionRange, opacity: s.onionOpacity, loop: s.loop } : null, extras: studio.assets.preview });
     }
     if (composed && geometry) {
       const transform = viewTransform(s.camera, this.viewport, geometry, s.flip);

@@ -4,6 +4,7 @@ import { StateEffect, StateField, type EditorState } from '@codemirror/state';
 import {
   loadAdl, partImageDiagnostics, sortDiagnostics, type AdlDocument, type Diagnostic, type PartImageStatus, type RgbaImage,
 } from '../adl/index.ts';
+import type { PreviewExtras } from '../io/preview.ts';
 
 /** Part images the app could find, keyed by file path (SPRITESHEET + lower-case name + EXTENSION). */
 export interface AssetSet {
@@ -12,6 +13,12 @@ export interface AssetSet {
   unreadable: ReadonlyMap<string, string>;
   /** False while images are still loading (no missing-image warnings yet). */
   ready: boolean;
+  /** Images the artist gave to parts (dropped, imported), by BODYPARTS name; they win over `images`. */
+  byPart?: ReadonlyMap<string, RgbaImage>;
+  /** Parts whose given file could not be decoded, with the reason (only shown when no image is found). */
+  unreadableByPart?: ReadonlyMap<string, string>;
+  /** Drawn on stage beyond the document (equipment, sibling layers); never exported. */
+  preview?: PreviewExtras | null;
 }
 
 export const EMPTY_ASSETS: AssetSet = { images: new Map(), unreadable: new Map(), ready: false };
@@ -67,9 +74,9 @@ export function deriveStudio(doc: AdlDocument, assets: AssetSet): Studio {
   const partImages = new Map<string, RgbaImage>();
   const statuses: PartImageStatus[] = [];
   for (const part of doc.model.parts) {
-    const image = assets.images.get(part.file);
+    const image = assets.byPart?.get(part.name) ?? assets.images.get(part.file);
     if (image) partImages.set(part.name, image);
-    const error = assets.unreadable.get(part.file);
+    const error = assets.unreadableByPart?.get(part.name) ?? assets.unreadable.get(part.file);
     statuses.push(image ? { name: part.name, path: part.file, status: 'loaded' }
       : error ? { name: part.name, path: part.file, status: 'unreadable', error }
       : { name: part.name, path: part.file, status: 'missing' });

@@ -1,0 +1,88 @@
+// What the stage draws beyond the document: equipment previews (HELD_ITEM, HEADGEAR) and the
+// glow/emissive sibling layers. Built from the core's own layout and blending, never exported.
+import { blendOnto, composeFrame, type PartImages } from '../adl/compose.ts';
+import { blankImage, type RgbaImage } from '../adl/image.ts';
+import { layoutFrame, type View } from '../adl/layout.ts';
+import { HELD_ITEM, type AdlModel } from '../adl/model.ts';
+import type { LayerKind } from './files.ts';
+
+/** The joint the game draws a worn hat or helmet at. */
+export const HEADGEAR = 'HEADGEAR';
+
+/** The equipment slots the preview offers, in the order the panel shows them. */
+export const EQUIPMENT_SLOTS = [HELD_ITEM, HEADGEAR] as const;
+export type EquipmentSlot = (typeof EQUIPMENT_SLOTS)[number];
+
+/** A sibling ADL (`fofu_glow`, `fofu_emsv`) read for display over the main layer. */
+export interface PreviewLayer {
+  kind: LayerKind;
+  model: AdlModel;
+  images: PartImages;
+}
+
+export interface PreviewExtras {
+  /** Drawn at HELD_ITEM with its bottom-left on the joint (ADL-ENGINE.md §4.5). */
+  heldItem?: RgbaImage | null;
+  /** Drawn at HEADGEAR: with the HEADGEAR part's anchor if BODYPARTS has one, else centred on the joint. */
+  headgear?: RgbaImage | null;
+  /** Visible sibling layers, drawn over the main frame in this order. */
+  layers?: readonly PreviewLayer[];
+}
+
+/** True when extras would change nothing. */
+export function isEmptyPreview(extras: PreviewExtras | null | undefined): boolean {
+  return !extras || (!extras.heldItem && !extras.headgear && !(extras.layers && extras.layers.length > 0));
+}
+
+/**
+ * Where HEADGEAR's image goes for a joint at frame pixel (col, row): like a part when BODYPARTS
+ * names HEADGEAR (its anchor on the joint), else with the image's centre pixel on the joint.
+ */
+export function headgearPlacement(
+  joint: { col: number; row: number; part: { anchorX: number; anchorY: number } | null },
+  image: { width: number; height: number },
+): { left: number; top: number } {
+  if (joint.part) return { left: joint.col - joint.part.anchorX, top: joint.row - joint.part.anchorY };
+  return { left: joint.col - Math.floor(image.width / 2), top: joint.row - Math.floor(image.height / 2) };
+}
+
+/**
+ * Composes a frame as composeFrame does, with the equipment drawn in paint order at its joints
+ * and the sibling layers blended over the result; without extras it is composeFrame itself.
+ */
+export function composePreview(model: AdlModel, view: View, images: PartImages, extras: PreviewExtras | null | undefined): RgbaImage | null {
+  if (isEmptyPreview(extras)) return composeFrame(model, view, images);
+  const item = extras!.heldItem ?? null;
+  const hat = extras!.headgear ?? null;
+  const layout = layoutFrame(model, view, { heldItem: item ? { width: item.width, height: item.height } : null });
+  if (!layout) return null;
+  const frame = blankImage(layout.frameWidth, layout.frameHeight);
+  for (const j of layout.joints) {
+    if (j.heldItem && item) {
+      blendOnto(frame, item, j.left, j.top);
+      continue;
+    }
+    if (j.joint === HEADGEAR && hat) {
+      const at = headgearPlacement(j, hat);
+      blendOnto(frame, hat, at.left, at.top);
+      continue;
+    }
+    if (!j.part) continue;
+    const image = images.get(j.part.name);
+    if (image) blendOnto(frame, image, j.left, j.top);
+  }
+  for (const layer of extras!.layers ?? []) {
+    const over = composeFrame(layer.model, view, layer.images);
+    if (over) blendOnto(frame, over, 0, 0);
+  }
+  return frame;
+}
+
+/** Which slots the model's used skeletons have a joint for. */
+export function slotsInModel(model: Pick<AdlModel, 'skeletons'>): Set<EquipmentSlot> {
+  const out = new Set<EquipmentSlot>();
+  for (const s of model.skeletons.values()) {
+    for (const j of s.joints) if ((EQUIPMENT_SLOTS as readonly string[]).includes(j.name)) out.add(j.name as EquipmentSlot);
+  }
+  return out;
+}
