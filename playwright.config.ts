@@ -13,6 +13,16 @@ function chromiumPath(): string | undefined {
 const PORT = Number(process.env.E2E_PORT ?? 4173);
 const DIST = process.env.E2E_DIST ?? 'dist';
 
+// `npm test` and CI run the whole suite on a plain desktop, on high-density displays and in a
+// small window; a focused local run (`npx playwright test x.spec.ts`) takes the desktop only.
+const ALL_DISPLAYS = [
+  { name: 'desktop', use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 } },
+  { name: 'dpr-1.5', use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1.5 } },
+  { name: 'dpr-2', use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 2 } },
+  { name: 'small-window', use: { viewport: { width: 1024, height: 700 }, deviceScaleFactor: 1 } },
+];
+const DISPLAYS = process.env.CI || process.env.E2E_DISPLAYS === 'all' ? ALL_DISPLAYS : ALL_DISPLAYS.slice(0, 1);
+
 export default defineConfig({
   testDir: 'e2e',
   testMatch: '**/*.spec.ts',
@@ -40,6 +50,7 @@ export default defineConfig({
       ],
     },
   },
+  projects: DISPLAYS,
   webServer: {
     command: `npx vite preview --port ${PORT} --strictPort --host 127.0.0.1 --outDir ${DIST}`,
     url: `http://127.0.0.1:${PORT}/`,

@@ -45,8 +45,12 @@ test('pans with the middle button and with Space held, and Space + drag does not
   await page.mouse.down({ button: 'middle' });
   await page.mouse.move(cx + 40, cy + 25, { steps: 4 });
   await page.mouse.up({ button: 'middle' });
+  // The camera pans in whole device pixels, so at a fractional ratio a move may round by one.
+  const dpr = await page.evaluate(() => devicePixelRatio);
+  const panned = (c: { panX: number; panY: number }, x: number, y: number) =>
+    Math.max(Math.abs(c.panX - start.panX - x * dpr), Math.abs(c.panY - start.panY - y * dpr));
   let cam = await camera(page);
-  expect([cam.panX - start.panX, cam.panY - start.panY]).toEqual([40, 25]);
+  expect(panned(cam, 40, 25)).toBeLessThanOrEqual(dpr % 1 === 0 ? 0 : 1);
   // Space + drag pans too, and does not toggle playback.
   await stage(page).focus();
   await page.keyboard.down('Space');
@@ -56,7 +60,7 @@ test('pans with the middle button and with Space held, and Space + drag does not
   await page.mouse.up();
   await page.keyboard.up('Space');
   cam = await camera(page);
-  expect([cam.panX - start.panX, cam.panY - start.panY]).toEqual([10, 15]);
+  expect(panned(cam, 10, 15)).toBeLessThanOrEqual(dpr % 1 === 0 ? 0 : 1);
   await expect(page.getByRole('button', { name: 'Play', exact: true })).toBeVisible();
   // The Fit key centres again.
   await page.keyboard.press('0');
@@ -115,5 +119,5 @@ test('the splitter resizes the panes by mouse and keyboard, and the stage stays 
   await splitter.focus();
   await page.keyboard.press('End');
   await expect(splitter).toHaveAttribute('aria-valuenow', '80');
-  await expect.poll(async () => (await hook(page, 'transform'))!.width).toBeLessThan(300);
+  await expect.poll(async () => { const t = (await hook(page, 'transform'))!; return t.width / t.dpr; }).toBeLessThan(300);
 });

@@ -76,7 +76,8 @@ test('Flip mirrors the frame about the origin column, as the game draws a charac
 test('checkerboard, frame box, origin, joints and grid each change the stage, and not the frame', async ({ page }) => {
   await openStudio(page);
   await pause(page);
-  await setZoom(page, 8);
+  // 6× is the smallest zoom with a pixel grid, and keeps the frame whole in a small window.
+  await setZoom(page, 6);
   await plainStage(page);
   const frame = await hook(page, 'frame');
   const base = await screenshot(page);
@@ -111,5 +112,6 @@ test('checkerboard, frame box, origin, joints and grid each change the stage, an
   await setToggle(page, 'Joints', true);
   const p = await framePixelOnPage(page, 28, 56 - 1 - 17);
   const shot = await screenshot(page);
-  expect(pixel(shot, Math.floor(p.x), Math.floor(p.y))).toEqual([0x9e, 0xce, 0x6a]);
+  const dpr = await page.evaluate(() => devicePixelRatio);
+  expect(pixel(shot, Math.floor(p.x * dpr), Math.floor(p.y * dpr))).toEqual([0x9e, 0xce, 0x6a]);
 });

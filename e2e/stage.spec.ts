@@ -62,7 +62,9 @@ test('the stage shows the core\'s composed frame pixel for pixel at zoom 1 and 3
   expect(translucent.length).toBeGreaterThan(10);
   for (const level of [1, 3]) {
     await setZoom(page, level);
-    expect((await hook(page, 'transform'))!.zoom).toBe(level);
+    // Zoom is counted in device pixels per frame pixel: the level times the pixel ratio.
+    const t = (await hook(page, 'transform'))!;
+    expect(t.zoom).toBe(Math.round(level * t.dpr));
     await expectStageMatches(page, await screenshot(page));
   }
 });

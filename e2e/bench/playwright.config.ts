@@ -5,6 +5,8 @@ import base from '../../playwright.config.ts';
 
 export default defineConfig({
   ...base,
+  // Figures are for the plain desktop only.
+  projects: base.projects?.slice(0, 1),
   testDir: '.',
   testMatch: '*.bench.ts',
   fullyParallel: false,

@@ -2,4 +2,4 @@
 import { defineConfig } from '@playwright/test';
 import base from '../../playwright.config.ts';
 
-export default defineConfig({ ...base, testDir: '.', testMatch: '*.doc.ts', workers: 1 });
+export default defineConfig({ ...base, projects: base.projects?.slice(0, 1), testDir: '.', testMatch: '*.doc.ts', workers: 1 });
