@@ -12,3 +12,11 @@ if (root) {
     root.replaceChildren(p);
   });
 }
+
+// The built app works offline once loaded: sw.js (build/offline.ts) precaches it. Registered
+// after the page has loaded, so the first visit's own requests are not held up by it.
+if (import.meta.env.PROD && 'serviceWorker' in navigator) {
+  addEventListener('load', () => {
+    navigator.serviceWorker.register('./sw.js').catch(() => undefined);
+  });
+}

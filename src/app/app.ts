@@ -1,6 +1,5 @@
 // Wiring: the editor (text → model), the stage, the panels and the commands. Text changes and UI
 // changes both end in refresh(), which redraws the stage synchronously and updates the panels.
-import { EditorState } from '@codemirror/state';
 import { EditorView, type ViewUpdate } from '@codemirror/view';
 import { editorExtensions, setAssets, studioField, studioOf, type AssetSet } from '../editor/index.ts';
 import { entryAt, entryKind, frameAnimation } from '../editor/context.ts';
@@ -11,6 +10,7 @@ import { registerActions } from './actions.ts';
 import { isTextTarget } from './commands.ts';
 import { h, icon, ICONS } from './dom.ts';
 import { installHook } from './hook.ts';
+import { mountFiles } from './files/index.ts';
 import { mountProblems } from './problems.ts';
 import { defaultView, viewOptions, withFrame } from './selection.ts';
 import { buildShell } from './shell.ts';
@@ -58,12 +58,16 @@ export async function startApp(parent: HTMLElement): Promise<void> {
   const demoButton = h('button', { type: 'button', class: 'tool', title: 'Open the demo character again' }, icon(ICONS.demo), h('span', { text: 'Demo' }));
   demoButton.addEventListener('click', () => commands.run('open-demo'));
   shell.headerActions.append(newButton, demoButton);
+  // Drops, Open/Save, the Parts panel, exports and the autosaved session (src/app/files/).
+  const files = mountFiles({ shell, ui, commands, editor: () => editor, refresh: () => refresh(), fit: () => stage.fit(), resolved: () => stage.resolved() });
+  const sessionRead = files.prepare();
 
   function replaceText(text: string, name: string) {
     const view = editor!;
     startupNote = '';
     view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: text }, userEvent: 'input.replace', scrollIntoView: true });
     shell.fileName.textContent = name;
+    files.replaced(name);
     ui.set({ picked: defaultView(studio().doc.model), selectedPart: null, run: ui.get().playing ? { startedAt: performance.now(), startFrame: 1 } : null });
     stage.fit();
   }
@@ -153,7 +157,7 @@ export async function startApp(parent: HTMLElement): Promise<void> {
     commands.run(c.id);
   });
 
-  const [loaded] = await Promise.all([demoPromise, stage.start()]);
+  const [loaded] = await Promise.all([demoPromise, stage.start(), sessionRead]);
   let text = NEW_TEMPLATE;
   let assets: AssetSet = { images: new Map(), unreadable: new Map(), ready: false };
   if (loaded instanceof Error) {
@@ -174,9 +178,7 @@ export async function startApp(parent: HTMLElement): Promise<void> {
   editor = new EditorView({
     parent: mount,
     root: shadow,
-    state: EditorState.create({
-      doc: text,
-      extensions: editorExtensions({
+    state: files.initialState(text, editorExtensions({
         label: 'ADL text',
         currentView: () => stage.resolved().view,
         onUpdate: (u) => {
@@ -189,12 +191,12 @@ export async function startApp(parent: HTMLElement): Promise<void> {
           }
           refresh();
         },
-      }),
-    }),
+      })),
   });
   editor.dispatch({ effects: setAssets.of({ ...assets, ready: true }) });
   ui.set({ picked: defaultView(studio().doc.model) });
   stage.refit(true);
   refresh();
   installHook({ editor, ui, stage, commands });
+  files.start(assets, shell.fileName.textContent ?? 'untitled.properties');
 }

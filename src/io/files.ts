@@ -212,6 +212,16 @@ export function decodeAdlBytes(bytes: Uint8Array): string {
   return new TextDecoder('utf-8', { ignoreBOM: true }).decode(bytes);
 }
 
+/**
+ * The bytes to write for the editor's text (which keeps every line break as `\n`): UTF-8, each
+ * break written as the opened file's own line ending, so a CRLF file stays CRLF; a leading
+ * U+FEFF (a kept BOM) is written back as the BOM.
+ */
+export function encodeAdlText(text: string, lineEnding = '\n'): Uint8Array {
+  const eol = lineEnding === '\r\n' || lineEnding === '\r' ? lineEnding : '\n';
+  return new TextEncoder().encode(eol === '\n' ? text : text.replace(/\r\n|\r|\n/g, eol));
+}
+
 /** Checks and decodes a file meant as the document: its text, or why it was refused. */
 export function readAdlText(bytes: Uint8Array): { ok: true; text: string } | { ok: false; error: string } {
   const problem = adlBytesProblem(bytes);

@@ -38,6 +38,8 @@ export interface SessionView {
   zoom: number;
   pan?: { x: number; y: number };
   playing?: boolean;
+  /** The stage refits on resize until the artist zooms or pans. */
+  autoFit?: boolean;
 }
 
 export interface SessionRecord {
@@ -58,6 +60,8 @@ export interface SessionRecord {
   lastSavedText: string | null;
   equipment?: SessionEquipment[];
   layers?: SessionLayer[];
+  /** The opened file's line ending (`\r\n`, `\r` or `\n`), restored when saving; the editor keeps `\n`. */
+  lineEnding?: string;
 }
 
 /** Fields the UI fills in; version and savedAt are added here. */
@@ -124,6 +128,8 @@ export function parseSessionRecord(x: unknown): ParsedSession {
   };
   if (isObj(view.pan) && isNum(view.pan.x) && isNum(view.pan.y)) record.view.pan = { x: view.pan.x, y: view.pan.y };
   if (typeof view.playing === 'boolean') record.view.playing = view.playing;
+  if (typeof view.autoFit === 'boolean') record.view.autoFit = view.autoFit;
+  if (x.lineEnding === '\n' || x.lineEnding === '\r\n' || x.lineEnding === '\r') record.lineEnding = x.lineEnding;
   if (Array.isArray(x.equipment)) record.equipment = parseImages(x.equipment, 'slot');
   if (Array.isArray(x.layers)) {
     record.layers = x.layers.filter(isObj).filter((l) => (l.kind === 'glow' || l.kind === 'emsv') && isStr(l.text)).map((l) => ({

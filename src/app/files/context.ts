@@ -1,0 +1,162 @@
+// What the file features share: the document's identity (name, file handle, last saved text, line
+// ending), the held images, and the one way each of them changes, so the title, the parts panel,
+// the stage and the autosave always follow.
+import { EditorState, type Extension } from '@codemirror/state';
+import { EditorView } from '@codemirror/view';
+import type { AdlModel } from '../../adl/model.ts';
+import { lineEnding } from '../../adl/edit/index.ts';
+import { setAssets, studioField, studioOf, type Studio } from '../../editor/state.ts';
+import type { Commands } from '../commands.ts';
+import { defaultView, type Resolved } from '../selection.ts';
+import type { Shell } from '../shell.ts';
+import type { Ui } from '../ui.ts';
+import { toAssetSet, type HeldImages } from './assets.ts';
+import type { FileHandle } from './fsa.ts';
+import type { Notices } from './notices.ts';
+
+/** What the app gives the file features. */
+export interface FilesHost {
+  shell: Shell;
+  ui: Ui;
+  commands: Commands;
+  editor: () => EditorView | null;
+  /** Redraws the stage and the panels from the current state. */
+  refresh: () => void;
+  fit: () => void;
+  resolved: () => Resolved;
+}
+
+/** Which file the text belongs to. */
+export interface DocIdentity {
+  /** As opened or saved; null for a new document. */
+  fileName: string | null;
+  /** Where Save writes back (File System Access API); null means Save asks or downloads. */
+  handle: FileHandle | null;
+  /** The text (with `\n` breaks) as last read from or written to a file; null if never. */
+  lastSavedText: string | null;
+  /** The file's own line ending, written back on save. */
+  lineEnding: string;
+}
+
+export const UNTITLED = 'untitled.properties';
+
+export interface FilesContext {
+  readonly host: FilesHost;
+  readonly notices: Notices;
+  editor(): EditorView;
+  held: HeldImages;
+  doc: DocIdentity;
+  /** The editor's extensions, for building fresh states (Open, restore). */
+  extensions: Extension | null;
+  model(): AdlModel;
+  studio(): Studio;
+  text(): string;
+  dirty(): boolean;
+  displayName(): string;
+  /** Replaces the held images: the stage, the panel and the autosave follow. */
+  setHeld(next: HeldImages): void;
+  /** Makes text a new document (fresh undo history), read from a file named by id. */
+  openDocument(raw: string, id: Pick<DocIdentity, 'fileName' | 'handle'>, held: HeldImages): void;
+  /** Installs a whole editor state (session restore), with identity and images. */
+  installState(state: EditorState, id: DocIdentity, held: HeldImages): void;
+  /** The identity changed (saved, renamed): title and autosave follow. */
+  setIdentity(id: DocIdentity): void;
+  /** Something worth autosaving changed. */
+  changed(): void;
+  /** Refreshes the header's file name, its unsaved mark and the window title. */
+  updateTitle(): void;
+  /** Called with the studio after every change of text or images. */
+  onStudio(listener: (studio: Studio) => void): void;
+  /** Called when the session should be written (autosave hooks in here). */
+  onChange(listener: () => void): void;
+  /** An editor extension that reports text and image changes. */
+  extension: Extension;
+}
+
+export function createContext(host: FilesHost, notices: Notices, held: HeldImages): FilesContext {
+  const studioListeners: ((s: Studio) => void)[] = [];
+  const changeListeners: (() => void)[] = [];
+  const mark = host.shell.fileName.ownerDocument.createElement('span');
+  mark.className = 'unsaved-mark';
+  mark.textContent = 'unsaved';
+  mark.title = 'Changes not saved to a file (Ctrl+S saves)';
+  mark.hidden = true;
+  host.shell.fileName.after(mark);
+
+  const ctx: FilesContext = {
+    host,
+    notices,
+    held,
+    doc: { fileName: null, handle: null, lastSavedText: null, lineEnding: '\n' },
+    extensions: null,
+    editor() {
+      const e = host.editor();
+      if (!e) throw new Error('the editor is not ready');
+      return e;
+    },
+    model: () => studioOf(ctx.editor().state).doc.model,
+    studio: () => studioOf(ctx.editor().state),
+    text: () => ctx.editor().state.doc.toString(),
+    dirty() {
+      const e = host.editor();
+      if (!e) return false;
+      const text = e.state.doc.toString();
+      return ctx.doc.lastSavedText === null ? text.length > 0 : text !== ctx.doc.lastSavedText;
+    },
+    displayName: () => ctx.doc.fileName ?? UNTITLED,
+    setHeld(next) {
+      ctx.held = next;
+      ctx.editor().dispatch({ effects: setAssets.of(toAssetSet(next)) });
+      ctx.changed();
+    },
+    openDocument(raw, id, next) {
+      const state = EditorState.create({ doc: raw, extensions: ctx.extensions ?? [] });
+      const doc: DocIdentity = { fileName: id.fileName, handle: id.handle, lastSavedText: state.doc.toString(), lineEnding: lineEnding(raw) };
+      ctx.installState(state, doc, next);
+      const ui = host.ui;
+      ui.set({ picked: defaultView(studioOf(state).doc.model), selectedPart: null, run: ui.get().playing ? { startedAt: performance.now(), startFrame: 1 } : null });
+      host.fit();
+      host.refresh();
+    },
+    installState(state, id, next) {
+      ctx.held = next;
+      ctx.doc = id;
+      ctx.editor().setState(state.update({ effects: setAssets.of(toAssetSet(next)) }).state);
+      updateTitle();
+      for (const l of studioListeners) l(ctx.studio());
+      host.refresh();
+      ctx.changed();
+    },
+    setIdentity(id) {
+      ctx.doc = id;
+      updateTitle();
+      ctx.changed();
+    },
+    changed() {
+      for (const l of changeListeners) l();
+    },
+    updateTitle: () => updateTitle(),
+    onStudio: (l) => void studioListeners.push(l),
+    onChange: (l) => void changeListeners.push(l),
+    extension: EditorView.updateListener.of((u) => {
+      const studioChanged = u.state.field(studioField) !== u.startState.field(studioField);
+      if (studioChanged) for (const l of studioListeners) l(u.state.field(studioField));
+      if (u.docChanged) {
+        updateTitle();
+        ctx.changed();
+      }
+    }),
+  };
+
+  let lastTitle = '';
+  function updateTitle() {
+    const dirty = ctx.dirty();
+    const name = ctx.displayName();
+    host.shell.fileName.textContent = name;
+    host.shell.fileName.title = ctx.doc.handle ? `${name} (Save writes back to this file)` : name;
+    mark.hidden = !dirty;
+    const title = `${dirty ? '● ' : ''}${name} — ADL Studio`;
+    if (title !== lastTitle) document.title = lastTitle = title;
+  }
+  return ctx;
+}

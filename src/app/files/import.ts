@@ -1,0 +1,219 @@
+// From a drop, the file input, Open or a picked folder to a document and part images. Nothing is
+// changed until what was read is usable: bad input leaves the text and the images as they were.
+import { loadAdl } from '../../adl/load.ts';
+import type { AdlModel } from '../../adl/model.ts';
+import { baseName, IMAGE_EXTENSIONS, splitExtension, type AdlGroup, type Unmatched } from '../../io/files.ts';
+import {
+  loadImages, mergeImages, planDrop, readAdlSource, readImageSource, retainImages, sourceOf,
+  type LoadedImages, type PartImageSet, type SourceFile,
+} from '../../io/importer.ts';
+import { expectedImage } from '../../io/match.ts';
+import { slotsInModel, type EquipmentSlot } from '../../io/preview.ts';
+import type { WalkResult } from '../../io/walk.ts';
+import type { HeldImages, LayerDoc } from './assets.ts';
+import type { FilesContext } from './context.ts';
+import { ask, confirmReplace } from './dialogs.ts';
+import type { FileHandle } from './fsa.ts';
+import type { NoticeKind, NoticeLine } from './notices.ts';
+
+const LAYER_LABEL = { glow: 'glow', emsv: 'emissive' } as const;
+
+const ofGroup = (g: AdlGroup): string => baseName(g.main);
+
+function groupDetail(g: AdlGroup): string {
+  const where = g.main.includes('/') ? g.main : '';
+  const layers = g.layers.map((l) => `${LAYER_LABEL[l.kind]} layer ${baseName(l.path)}`);
+  return [where, layers.length ? `with ${layers.join(' and ')}` : ''].filter(Boolean).join(' · ');
+}
+
+/** Lines reporting what matching did: naming warnings, files left over, unreadable images. */
+function matchLines(loaded: Omit<LoadedImages, 'unmatched'>, parts: string[]): NoticeLine[] {
+  const lines: NoticeLine[] = [];
+  for (const f of loaded.files) if (f.warning) lines.push({ path: f.name, text: `used for ${f.part}, but ${f.warning}` });
+  for (const p of parts) {
+    const s = loaded.states.get(p);
+    if (s?.state === 'unreadable') lines.push({ path: s.path, text: `not used for ${p}: ${s.error}` });
+  }
+  return lines;
+}
+
+export interface ImportOptions {
+  /** The handle of an ADL file opened with the File System Access API (Save writes back to it). */
+  handle?: FileHandle | null;
+  /** Words for the confirmation ("Opening fofu.properties"). */
+  what?: string;
+}
+
+export interface Importer {
+  /** Runs the whole flow on walked files (a drop, a folder, the file input). */
+  importWalked(walk: WalkResult<File>, options?: ImportOptions): Promise<void>;
+  /** A single image dropped onto a part's row. */
+  replacePart(part: string, file: File): Promise<void>;
+  /** A single image dropped onto an equipment slot. */
+  setEquipment(slot: EquipmentSlot, file: File): Promise<void>;
+}
+
+export function createImporter(ctx: FilesContext): Importer {
+  const { notices } = ctx;
+
+  function report(kind: NoticeKind, title: string, lines: NoticeLine[]) {
+    notices.show({ kind, title, lines, key: 'import' });
+  }
+
+  const unmatchedLines = (list: readonly Unmatched[]): NoticeLine[] => list.map((u) => ({ path: u.path, text: u.reason }));
+
+  /** Reads a sibling layer's text and its images; null (and a line) when it cannot be used. */
+  async function readLayer(kind: LayerDoc['kind'], src: SourceFile, images: SourceFile[], lines: NoticeLine[]): Promise<{ layer: LayerDoc; used: Set<string> } | null> {
+    const r = await readAdlSource(src);
+    if (!r.ok) {
+      lines.push({ path: src.path, text: `the ${LAYER_LABEL[kind]} layer could not be read: ${r.error}` });
+      return null;
+    }
+    const doc = loadAdl(r.text);
+    const loaded = await loadImages(doc.model, images);
+    const used = new Set(loaded.files.map((f) => f.name));
+    const { unmatched: _u, ...set } = loaded;
+    return { layer: { kind, fileName: baseName(src.path), text: r.text, model: doc.model, images: set, visible: false }, used };
+  }
+
+  async function openGroup(group: AdlGroup, byPath: Map<string, SourceFile>, images: SourceFile[], other: Unmatched[], problems: Unmatched[], options: ImportOptions) {
+    const src = byPath.get(group.main)!;
+    const name = baseName(group.main);
+    const read = await readAdlSource(src);
+    if (!read.ok) {
+      report('error', `${name} could not be opened`, [
+        { path: group.main, text: read.error },
+        { text: 'The current document and images are unchanged.' },
+      ]);
+      return;
+    }
+    if (ctx.dirty() && !(await confirmReplace(ctx.displayName(), options.what ?? `Opening ${name}`))) return;
+    const model = loadAdl(read.text).model;
+    const loaded = await loadImages(model, images);
+    const { unmatched, ...set } = loaded;
+    const parts: PartImageSet = mergeImages(retainImages(ctx.held.parts, model), set);
+    const lines: NoticeLine[] = [];
+    const layers: LayerDoc[] = [];
+    const usedByLayers = new Set<string>();
+    for (const l of group.layers) {
+      const r = await readLayer(l.kind, byPath.get(l.path)!, images, lines);
+      if (!r) continue;
+      layers.push(r.layer);
+      for (const p of r.used) usedByLayers.add(p);
+    }
+    const held: HeldImages = { ...ctx.held, parts, layers };
+    ctx.openDocument(read.text, { fileName: name, handle: options.handle ?? null }, held);
+    const partNames = uniqueParts(model);
+    const found = partNames.filter((p) => ctx.studio().partImages.has(p)).length;
+    lines.unshift(...matchLines(set, partNames));
+    lines.push(...unmatchedLines(unmatched.filter((u) => !usedByLayers.has(u.path))), ...unmatchedLines(other), ...unmatchedLines(problems));
+    const layerWords = layers.length ? `; ${layers.map((l) => `${LAYER_LABEL[l.kind]} layer ${l.fileName}`).join(' and ')} can be shown from the Preview panel` : '';
+    const summary = partNames.length ? `${found} of ${partNames.length} part images found${layerWords}.` : `No BODYPARTS to find images for${layerWords}.`;
+    report(lines.length ? 'warning' : 'ok', `Opened ${name}`, [{ text: summary }, ...lines]);
+  }
+
+  async function addImages(images: SourceFile[], other: Unmatched[], problems: Unmatched[]) {
+    const model = ctx.model();
+    const loaded = await loadImages(model, images);
+    const { unmatched, ...set } = loaded;
+    const before = ctx.held;
+    const parts = mergeImages(before.parts, set);
+    let leftover = unmatched;
+    const layers: LayerDoc[] = [];
+    let layersTouched = false;
+    for (const l of before.layers) {
+      const r = await loadImages(l.model, images);
+      const { unmatched: _u, ...layerSet } = r;
+      const used = new Set(r.files.map((f) => f.name));
+      leftover = leftover.filter((u) => !used.has(u.path));
+      if (layerSet.states.size > 0) layersTouched = true;
+      layers.push({ ...l, images: mergeImages(l.images, layerSet) });
+    }
+    // An unreadable file is recorded too (the part's row says why), but never replaces a good image.
+    if (set.states.size > 0 || layersTouched) ctx.setHeld({ ...before, parts, layers });
+    const partNames = uniqueParts(model);
+    const lines = [...matchLines(set, partNames), ...unmatchedLines(leftover), ...unmatchedLines(other), ...unmatchedLines(problems)];
+    const count = set.files.length;
+    if (count === 0) {
+      report('error', images.length === 1 ? 'The image was not used' : 'No image was used', [...lines, { text: 'The part images are unchanged.' }]);
+    } else {
+      report(lines.length ? 'warning' : 'ok', `${count} part image${count === 1 ? '' : 's'} loaded`, lines);
+    }
+  }
+
+  return {
+    async importWalked(walk, options = {}) {
+      if (walk.error) {
+        report('error', walk.error, [...unmatchedLines(walk.problems), { text: 'The current document and images are unchanged.' }]);
+        return;
+      }
+      const sources = walk.files.map((f) => sourceOf(f.path, f.file));
+      const plan = planDrop(sources);
+      if (plan.error) {
+        report('error', plan.error, [...unmatchedLines(plan.other), ...unmatchedLines(walk.problems), { text: 'The current document and images are unchanged.' }]);
+        return;
+      }
+      const byPath = new Map(sources.map((s) => [s.path, s]));
+      if (plan.groups.length === 0) {
+        await addImages(plan.images, plan.other, walk.problems);
+        return;
+      }
+      let group: AdlGroup | null = plan.groups[0]!;
+      if (plan.groups.length > 1) {
+        group = await ask('Which character?', `This holds ${plan.groups.length} ADL files. Open one; the images are matched to it.`,
+          plan.groups.map((g, i) => ({ label: ofGroup(g), detail: groupDetail(g) || undefined, value: g, primary: i === 0 })));
+        if (!group) return;
+      }
+      await openGroup(group, byPath, plan.images, plan.other, walk.problems, options);
+    },
+
+    async replacePart(part, file) {
+      const r = await readImageSource(sourceOf(file.name, file));
+      if (!r.ok) {
+        report('error', `${file.name} was not used for ${part}`, [{ path: file.name, text: r.error }, { text: `${part} keeps its image.` }]);
+        return;
+      }
+      const p = ctx.model().partByName.get(part);
+      const expected = p ? expectedImage(p).base : null;
+      let warning: string | undefined;
+      if (expected && file.name !== expected) {
+        warning = `the game looks for ${expected}; rename the file when you copy it to the game`;
+      }
+      const held = ctx.held;
+      const states = new Map(held.parts.states);
+      states.set(part, warning ? { state: 'loaded', path: file.name, warning } : { state: 'loaded', path: file.name });
+      const images = new Map(held.parts.images);
+      images.set(part, r.image);
+      const files = held.parts.files.filter((f) => f.part !== part);
+      files.push(warning ? { part, name: file.name, bytes: r.bytes, warning } : { part, name: file.name, bytes: r.bytes });
+      ctx.setHeld({ ...held, parts: { images, states, files } });
+      report(warning ? 'warning' : 'ok', `${part} now uses ${file.name}`, warning ? [{ path: file.name, text: warning }] : []);
+    },
+
+    async setEquipment(slot, file) {
+      const ext = splitExtension(file.name)[1].toLowerCase();
+      if (!IMAGE_EXTENSIONS.includes(ext)) {
+        report('error', `${file.name} cannot be previewed`, [{ path: file.name, text: 'only TGA and PNG images can be read' }]);
+        return;
+      }
+      const r = await readImageSource(sourceOf(file.name, file));
+      if (!r.ok) {
+        report('error', `${file.name} cannot be previewed`, [{ path: file.name, text: r.error }]);
+        return;
+      }
+      const equipment = new Map(ctx.held.equipment);
+      equipment.set(slot, { slot, name: file.name, image: r.image, bytes: r.bytes });
+      ctx.setHeld({ ...ctx.held, equipment });
+      const missing = !slotsInModel(ctx.model()).has(slot);
+      report(missing ? 'warning' : 'ok', `Previewing ${file.name} at ${slot}`, [
+        ...(missing ? [{ text: `no skeleton has a ${slot} joint, so it is not drawn` }] : []),
+        { text: 'A preview only: it is not part of the document or of any export.' },
+      ]);
+    },
+  };
+}
+
+/** BODYPARTS names, first of each. */
+function uniqueParts(model: AdlModel): string[] {
+  return [...new Set(model.parts.map((p) => p.name))];
+}

@@ -1,0 +1,126 @@
+// Files in and out of the editor: drops anywhere, Import files, Open, Open folder, the Parts and
+// Preview panels, Save / Save as, exports, the autosaved session and its restore, and the
+// unsaved-changes guard. app.ts calls mountFiles, prepare, initialState, start and replaced.
+import './files.css';
+import type { EditorState, Extension } from '@codemirror/state';
+import type { DropSource } from '../../io/walk.ts';
+import { pickAndWalkFolder, walkDrop } from '../../io/walk.ts';
+import { IMAGE_EXTENSIONS, splitExtension } from '../../io/files.ts';
+import { EQUIPMENT_SLOTS, type EquipmentSlot } from '../../io/preview.ts';
+import { emptyHeld, type Library } from './assets.ts';
+import { createContext, type FilesHost } from './context.ts';
+import { mountDropTarget, type DropTarget } from './drop.ts';
+import { EXPORTS, runExport } from './exports.ts';
+import { installFilesHook } from './hook.ts';
+import { createImporter } from './import.ts';
+import { mountMenu } from './menu.ts';
+import { mountNotices } from './notices.ts';
+import { mountPanels } from './panel.ts';
+import { createSaver } from './save.ts';
+import { createSession } from './session.ts';
+
+export type { FilesHost } from './context.ts';
+
+export interface Files {
+  /** Reads the stored session; the editor is created after it. */
+  prepare(): Promise<void>;
+  /** The editor's first state (a restored session, or text), with the file features' own extension added. */
+  initialState(text: string, extensions: Extension): EditorState;
+  /** Once the editor exists: the demo's images (found by path), and the name the text came from. */
+  start(library: Library, fileName: string): void;
+  /** The text was replaced by New or Demo: a new, unsaved-free document of that name. */
+  replaced(fileName: string): void;
+}
+
+const isImageName = (name: string): boolean => IMAGE_EXTENSIONS.includes(splitExtension(name)[1].toLowerCase());
+
+export function mountFiles(host: FilesHost): Files {
+  const notices = mountNotices(document.body);
+  const ctx = createContext(host, notices, emptyHeld());
+  const importer = createImporter(ctx);
+  const saver = createSaver(ctx, importer);
+  const session = createSession(ctx);
+
+  const side = document.createElement('aside');
+  side.className = 'side-column';
+  host.shell.workspace.append(side);
+  host.shell.workspace.classList.add('with-side');
+  const panels = mountPanels(ctx, side);
+  ctx.onStudio((s) => panels.update(s));
+
+  async function importFiles(files: File[]) {
+    await importer.importWalked(await walkDrop({ entries: [], files }));
+  }
+
+  async function onDrop(source: DropSource<File>, target: DropTarget) {
+    if (target.kind !== 'window') {
+      const walk = await walkDrop(source);
+      const only = walk.files.length === 1 ? walk.files[0]! : null;
+      if (only && isImageName(only.file.name)) {
+        if (target.kind === 'part') await importer.replacePart(target.part, only.file);
+        else if ((EQUIPMENT_SLOTS as readonly string[]).includes(target.slot)) await importer.setEquipment(target.slot as EquipmentSlot, only.file);
+        return;
+      }
+      if (target.kind === 'slot') {
+        notices.show({ kind: 'error', key: 'import', title: `Drop one TGA or PNG image on the ${target.slot} slot`, lines: [{ text: 'Nothing was changed.' }] });
+        return;
+      }
+      await importer.importWalked(walk);
+      return;
+    }
+    await importer.importWalked(await walkDrop(source));
+  }
+  mountDropTarget((source, target) => void onDrop(source, target));
+
+  host.commands.register(
+    { id: 'file-open', label: 'Open', run: () => void saver.open() },
+    { id: 'file-save', label: 'Save', run: () => void saver.save() },
+    { id: 'file-save-as', label: 'Save as', run: () => void saver.saveAs() },
+    { id: 'file-import', label: 'Import files', run: () => document.getElementById('import-files')?.click() },
+    {
+      id: 'file-open-folder', label: 'Open folder',
+      run: () => void pickAndWalkFolder<File>().then((walk) => walk && importer.importWalked(walk)),
+    },
+    ...EXPORTS.map((item) => ({ id: item.id, label: item.label, run: () => void runExport(ctx, item) })),
+  );
+  mountMenu(host.shell.headerActions, host.commands, EXPORTS, { importFiles: (files) => void importFiles(files), openInput: saver.openInput });
+
+  addEventListener('keydown', (e) => {
+    if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
+    const key = e.key.toLowerCase();
+    const id = key === 's' ? (e.shiftKey ? 'file-save-as' : 'file-save') : key === 'o' && !e.shiftKey ? 'file-open' : null;
+    if (!id) return;
+    e.preventDefault();
+    e.stopPropagation();
+    host.commands.run(id);
+  }, true);
+
+  // Leaving with unsaved changes asks first (the browser shows its own question).
+  addEventListener('beforeunload', (e) => {
+    if (!ctx.dirty()) return;
+    e.preventDefault();
+    e.returnValue = '';
+  });
+
+  installFilesHook(ctx, session);
+
+  return {
+    prepare: () => session.prepare(),
+    initialState(text, extensions) {
+      ctx.extensions = [extensions, ctx.extension];
+      return session.initialState(text, ctx.extensions);
+    },
+    start(library, fileName) {
+      ctx.doc = { fileName, handle: null, lastSavedText: ctx.text(), lineEnding: '\n' };
+      session.start(library);
+      panels.update(ctx.studio());
+      ctx.updateTitle();
+    },
+    replaced(fileName) {
+      ctx.doc = { fileName, handle: null, lastSavedText: ctx.text(), lineEnding: '\n' };
+      // The artist's images and layers belonged to the text that was replaced.
+      ctx.setHeld({ ...emptyHeld(ctx.held.library), equipment: ctx.held.equipment });
+      ctx.updateTitle();
+    },
+  };
+}

@@ -1,0 +1,157 @@
+// The Parts panel (one row per BODYPARTS part: thumbnail, the file the game opens, its status;
+// drop an image on a row to replace it) and the Preview panel (equipment slots and sibling layers).
+import type { RgbaImage } from '../../adl/image.ts';
+import type { Studio } from '../../editor/state.ts';
+import { partRows, type PartRow } from '../../io/parts.ts';
+import { EQUIPMENT_SLOTS, slotsInModel, type EquipmentSlot } from '../../io/preview.ts';
+import { h } from '../dom.ts';
+import { partStates } from './assets.ts';
+import type { FilesContext } from './context.ts';
+import { PART_DROP_ATTR, SLOT_DROP_ATTR } from './drop.ts';
+
+const THUMB = 32;
+
+/** Draws an image into a canvas at a whole-number scale that fits THUMB × THUMB (smaller when it must). */
+function drawThumb(canvas: HTMLCanvasElement, image: RgbaImage | undefined): void {
+  if (!image || image.width === 0 || image.height === 0) {
+    canvas.width = 1;
+    canvas.height = 1;
+    canvas.classList.add('empty');
+    return;
+  }
+  canvas.classList.remove('empty');
+  canvas.width = image.width;
+  canvas.height = image.height;
+  const ctx = canvas.getContext('2d');
+  if (ctx) ctx.putImageData(new ImageData(new Uint8ClampedArray(image.data), image.width, image.height), 0, 0);
+  const fit = Math.min(THUMB / image.width, THUMB / image.height);
+  const scale = fit >= 1 ? Math.floor(fit) : fit;
+  // CSSOM, not a style attribute: allowed under the strict style-src policy.
+  canvas.style.width = `${Math.max(1, Math.round(image.width * scale))}px`;
+  canvas.style.height = `${Math.max(1, Math.round(image.height * scale))}px`;
+}
+
+interface RowEls {
+  li: HTMLLIElement;
+  thumb: HTMLCanvasElement;
+  file: HTMLElement;
+  status: HTMLElement;
+  note: HTMLElement;
+  image: RgbaImage | undefined | null;
+}
+
+const statusClass = (row: PartRow): string => (!row.used ? 'unused' : row.image);
+
+export function mountPanels(ctx: FilesContext, parent: HTMLElement): { update(studio: Studio): void } {
+  const list = h('ul', { class: 'part-list', 'aria-label': 'Body parts' });
+  const empty = h('p', { class: 'panel-empty', text: 'No BODYPARTS: this file names no part images.' });
+  const parts = h('section', { class: 'side-panel parts-panel', 'aria-label': 'Parts' },
+    h('div', { class: 'pane-head' }, h('h2', { text: 'Parts' }), h('span', { class: 'pane-hint', text: 'drop an image on a part to replace it' })),
+    list, empty);
+
+  const slotEls = new Map<EquipmentSlot, { el: HTMLElement; thumb: HTMLCanvasElement; name: HTMLElement; clear: HTMLButtonElement; image: RgbaImage | null | undefined }>();
+  const slots = h('div', { class: 'slots' });
+  for (const slot of EQUIPMENT_SLOTS) {
+    const thumb = h('canvas', { class: 'part-thumb', 'aria-hidden': 'true', width: 1, height: 1 });
+    const name = h('span', { class: 'slot-file' });
+    const clear = h('button', { type: 'button', class: 'tool slot-clear', text: 'Clear', 'aria-label': `Clear ${slot} preview` });
+    clear.addEventListener('click', () => {
+      const equipment = new Map(ctx.held.equipment);
+      equipment.delete(slot);
+      ctx.setHeld({ ...ctx.held, equipment });
+    });
+    const el = h('div', { class: 'slot', role: 'group', 'aria-label': `${slot} slot`, [SLOT_DROP_ATTR]: slot },
+      h('div', { class: 'thumb-box' }, thumb),
+      h('div', { class: 'part-text' }, h('span', { class: 'part-name', text: slot }), name),
+      clear);
+    slots.append(el);
+    slotEls.set(slot, { el, thumb, name, clear, image: null });
+  }
+  const layerBox = h('div', { class: 'layers', role: 'group', 'aria-label': 'Layers' });
+  const preview = h('section', { class: 'side-panel preview-panel', 'aria-label': 'Preview' },
+    h('div', { class: 'pane-head' }, h('h2', { text: 'Preview' }), h('span', { class: 'pane-hint', text: 'not part of the file' })),
+    h('p', { class: 'panel-note', text: 'Drop any image on a slot to see it as the game draws equipment.' }),
+    slots, layerBox);
+
+  parent.append(parts, preview);
+  const rows = new Map<string, RowEls>();
+  let order = '';
+
+  function rowFor(name: string): RowEls {
+    let r = rows.get(name);
+    if (r) return r;
+    const thumb = h('canvas', { class: 'part-thumb', 'aria-hidden': 'true', width: 1, height: 1 });
+    const file = h('span', { class: 'part-file' });
+    const status = h('span', { class: 'part-status' });
+    const note = h('span', { class: 'part-note', hidden: true });
+    const li = h('li', { class: 'part-row', [PART_DROP_ATTR]: name, 'data-part': name },
+      h('div', { class: 'thumb-box' }, thumb),
+      h('div', { class: 'part-text' }, h('span', { class: 'part-name', text: name }), file, note),
+      status);
+    r = { li, thumb, file, status, note, image: null };
+    rows.set(name, r);
+    return r;
+  }
+
+  function updateLayers() {
+    const want = ctx.held.layers.map((l) => `${l.kind}:${l.fileName}:${l.visible}`).join('|');
+    if (layerBox.dataset.key === want) return;
+    layerBox.dataset.key = want;
+    layerBox.replaceChildren();
+    layerBox.hidden = ctx.held.layers.length === 0;
+    ctx.held.layers.forEach((l, i) => {
+      const id = `layer-toggle-${i}`;
+      const box = h('input', { type: 'checkbox', id, class: 'layer-toggle' });
+      box.checked = l.visible;
+      box.addEventListener('change', () => {
+        const layers = ctx.held.layers.map((x, k) => (k === i ? { ...x, visible: box.checked } : x));
+        ctx.setHeld({ ...ctx.held, layers });
+      });
+      const label = `Show ${l.kind === 'glow' ? 'glow' : 'emissive'} layer`;
+      layerBox.append(h('div', { class: 'layer-row' }, box, h('label', { for: id, text: label }), h('span', { class: 'part-file', text: l.fileName ?? '' })));
+    });
+  }
+
+  return {
+    update(studio) {
+      const model = studio.doc.model;
+      const list2 = partRows(model, partStates(model, ctx.held));
+      const key = list2.map((r) => r.name).join('\n');
+      if (key !== order) {
+        order = key;
+        const keep = new Set(list2.map((r) => r.name));
+        for (const name of [...rows.keys()]) if (!keep.has(name)) rows.delete(name);
+        list.replaceChildren(...list2.map((r) => rowFor(r.name).li));
+      }
+      empty.hidden = list2.length > 0;
+      for (const row of list2) {
+        const r = rowFor(row.name);
+        if (r.file.textContent !== row.expectedFile) r.file.textContent = row.expectedFile;
+        r.file.title = row.expectedPath;
+        if (r.status.textContent !== row.status) r.status.textContent = row.status;
+        r.li.dataset.status = statusClass(row);
+        const noteText = row.warning ?? (row.path && row.path !== row.expectedPath && row.image === 'loaded' ? `from ${row.path}` : '');
+        r.note.textContent = noteText;
+        r.note.hidden = noteText === '';
+        r.note.classList.toggle('warn', !!row.warning);
+        const image = studio.partImages.get(row.name);
+        if (image !== r.image) {
+          r.image = image;
+          drawThumb(r.thumb, image);
+        }
+      }
+      const present = slotsInModel(model);
+      for (const [slot, s] of slotEls) {
+        const item = ctx.held.equipment.get(slot);
+        s.name.textContent = item ? item.name : present.has(slot) ? 'drop an image here' : `no ${slot} joint in the skeleton`;
+        s.clear.hidden = !item;
+        s.el.dataset.state = item ? 'set' : present.has(slot) ? 'empty' : 'absent';
+        if (item?.image !== s.image) {
+          s.image = item?.image;
+          drawThumb(s.thumb, item?.image);
+        }
+      }
+      updateLayers();
+    },
+  };
+}
