@@ -9,6 +9,7 @@ import { frameAt } from '../stage/playback.ts';
 import { registerActions } from './actions.ts';
 import { isTextTarget } from './commands.ts';
 import { h, icon, ICONS } from './dom.ts';
+import { installEditing } from './editing.ts';
 import { installHook } from './hook.ts';
 import { mountFiles } from './files/index.ts';
 import { mountProblems } from './problems.ts';
@@ -197,6 +198,8 @@ export async function startApp(parent: HTMLElement): Promise<void> {
   ui.set({ picked: defaultView(studio().doc.model) });
   stage.refit(true);
   refresh();
+  // Direct manipulation on stage and the editing commands (src/app/editing.ts).
+  installEditing({ shell, ui, stage, commands, editor });
   installHook({ editor, ui, stage, commands });
   files.start(assets, shell.fileName.textContent ?? 'untitled.properties');
 }

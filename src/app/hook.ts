@@ -1,5 +1,6 @@
 // A small read-only window into the running app for end-to-end tests and benchmarks: what was
 // composed and drawn, and where. Nothing here changes state.
+import { redoDepth, undoDepth } from '@codemirror/commands';
 import type { EditorView } from '@codemirror/view';
 import { studioOf } from '../editor/state.ts';
 import type { Commands } from './commands.ts';
@@ -19,6 +20,10 @@ export interface StudioHook {
   lastDrawAt(): number;
   diagnostics(): { severity: string; code: string; from: number; to: number }[];
   commands(): string[];
+  /** The editor's main selection (offsets into text()). */
+  selection(): { anchor: number; head: number };
+  /** Undo and redo steps in the editor's history. */
+  history(): { undo: number; redo: number };
 }
 
 declare global {
@@ -45,5 +50,7 @@ export function installHook(app: { editor: EditorView; ui: Ui; stage: StageView;
     lastDrawAt: () => stage.lastDrawAt,
     diagnostics: () => studioOf(editor.state).diagnostics.map(({ severity, code, from, to }) => ({ severity, code, from, to })),
     commands: () => commands.list().map((c) => c.id),
+    selection: () => ({ anchor: editor.state.selection.main.anchor, head: editor.state.selection.main.head }),
+    history: () => ({ undo: undoDepth(editor.state), redo: redoDepth(editor.state) }),
   });
 }

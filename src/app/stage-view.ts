@@ -4,7 +4,7 @@ import type { RgbaImage } from '../adl/image.ts';
 import type { FrameLayout } from '../adl/layout.ts';
 import type { Studio } from '../editor/state.ts';
 import { deviceBox, devicePixelStart, fitCamera, panBy, viewTransform, zoomAt, type Viewport } from '../stage/camera.ts';
-import { cssPoint, cssToDevice, devicePoint, deviceToFrame, type ViewTransform } from '../stage/coords.ts';
+import { cssPoint, cssToDevice, devicePoint, deviceToFrame, type DevicePoint, type ViewTransform } from '../stage/coords.ts';
 import { IDLE, panStep, type PanEvent, type PanState } from '../stage/gestures.ts';
 import { partAt } from '../stage/hit.ts';
 import { StageRenderer, type StageScene } from '../stage/renderer.ts';
@@ -25,6 +25,18 @@ export interface Drawn {
   textVersion: number;
 }
 
+/** Editing on the stage (stage-edit.ts): it sees primary-button input the pan gesture leaves alone. */
+export interface StageInteraction {
+  /** A press; true when it is taken (the pointer is then captured until release). */
+  down(e: PointerEvent, at: DevicePoint): boolean;
+  move(e: PointerEvent, at: DevicePoint): void;
+  up(e: PointerEvent, at: DevicePoint): void;
+  /** The pointer or the focus was taken away. */
+  cancel(): void;
+  /** A key on the focused stage; true when used. */
+  key(e: KeyboardEvent): boolean;
+}
+
 /** Frames above this many pixels (2048 × 2048) are not recomposed live. */
 export const MAX_LIVE_PIXELS = 2048 * 2048;
 
@@ -35,6 +47,8 @@ export class StageView {
   private panStart: UiState['camera'] | null = null;
   private pointerDownAt: { x: number; y: number } | null = null;
   drawn: Drawn | null = null;
+  /** Editing input; without it a click only selects. */
+  interaction: StageInteraction | null = null;
   /** The text defines a frame too large to recompose on every keystroke. */
   tooLarge = false;
   /** Ms timestamps (performance.now) of the first and the last draw, for benchmarks. */
@@ -185,21 +199,28 @@ export class StageView {
       if (out.began) {
         canvas.setPointerCapture(e.pointerId);
         e.preventDefault();
-      } else if (e.button === 0) {
+      } else if (this.pan.kind !== 'panning' && this.interaction?.down(e, at)) {
+        canvas.setPointerCapture(e.pointerId);
+        e.preventDefault();
+      } else if (e.button === 0 && !this.interaction) {
         this.pointerDownAt = { x: e.clientX, y: e.clientY };
       }
     });
     canvas.addEventListener('pointermove', (e) => {
       const at = this.devicePos(e, canvas);
       this.step({ type: 'move', at });
+      if (this.pan.kind !== 'panning') this.interaction?.move(e, at);
       if (this.drawn) this.ui.set({ pointer: deviceToFrame(at, this.drawn.transform) });
     });
     canvas.addEventListener('pointerup', (e) => {
       this.step({ type: 'up' });
+      this.interaction?.up(e, this.devicePos(e, canvas));
       const down = this.pointerDownAt;
       this.pointerDownAt = null;
       if (e.button === 0 && down && Math.hypot(e.clientX - down.x, e.clientY - down.y) < 4) this.select(this.devicePos(e, canvas));
     });
+    canvas.addEventListener('pointercancel', () => this.interaction?.cancel());
+    canvas.addEventListener('lostpointercapture', () => this.interaction?.cancel());
     canvas.addEventListener('pointerleave', () => {
       if (this.pan.kind !== 'panning') this.ui.set({ pointer: null });
     });
@@ -211,6 +232,10 @@ export class StageView {
       if (steps !== 0) this.zoomTo(this.ui.get().camera.level - steps, this.devicePos(e, canvas));
     }, { passive: false });
     this.host.addEventListener('keydown', (e) => {
+      if (this.interaction?.key(e)) {
+        e.preventDefault();
+        return;
+      }
       if (e.key === ' ' && e.target === this.host) {
         e.preventDefault();
         if (!e.repeat) this.step({ type: 'spaceDown' });
@@ -223,12 +248,13 @@ export class StageView {
       if (e.key === ' ') this.step({ type: 'spaceUp' });
     });
     this.host.addEventListener('blur', () => {
+      this.interaction?.cancel();
       if (this.pan.kind === 'spaceHeld') this.pan = IDLE;
     });
   }
 
   /** Selects the topmost part under a point (or clears the selection on empty pixels). */
-  private select(at: ReturnType<typeof cssToDevice>) {
+  private select(at: DevicePoint) {
     const d = this.drawn;
     if (!d?.layout) return;
     const j = partAt(d.layout, this.studio().partImages, deviceToFrame(at, d.transform));

@@ -10,6 +10,7 @@ import {
 } from '@codemirror/view';
 import type { View } from '../adl/index.ts';
 import { adlCompletions } from './complete.ts';
+import { joinDragSteps } from './drag-history.ts';
 import { adlHighlight } from './highlight.ts';
 import { jointHover } from './hover.ts';
 import { adlLint } from './lint.ts';
@@ -55,7 +56,8 @@ export function editorExtensions(options: EditorOptions): Extension {
     lineNumbers(),
     highlightActiveLineGutter(),
     highlightSpecialChars(),
-    history(),
+    // Drag steps join into one undo step (see drag-history.ts).
+    history({ joinToEvent: joinDragSteps }),
     drawSelection(),
     highlightActiveLine(),
     searchSlot.of(keymap.of([{ key: 'Mod-f', run: openSearchLazily, preventDefault: true }])),

@@ -4,8 +4,8 @@
 import { linter, setDiagnosticsEffect, type Action, type Diagnostic as LintDiagnostic } from '@codemirror/lint';
 import { EditorState, type Extension } from '@codemirror/state';
 import type { AdlDocument, Diagnostic } from '../adl/index.ts';
-import { quickFixes } from '../adl/edit/index.ts';
-import { assetsField, deriveStudio, parseAdl, setAssets } from './state.ts';
+import { quickFixes, type ImageSizes } from '../adl/edit/index.ts';
+import { assetsField, deriveStudio, parseAdl, setAssets, type AssetSet } from './state.ts';
 
 const FIXABLE = new Set<string>([
   'frame-missing', 'reserved-key-case', 'missing-reserved-key', 'empty-piece', 'space-after-semicolon',
@@ -15,9 +15,10 @@ const FIXABLE = new Set<string>([
 const FIX_LIMIT = 200;
 
 /** The core's quick fixes as lint actions; each applies as one undoable transaction. */
-function actionsFor(doc: AdlDocument, d: Diagnostic): Action[] | undefined {
+function actionsFor(doc: AdlDocument, d: Diagnostic, assets?: AssetSet): Action[] | undefined {
   if (!FIXABLE.has(d.code)) return undefined;
-  const fixes = quickFixes(doc, d);
+  const imageSizes = d.code === 'missing-reserved-key' && assets ? jointImageSizes(doc, assets) : undefined;
+  const fixes = quickFixes(doc, d, imageSizes ? { imageSizes } : {});
   if (fixes.length === 0) return undefined;
   return fixes.map((f) => ({
     name: f.title,
@@ -29,12 +30,29 @@ function actionsFor(doc: AdlDocument, d: Diagnostic): Action[] | undefined {
   }));
 }
 
+/**
+ * The sizes of the images the joints would use (SPRITESHEET + lower-case name + EXTENSION), for
+ * the fix that writes BODYPARTS for an old file: it puts each anchor at its image's centre.
+ */
+export function jointImageSizes(doc: AdlDocument, assets: AssetSet): ImageSizes {
+  const sizes = new Map<string, { width: number; height: number }>();
+  const { spritesheet, extension } = doc.model;
+  if (spritesheet === null || extension === null) return sizes;
+  for (const s of doc.model.skeletons.values()) {
+    for (const j of s.joints) {
+      const img = assets.images.get(spritesheet + j.name.toLowerCase() + extension);
+      if (img) sizes.set(j.name, { width: img.width, height: img.height });
+    }
+  }
+  return sizes;
+}
+
 /** The core's diagnostics as lint diagnostics, clamped to the document. */
-export function toLintDiagnostics(len: number, doc: AdlDocument, list: readonly Diagnostic[]): LintDiagnostic[] {
+export function toLintDiagnostics(len: number, doc: AdlDocument, list: readonly Diagnostic[], assets?: AssetSet): LintDiagnostic[] {
   return list.map((d, i) => {
     const from = Math.min(Math.max(0, d.from), len);
     const to = Math.min(Math.max(from, d.to), len);
-    const actions = i < FIX_LIMIT ? actionsFor(doc, d) : undefined;
+    const actions = i < FIX_LIMIT ? actionsFor(doc, d, assets) : undefined;
     return { from, to, severity: d.severity, message: d.message, source: d.code, ...(actions ? { actions } : {}) };
   });
 }
@@ -50,7 +68,7 @@ const diagnosticsInTransaction = EditorState.transactionExtender.of((tr) => {
   for (const e of tr.effects) if (e.is(setAssets)) assets = e.value;
   const doc = parseAdl(tr.newDoc.toString());
   const studio = deriveStudio(doc, assets);
-  return { effects: setDiagnosticsEffect.of(toLintDiagnostics(tr.newDoc.length, doc, studio.diagnostics)) };
+  return { effects: setDiagnosticsEffect.of(toLintDiagnostics(tr.newDoc.length, doc, studio.diagnostics, assets)) };
 });
 
 /** The lint state (marks, hover, gutter data) without a lint source, fed by the extender. */

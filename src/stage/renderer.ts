@@ -5,6 +5,7 @@ import { autoDetectRenderer, BufferImageSource, Container, Sprite, Texture, type
 import type { RgbaImage } from '../adl/image.ts';
 import type { FrameLayout } from '../adl/layout.ts';
 import { displayColumn, framePixel, frameToDevice, type FrameGeometry, type ViewTransform } from './coords.ts';
+import { jointHandle } from './interaction/handle.ts';
 
 export interface Overlays {
   frameBox: boolean;
@@ -138,13 +139,12 @@ export class StageRenderer {
       if (z >= 4) r.ring(p.x, p.y, z, z, ACCENT, 0.9);
     }
     if (scene.layout && (o.joints || scene.selectedPart)) {
-      const k = Math.max(2, Math.min(5, Math.floor(z / 2)));
       for (const j of scene.layout.joints) {
-        // Without the Joints overlay, only the selected part's joint is marked.
-        if (!o.joints && j.part?.name !== scene.selectedPart) continue;
-        const p = frameToDevice(framePixel(j.col, j.row), t);
-        const cx = Math.floor(p.x + z / 2), cy = Math.floor(p.y + z / 2);
-        const selected = j.part !== null && j.part.name === scene.selectedPart;
+        // Without the Joints overlay, only the selected joint is marked: its handle.
+        if (!o.joints && j.joint !== scene.selectedPart) continue;
+        // The same box a press grabs (interaction/handle.ts).
+        const { cx, cy, k } = jointHandle(j.col, j.row, t);
+        const selected = j.joint === scene.selectedPart;
         r.rect(cx - k - 1, cy - k - 1, 2 * k + 3, 2 * k + 3, 0x0b0d12, 0.85);
         r.rect(cx - k, cy - k, 2 * k + 1, 2 * k + 1, selected ? ACCENT : j.part ? JOINT : JOINT_EMPTY, 1);
       }

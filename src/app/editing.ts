@@ -1,0 +1,49 @@
+// Direct manipulation and the editing commands, installed into the running app: the stage's
+// drag/select/nudge interaction, the stage ↔ cursor selection sync, the Edit toolbar, the rename
+// dialog, the notices and the shortcuts. The app calls this once the editor exists.
+import { StateEffect } from '@codemirror/state';
+import { EditorView } from '@codemirror/view';
+import { cursorSelectsJoint } from '../editor/selection-sync.ts';
+import { studioOf } from '../editor/state.ts';
+import type { Commands } from './commands.ts';
+import { listenForEditKeys, registerEditCommands } from './edit-commands.ts';
+import { mountEditToolbar } from './edit-toolbar.ts';
+import { mountNotice } from './notice.ts';
+import { createRenameDialog } from './rename-dialog.ts';
+import type { Shell } from './shell.ts';
+import { StageEditor } from './stage-edit.ts';
+import type { StageView } from './stage-view.ts';
+import type { Ui } from './ui.ts';
+
+export interface EditingApp {
+  shell: Shell;
+  ui: Ui;
+  stage: StageView;
+  commands: Commands;
+  editor: EditorView;
+}
+
+export function installEditing(app: EditingApp): StageEditor {
+  const { shell, ui, stage, commands, editor } = app;
+  const studio = () => studioOf(editor.state);
+  const notice = mountNotice(shell.stage);
+  const dialog = createRenameDialog(shell.root);
+  const list = registerEditCommands(commands, { ui, editor: () => editor, studio, resolved: () => stage.resolved(), notice, dialog });
+  const updateBar = mountEditToolbar(shell.toolbar, list, commands);
+  const stageEditor = new StageEditor({ ui, stage, stageElement: shell.stage, editor: () => editor, studio, notice });
+  stage.interaction = stageEditor;
+  editor.dispatch({
+    effects: StateEffect.appendConfig.of([
+      cursorSelectsJoint((joint) => ui.set({ selectedPart: joint })),
+      EditorView.updateListener.of((u) => {
+        if (u.docChanged) updateBar();
+      }),
+    ]),
+  });
+  ui.subscribe((s, prev) => {
+    if (s.picked !== prev.picked || s.selectedPart !== prev.selectedPart) updateBar();
+  });
+  listenForEditKeys(list, commands);
+  updateBar();
+  return stageEditor;
+}

@@ -1,0 +1,189 @@
+// Editing on the stage: the interaction machine fed with real pointer and key events, its steps
+// turned into text edits through the pure edit layer, each drag one undo step (TextDrag), arrow
+// keys as nudges, and the stage selection kept in step with the editor's cursor.
+import type { EditorView } from '@codemirror/view';
+import type { AdlDocument, View } from '../adl/index.ts';
+import { applyChanges, dragEdit, nudgeStep, type DragTarget, type EditResult } from '../adl/edit/index.ts';
+import { TextDrag } from '../editor/drag-history.ts';
+import { definingPiece, fromStage } from '../editor/selection-sync.ts';
+import type { Studio } from '../editor/state.ts';
+import { deviceToFrame, type DevicePoint } from '../stage/coords.ts';
+import { IDLE, interact, pickJoint, type InteractionState, type InteractionStep } from '../stage/interaction/index.ts';
+import type { Notice } from './notice.ts';
+import type { StageInteraction, StageView } from './stage-view.ts';
+import type { Ui } from './ui.ts';
+
+/** CSS pixels the pointer must travel before a press becomes a drag. */
+export const DRAG_THRESHOLD_CSS = 4;
+
+export interface StageEditHost {
+  ui: Ui;
+  stage: StageView;
+  /** The stage's element (focus, cursor classes). */
+  stageElement: HTMLElement;
+  editor: () => EditorView;
+  studio: () => Studio;
+  notice: Notice;
+}
+
+interface Session {
+  text: TextDrag;
+  doc: AdlDocument;
+  view: View;
+  target: DragTarget;
+  refused: boolean;
+}
+
+const ARROWS: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+
+export class StageEditor implements StageInteraction {
+  private state: InteractionState = IDLE;
+  private session: Session | null = null;
+
+  constructor(private readonly host: StageEditHost) {}
+
+  /** The machine's state, for tests and the cursor. */
+  get kind(): InteractionState['kind'] {
+    return this.state.kind;
+  }
+
+  down(e: PointerEvent, at: DevicePoint): boolean {
+    if (e.button !== 0 || e.ctrlKey || e.metaKey) return false;
+    const d = this.host.stage.drawn;
+    if (!d?.layout) return false;
+    const s = this.host.ui.get();
+    const pixel = deviceToFrame(at, d.transform);
+    const hit = pickJoint(d.layout, this.host.studio().partImages, d.transform, at, pixel, { selected: s.selectedPart, handles: s.joints });
+    const threshold = DRAG_THRESHOLD_CSS * (window.devicePixelRatio || 1);
+    const step = interact(this.state, { type: 'down', at, pixel, hit, threshold, shift: e.shiftKey, alt: e.altKey });
+    // What is being edited must hold still: a press that may drag stops playback on this frame.
+    if (step.state.kind === 'pointing' && step.state.target && s.playing) this.host.ui.set({ playing: false, run: null });
+    this.apply(step);
+    return this.state.kind !== 'idle';
+  }
+
+  move(_e: PointerEvent, at: DevicePoint): void {
+    const d = this.host.stage.drawn;
+    if (!d) return;
+    if (this.state.kind === 'idle') {
+      this.hover(at);
+      return;
+    }
+    this.apply(interact(this.state, { type: 'move', at, pixel: deviceToFrame(at, d.transform) }));
+  }
+
+  up(): void {
+    if (this.state.kind !== 'idle') this.apply(interact(this.state, { type: 'up' }));
+  }
+
+  cancel(): void {
+    if (this.state.kind !== 'idle') this.apply(interact(this.state, { type: 'cancel' }));
+  }
+
+  /** Keys on the focused stage: Escape ends a drag, arrows nudge. True when the key was used. */
+  key(e: KeyboardEvent): boolean {
+    if (this.state.kind !== 'idle') {
+      // Escape cancels; an undo pressed mid-drag cancels too rather than undoing something older.
+      const undoKey = (e.ctrlKey || e.metaKey) && /^[zy]$/i.test(e.key);
+      if (e.key !== 'Escape' && !undoKey) return false;
+      this.apply(interact(this.state, { type: 'escape' }));
+      return true;
+    }
+    const dir = ARROWS[e.key];
+    if (!dir || e.ctrlKey || e.metaKey) return false;
+    return this.nudge(dir, e.shiftKey, e.altKey);
+  }
+
+  private apply(step: InteractionStep) {
+    this.state = step.state;
+    if (step.select !== undefined) this.select(step.select);
+    if (step.begin) this.begin(step.begin);
+    if (step.drag) this.dragTo(step.drag.dx, step.drag.dy);
+    if (step.commit) this.end(true);
+    if (step.cancel) this.end(false);
+    this.host.stageElement.classList.toggle('dragging-part', this.state.kind === 'dragging');
+  }
+
+  private hover(at: DevicePoint) {
+    const d = this.host.stage.drawn;
+    const s = this.host.ui.get();
+    const hit = d?.layout ? pickJoint(d.layout, this.host.studio().partImages, d.transform, at, deviceToFrame(at, d.transform), { selected: s.selectedPart, handles: s.joints }) : null;
+    this.host.stageElement.classList.toggle('over-part', hit !== null);
+  }
+
+  /** Selects a joint on stage and puts the editor's cursor on the piece that defines it here. */
+  private select(joint: string | null) {
+    this.host.ui.set({ selectedPart: joint });
+    if (!joint) return;
+    const view = this.host.stage.resolved().view;
+    const piece = view ? definingPiece(this.host.studio().doc, view, joint) : null;
+    const editor = this.host.editor();
+    if (!piece || piece.span.from > editor.state.doc.length) return;
+    editor.dispatch({ selection: { anchor: piece.span.from }, scrollIntoView: true, userEvent: 'select.stage', annotations: fromStage.of(true) });
+  }
+
+  private begin(target: DragTarget) {
+    const view = this.host.stage.resolved().view;
+    if (!view) {
+      this.host.notice.alert('Nothing the text defines is on stage, so there is nothing to move.');
+      this.session = null;
+      return;
+    }
+    this.session = { text: new TextDrag(this.host.editor()), doc: this.host.studio().doc, view, target, refused: false };
+  }
+
+  private dragTo(dx: number, dy: number) {
+    const s = this.session;
+    if (!s) return;
+    const r = dragEdit(s.doc, s.view, s.target, dx, dy);
+    if (!r.ok) {
+      // Said once per drag; the text keeps the last position that could be written.
+      if (!s.refused) this.host.notice.alert(r.reason);
+      s.refused = true;
+      return;
+    }
+    if (!s.text.update(applyChanges(s.doc.text, r.changes), r.selection)) {
+      this.host.notice.alert('The text changed while dragging, so the drag stopped writing.');
+      this.session = null;
+    }
+  }
+
+  private end(commit: boolean) {
+    const s = this.session;
+    this.session = null;
+    if (!s) return;
+    if (commit) s.text.commit();
+    else s.text.cancel();
+  }
+
+  /** Arrow keys: the selected joint (Alt: its part's anchor) by 1 pixel, 10 with Shift, as a drag would. */
+  private nudge(dir: [number, number], shift: boolean, alt: boolean): boolean {
+    const ui = this.host.ui;
+    const joint = ui.get().selectedPart;
+    if (!joint) return false;
+    if (ui.get().playing) ui.set({ playing: false, run: null });
+    const view = this.host.stage.resolved().view;
+    if (!view) {
+      this.host.notice.alert('Nothing the text defines is on stage, so there is nothing to move.');
+      return true;
+    }
+    const n = nudgeStep(shift);
+    // On a flipped stage, right on screen is left in the frame.
+    const dx = dir[0] * n * (ui.get().flip ? -1 : 1), dy = dir[1] * n;
+    const target: DragTarget = alt ? { kind: 'anchor', part: joint } : { kind: 'joint', joint };
+    this.write(dragEdit(this.host.studio().doc, view, target, dx, dy), 'input.nudge');
+    return true;
+  }
+
+  private write(r: EditResult, userEvent: string) {
+    if (!r.ok) {
+      this.host.notice.alert(r.reason);
+      return;
+    }
+    if (r.changes.length === 0) return;
+    this.host.editor().dispatch({
+      changes: r.changes, userEvent, scrollIntoView: true,
+      ...(r.selection !== undefined ? { selection: { anchor: r.selection } } : {}),
+    });
+  }
+}

@@ -1,0 +1,57 @@
+// The stage's selection and the editor's cursor follow each other. Selecting a joint on stage puts
+// the cursor on the piece that defines it in the view shown (the frame's own piece for that joint
+// if there is one, else the skeleton's); putting the cursor on a joint or part name in the text
+// selects it on stage.
+import { Annotation, type Extension } from '@codemirror/state';
+import { EditorView } from '@codemirror/view';
+import type { AdlDocument, Piece, View } from '../adl/index.ts';
+import { entryAt, entryKind, piecesOf } from './context.ts';
+import { adlField } from './state.ts';
+
+/** Marks a cursor move made by the stage, which the editor → stage direction ignores. */
+export const fromStage = Annotation.define<boolean>();
+
+/** The piece defining a joint in a view (see above), or null when the view has no such joint. */
+export function definingPiece(doc: AdlDocument, view: View, joint: string): Piece | null {
+  const name = joint.toUpperCase();
+  const m = doc.model;
+  let skeleton: string | null;
+  if (view.kind === 'animation') {
+    const anim = m.animations.get(view.animation);
+    const own = anim?.frames.get(view.frame)?.moves.find((mv) => mv.joint === name);
+    if (own) return own.piece;
+    skeleton = anim?.skeleton ?? null;
+  } else skeleton = view.skeleton;
+  const skel = skeleton ? m.skeletons.get(skeleton) : undefined;
+  // The last copy of a twice-listed joint is the one the engine moves and draws.
+  return skel?.joints.filter((j) => j.name === name).pop()?.piece ?? null;
+}
+
+/** Names in a value that are not joints. */
+const NOT_JOINTS = new Set(['ALL', 'SKELETON', 'DELAY', 'ROW', '']);
+
+/**
+ * The joint or part whose name the position is on (its end included), as the stage names it: a
+ * BODYPARTS name as written, a skeleton or frame joint upper-cased; null elsewhere.
+ */
+export function jointAtPosition(doc: AdlDocument, pos: number): string | null {
+  const entry = entryAt(doc, pos);
+  if (!entry) return null;
+  const kind = entryKind(doc, entry);
+  if (kind !== 'bodyparts' && kind !== 'skeleton' && kind !== 'frame') return null;
+  const piece = piecesOf(doc, entry).find((p) => pos >= p.nameSpan.from && pos <= p.nameSpan.to);
+  if (!piece) return null;
+  const name = kind === 'bodyparts' ? piece.name : piece.name.toUpperCase();
+  return NOT_JOINTS.has(name.toUpperCase()) ? null : name;
+}
+
+/** Calls `select` with the joint under the cursor whenever the user moves the cursor onto one. */
+export function cursorSelectsJoint(select: (joint: string) => void): Extension {
+  return EditorView.updateListener.of((u) => {
+    if (!u.selectionSet || u.transactions.some((t) => t.annotation(fromStage))) return;
+    const sel = u.state.selection.main;
+    if (!sel.empty) return;
+    const joint = jointAtPosition(u.state.field(adlField), sel.head);
+    if (joint) select(joint);
+  });
+}
