@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
-  adlBytesProblem, classifyDrop, decodeAdlBytes, dropCountProblem, exportFileName, looksLikeText,
+  adlBytesProblem, classifyDrop, decodeAdlBytes, dropCountProblem, encodeAdlText, exportFileName, looksLikeText,
   MAX_ADL_BYTES, MAX_DROP_FILES, normalisePath, pickAdlFiles, readAdlText, sizeProblem,
 } from '../src/io/match.ts';
 
@@ -118,5 +118,22 @@ describe('names', () => {
     expect(exportFileName(null, 'sheet-tga')).toBe('untitled.tga');
     expect(exportFileName('fofu.v2', 'sheet-tga')).toBe('fofu.v2.tga');
     expect(exportFileName('a.properties', 'frame-png', { kind: 'skeleton', skeleton: 'A/B:C' })).toBe('a_A_B_C.png');
+  });
+});
+
+describe('encodeAdlText', () => {
+  const text = '\uFEFFA=1\nB=\u00e9\n';
+  it('writes the file\'s own line ending, and the kept BOM back as a BOM', () => {
+    expect(Array.from(encodeAdlText(text, '\r\n'))).toEqual([0xef, 0xbb, 0xbf, ...utf8('A=1\r\nB=\u00e9\r\n')]);
+    expect(Array.from(encodeAdlText(text, '\r'))).toEqual([0xef, 0xbb, 0xbf, ...utf8('A=1\rB=\u00e9\r')]);
+    expect(Array.from(encodeAdlText(text))).toEqual([0xef, 0xbb, 0xbf, ...utf8('A=1\nB=\u00e9\n')]);
+  });
+
+  it('round-trips with decodeAdlBytes for any text and ending', () => {
+    fc.assert(fc.property(fc.string({ unit: 'binary' }), fc.constantFrom('\n', '\r\n', '\r'), (s, eol) => {
+      const lf = s.replace(/\r\n?/g, '\n');
+      const back = decodeAdlBytes(encodeAdlText(lf, eol));
+      expect(back.replace(/\r\n?/g, '\n')).toBe(lf.replace(/[\ud800-\udfff]/gu, '\ufffd'));
+    }));
   });
 });

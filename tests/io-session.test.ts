@@ -10,6 +10,14 @@ function rec(text: string, lastSavedText: string | null, extra: Partial<SessionR
 }
 
 describe('session records', () => {
+  it('keeps the line ending and the autofit flag, and drops a bad line ending', () => {
+    const r = rec('A', 'A', { lineEnding: '\r\n', view: { view: null, zoom: 3, autoFit: true } });
+    expect(parseSessionRecord(r)).toEqual({ ok: true, record: r });
+    const bad = parseSessionRecord({ ...r, lineEnding: '\t', view: { zoom: 3, autoFit: 'yes' } });
+    expect(bad.ok && bad.record.lineEnding).toBe(undefined);
+    expect(bad.ok && bad.record.view.autoFit).toBe(undefined);
+  });
+
   it('stamps version and time', () => {
     expect(rec('A', 'A')).toMatchObject({ version: 1, savedAt: 5 });
   });

@@ -35,16 +35,15 @@ export interface Files {
 const isImageName = (name: string): boolean => IMAGE_EXTENSIONS.includes(splitExtension(name)[1].toLowerCase());
 
 export function mountFiles(host: FilesHost): Files {
-  const notices = mountNotices(document.body);
-  const ctx = createContext(host, notices, emptyHeld());
-  const importer = createImporter(ctx);
-  const saver = createSaver(ctx, importer);
-  const session = createSession(ctx);
-
   const side = document.createElement('aside');
   side.className = 'side-column';
   host.shell.workspace.append(side);
   host.shell.workspace.classList.add('with-side');
+  const notices = mountNotices(side);
+  const ctx = createContext(host, notices, emptyHeld());
+  const importer = createImporter(ctx);
+  const saver = createSaver(ctx, importer);
+  const session = createSession(ctx);
   const panels = mountPanels(ctx, side);
   ctx.onStudio((s) => panels.update(s));
 

@@ -9,6 +9,7 @@ import type { ExportItem } from './exports.ts';
 const ICON = {
   open: 'M1 3h5l1.5 1.5H15V13H1zm1.5 3v5.5h11V6z',
   save: 'M2 2h9.5L14 4.5V14H2zm2 1.5V6h6V3.5zM5 9v3.5h6V9z',
+  saveAs: 'M2 2h9.5L14 4.5V7h-1.5V5.1L10.9 3.5H10V6H4V3.5H3.5v9H7V14H2zm7 12v-2l4.3-4.3 2 2L11 14z',
   import: 'M7 1h2v7.2l2.3-2.3 1.4 1.4L8 12 3.3 7.3l1.4-1.4L7 8.2zM2 13h12v2H2z',
   folder: 'M1 3h5l1.5 1.5H15V13H1z',
   export: 'M7 12V4.8L4.7 7.1 3.3 5.7 8 1l4.7 4.7-1.4 1.4L9 4.8V12zM2 13h12v2H2z',
@@ -27,7 +28,7 @@ export function mountMenu(parent: HTMLElement, commands: Commands, exports: Expo
   };
   const open = button('file-open', 'Open', 'Open an ADL file (Ctrl+O)', ICON.open);
   const save = button('file-save', 'Save', 'Save to the file (Ctrl+S)', ICON.save);
-  const saveAs = button('file-save-as', 'Save as', 'Save to a new file (Ctrl+Shift+S)', ICON.save);
+  const saveAs = button('file-save-as', 'Save as', 'Save to a new file (Ctrl+Shift+S)', ICON.saveAs);
 
   // The label is the input's own: screen readers and getByLabel find the input by it.
   const input = h('input', {

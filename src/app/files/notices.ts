@@ -37,7 +37,7 @@ const MAX_NOTICES = 4;
 const OK_MS = 8000;
 
 export function mountNotices(parent: HTMLElement): Notices {
-  const root = h('div', { class: 'file-notices' });
+  const root = h('div', { class: 'file-notices', role: 'log', 'aria-label': 'File messages' });
   parent.append(root);
   const shown: { el: HTMLElement; notice: Notice }[] = [];
 

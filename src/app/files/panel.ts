@@ -2,6 +2,7 @@
 // drop an image on a row to replace it) and the Preview panel (equipment slots and sibling layers).
 import type { RgbaImage } from '../../adl/image.ts';
 import type { Studio } from '../../editor/state.ts';
+import { baseName } from '../../io/files.ts';
 import { partRows, type PartRow } from '../../io/parts.ts';
 import { EQUIPMENT_SLOTS, slotsInModel, type EquipmentSlot } from '../../io/preview.ts';
 import { h } from '../dom.ts';
@@ -130,7 +131,8 @@ export function mountPanels(ctx: FilesContext, parent: HTMLElement): { update(st
         r.file.title = row.expectedPath;
         if (r.status.textContent !== row.status) r.status.textContent = row.status;
         r.li.dataset.status = statusClass(row);
-        const noteText = row.warning ?? (row.path && row.path !== row.expectedPath && row.image === 'loaded' ? `from ${row.path}` : '');
+        // Where the image came from, when that is not a file of the expected name.
+        const noteText = row.warning ?? (row.path && row.image === 'loaded' && baseName(row.path) !== row.expectedFile ? `from ${row.path}` : '');
         r.note.textContent = noteText;
         r.note.hidden = noteText === '';
         r.note.classList.toggle('warn', !!row.warning);

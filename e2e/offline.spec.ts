@@ -1,0 +1,39 @@
+// The built app works offline once it has loaded: sw.js precaches the build and keeps the demo
+// files once fetched. Nothing is ever requested from another origin.
+import { expect, files, partRow, test } from './support/files.ts';
+import { editorContent, hook, openStudio } from './support/studio.ts';
+
+const drawn = () => (window.__adlStudio?.draws() ?? 0) > 0 && window.__adlStudio?.frame() !== null;
+
+test('after one visit the app loads offline, with the demo character', async ({ page, context }) => {
+  await openStudio(page);
+  // The service worker installs after the first load and takes the page over.
+  await page.evaluate(() => navigator.serviceWorker.ready.then(() => undefined));
+  await page.waitForFunction(() => navigator.serviceWorker.controller !== null);
+  // The demo was fetched before the worker was in charge: fetch it once more through the worker.
+  await page.reload();
+  await page.waitForFunction(drawn);
+  const text = await hook(page, 'text');
+
+  await context.setOffline(true);
+  await page.reload();
+  await page.waitForFunction(drawn);
+  expect(await page.evaluate(() => navigator.onLine)).toBe(false);
+  await expect(page.getByRole('region', { name: 'ADL source' }).locator('.cm-line').first()).toContainText('Kit');
+  expect(await hook(page, 'text')).toBe(text);
+  await expect(page.locator('.stage-banner')).not.toContainText('could not be loaded');
+  await expect(partRow(page, 'HEAD').locator('.part-status')).toHaveText('loaded');
+  // The part images came from the cache: the character is drawn, not an empty frame.
+  const frame = (await hook(page, 'frame'))!;
+  const opaque = frame.data.filter((_, i) => i % 4 === 3 && frame.data[i] === 255).length;
+  expect(opaque).toBeGreaterThan(200);
+  await expect(page.locator('.load-state')).toHaveText('Game loads this file');
+  // Editing and the autosave keep working offline.
+  const saves = (await files(page, 'autosave')).saves;
+  await editorContent(page).click();
+  await page.keyboard.press('Control+End');
+  await page.keyboard.type('\n# offline');
+  await expect.poll(async () => (await files(page, 'autosave')).saves).toBeGreaterThan(saves);
+  expect((await files(page, 'autosave')).failures).toBe(0);
+  await context.setOffline(false);
+});

@@ -1,0 +1,167 @@
+// The autosaved session: every change reaches IndexedDB within half a second; reopening the page
+// restores text, images, undo history, what is on stage and the zoom; unsaved work is offered
+// back; storage that is full or missing is reported and editing goes on.
+import type { Page } from '@playwright/test';
+import { dropTree, expect, files, foxText, kitImages, lastNotice, partRow, test } from './support/files.ts';
+import { editorContent, hook, openStudio, pause, pickAnimation, setZoom } from './support/studio.ts';
+
+async function typeAtEnd(page: Page, text: string): Promise<void> {
+  await editorContent(page).click();
+  await page.keyboard.press('Control+End');
+  await page.keyboard.type(text);
+}
+
+/** Reloads; the page asks before leaving unsaved work, and the test says yes. */
+async function reload(page: Page): Promise<void> {
+  const accept = (d: import('@playwright/test').Dialog) => void d.accept();
+  page.on('dialog', accept);
+  await page.reload();
+  await page.waitForFunction(() => (window.__adlStudio?.draws() ?? 0) > 0 && window.__adlStudio?.frame() !== null);
+  page.off('dialog', accept);
+}
+
+/** Presses key (undo or redo) until the text is want; fails if 30 presses do not get there. */
+async function undoUntil(page: Page, key: string, want: string): Promise<void> {
+  for (let i = 0; i < 30; i++) {
+    if ((await hook(page, 'text')) === want) return;
+    await page.keyboard.press(key);
+  }
+  expect(await hook(page, 'text')).toBe(want);
+}
+
+async function openFox(page: Page): Promise<void> {
+  await dropTree(page, [{ path: 'fox/fox.properties', bytes: foxText() }, ...kitImages('fox_', 'fox/sprites/fox/')]);
+  await expect(page.locator('.file-name')).toHaveText('fox.properties');
+  await expect(partRow(page, 'TAIL').locator('.part-status')).toHaveText('loaded');
+}
+
+async function noPickers(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    // Window's methods live on the window itself (a [Global] interface), not on its prototype.
+    for (const name of ['showOpenFilePicker', 'showSaveFilePicker']) delete (window as unknown as Record<string, unknown>)[name];
+  });
+}
+
+test('every change is autosaved within half a second', async ({ page }) => {
+  await openStudio(page);
+  const before = (await files(page, 'autosave')).saves;
+  await typeAtEnd(page, '\n# a');
+  const t0 = Date.now();
+  await expect.poll(async () => (await files(page, 'autosave')).saves, { intervals: [25] }).toBeGreaterThan(before);
+  // The autosaver writes at most 0.5 s after the change; the rest is the write itself and polling.
+  expect(Date.now() - t0).toBeLessThan(1000);
+  expect((await files(page, 'autosave')).failures).toBe(0);
+});
+
+test('reopening the page restores text, images, undo history and view exactly', async ({ page }) => {
+  await noPickers(page);
+  await openStudio(page);
+  await pause(page);
+  await openFox(page);
+  await typeAtEnd(page, '\n# first');
+  await typeAtEnd(page, '\n# second');
+  // Saved to a file, so reopening restores silently.
+  const download = page.waitForEvent('download');
+  await page.keyboard.press('Control+s');
+  await download;
+  await pickAnimation(page, 'ANIM_WALK');
+  await page.getByRole('button', { name: 'Next frame' }).click();
+  await page.getByRole('button', { name: 'Next frame' }).click();
+  await setZoom(page, 3);
+  const text = await hook(page, 'text');
+  const ui = await hook(page, 'ui');
+  const frame = (await hook(page, 'frame'))!.data.join();
+  await files(page, 'flushAutosave');
+
+  await reload(page);
+  await expect(page.locator('.file-name')).toHaveText('fox.properties');
+  expect(await hook(page, 'text')).toBe(text);
+  await expect(page.locator('.unsaved-mark')).toBeHidden();
+  const after = await hook(page, 'ui');
+  expect(after.picked).toEqual({ kind: 'animation', animation: 'ANIM_WALK', frame: 3 });
+  expect(after.picked).toEqual(ui.picked);
+  expect(after.camera).toEqual(ui.camera);
+  expect(after.playing).toBe(false);
+  expect((await hook(page, 'frame'))!.data.join()).toBe(frame);
+  await expect(partRow(page, 'TAIL').locator('.part-status')).toHaveText('loaded');
+  expect((await files(page, 'images')).length).toBe(9);
+  // Undo history came back too: undo walks back through the typing to the file as opened, redo forward again.
+  await editorContent(page).click();
+  await undoUntil(page, 'Control+z', foxText());
+  await undoUntil(page, 'Control+Shift+z', text);
+});
+
+test('work never saved to a file is offered back with Restore previous session', async ({ page }) => {
+  await openStudio(page);
+  await openFox(page);
+  await typeAtEnd(page, '\n# unsaved work');
+  const text = await hook(page, 'text');
+  await files(page, 'flushAutosave');
+
+  await reload(page);
+  // The page opens fresh (the demo) and offers the unsaved work back.
+  await expect(page.locator('.file-name')).toHaveText('kit.properties');
+  const offer = page.locator('.file-notice', { hasText: 'Unsaved work from an earlier visit' });
+  await expect(offer).toContainText('fox.properties');
+  await offer.getByRole('button', { name: 'Restore previous session' }).click();
+  await expect(page.locator('.file-name')).toHaveText('fox.properties');
+  expect(await hook(page, 'text')).toBe(text);
+  await expect(page.locator('.unsaved-mark')).toBeVisible();
+  await expect(partRow(page, 'HEAD').locator('.part-status')).toHaveText('loaded');
+  await expect(lastNotice(page)).toContainText('Restored fox.properties');
+  await editorContent(page).click();
+  await undoUntil(page, 'Control+z', foxText());
+});
+
+test('declining the previous session keeps it aside and starts fresh', async ({ page }) => {
+  await openStudio(page);
+  await typeAtEnd(page, '\n# draft');
+  await files(page, 'flushAutosave');
+  await reload(page);
+  const offer = page.locator('.file-notice', { hasText: 'Unsaved work from an earlier visit' });
+  await offer.getByRole('button', { name: 'Start fresh' }).click();
+  await expect(offer).toHaveCount(0);
+  expect(await hook(page, 'text')).not.toContain('# draft');
+  // The declined work was copied aside before anything could overwrite it.
+  const kept = await page.evaluate(() => new Promise<string | null>((resolve) => {
+    const req = indexedDB.open('adl-studio');
+    req.onsuccess = () => {
+      const get = req.result.transaction('sessions').objectStore('sessions').get('previous');
+      get.onsuccess = () => resolve((get.result as { text?: string } | undefined)?.text ?? null);
+    };
+  }));
+  expect(kept).toContain('# draft');
+});
+
+test('storage unavailable: says so, and editing goes on', async ({ page }) => {
+  await page.addInitScript(() => {
+    Object.defineProperty(window, 'indexedDB', { get: () => undefined, configurable: true });
+  });
+  await openStudio(page);
+  await expect(page.getByRole('alert')).toContainText('Autosave is off: this browser does not let the page store data here');
+  await expect(page.locator('.autosave-off')).toBeVisible();
+  await typeAtEnd(page, '\n# still editing');
+  await expect.poll(() => hook(page, 'text')).toContain('# still editing');
+  await expect(page.locator('.unsaved-mark')).toBeVisible();
+});
+
+test('storage full: says so, and editing goes on', async ({ page }) => {
+  await page.addInitScript(() => {
+    const put = IDBObjectStore.prototype.put;
+    IDBObjectStore.prototype.put = function (...args: Parameters<typeof put>) {
+      if ((window as unknown as { __full?: boolean }).__full) throw new DOMException('full', 'QuotaExceededError');
+      return put.apply(this, args);
+    };
+  });
+  await openStudio(page);
+  await page.evaluate(() => { (window as unknown as { __full: boolean }).__full = true; });
+  await typeAtEnd(page, '\n# big');
+  await expect(page.getByRole('alert')).toContainText('Autosave failed: the browser\'s storage for this page is full');
+  await typeAtEnd(page, '\n# more');
+  await expect.poll(() => hook(page, 'text')).toContain('# more');
+  // Once there is room again, autosave says nothing more and the mark goes.
+  await page.evaluate(() => { (window as unknown as { __full: boolean }).__full = false; });
+  await typeAtEnd(page, '\n# room');
+  await expect(page.locator('.autosave-off')).toBeHidden();
+  await expect(page.getByRole('alert')).toHaveCount(0);
+});
