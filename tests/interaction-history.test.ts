@@ -3,7 +3,8 @@
 import { history, redo, redoDepth, undo, undoDepth } from '@codemirror/commands';
 import { EditorState, Transaction, type TransactionSpec } from '@codemirror/state';
 import { describe, expect, it } from 'vitest';
-import { joinDragSteps, TextDrag, type EditorHost } from '../src/editor/drag-history.ts';
+import { applyChanges, diffTexts } from '../src/adl/edit/index.ts';
+import { joinDragSteps, stepChange, TextDrag, type EditorHost } from '../src/editor/drag-history.ts';
 
 function host(doc: string): EditorHost & { texts(): string } {
   const h = {
@@ -22,7 +23,7 @@ const type = (h: EditorHost, spec: TransactionSpec) => h.dispatch(h.state.update
 /** A drag of the digit at `at` through the values given, released on the last one. */
 function drag(h: EditorHost, at: number, values: string[], end: 'commit' | 'cancel' = 'commit') {
   const d = new TextDrag(h);
-  for (const v of values) d.update(d.snapshot.slice(0, at) + v + d.snapshot.slice(at + 1), at);
+  for (const v of values) d.update([{ from: at, to: at + 1, insert: v }], at);
   if (end === 'commit') d.commit();
   else d.cancel();
 }
@@ -81,9 +82,10 @@ describe('a drag in the history', () => {
   it('joins steps that touch different places (x, then y, then a new piece)', () => {
     const h = host('A 0,0');
     const d = new TextDrag(h);
-    d.update('A 1,0');
-    d.update('A 1,5');
-    d.update('A 1,5;B 2,2');
+    d.update(diffTexts('A 0,0', 'A 1,0'));
+    d.update([{ from: 2, to: 3, insert: '1' }, { from: 4, to: 5, insert: '5' }]);
+    d.update([{ from: 2, to: 3, insert: '1' }, { from: 4, to: 5, insert: '5' }, { from: 5, to: 5, insert: ';B 2,2' }]);
+    expect(h.texts()).toBe('A 1,5;B 2,2');
     d.commit();
     expect(undoDepth(h.state)).toBe(1);
     run(h, undo);
@@ -111,16 +113,40 @@ describe('a drag in the history', () => {
   it('a drag that wrote nothing leaves no trace, and stops writing once someone else changes the text', () => {
     const h = host('HEAD 0,17');
     const quiet = new TextDrag(h);
-    quiet.update('HEAD 0,17');
+    quiet.update([]);
     quiet.commit();
     expect(undoDepth(h.state)).toBe(0);
     const d = new TextDrag(h);
-    d.update('HEAD 1,17');
+    d.update(diffTexts('HEAD 0,17', 'HEAD 1,17'));
     type(h, { changes: { from: 0, insert: '#' } });
     expect(d.interrupted).toBe(true);
-    expect(d.update('HEAD 2,17')).toBe(false);
+    expect(d.update(diffTexts('HEAD 0,17', 'HEAD 2,17'))).toBe(false);
     d.cancel();
     expect(h.texts()).toBe('#HEAD 1,17');
     expect(redoDepth(h.state)).toBe(0);
+  });
+});
+
+describe('a drag step', () => {
+  it('is the change between the snapshot with one edit and with the next, found in the touched stretch only', () => {
+    const snap = 'X=1\nSKELETON=HEAD 0,17;TORSO 0,7\nANIM_A_1=HEAD 1,0\n# end\n';
+    const x = snap.indexOf('0,17'), y = x + 2, f = snap.indexOf('1,0'), end = snap.indexOf('\n# end');
+    const edits = [
+      [],
+      [{ from: x, to: x + 1, insert: '12' }],
+      [{ from: x, to: x + 1, insert: '12' }, { from: y, to: y + 2, insert: '-3' }],
+      [{ from: f, to: f + 1, insert: '2' }],
+      [{ from: end, to: end, insert: ';TORSO 1,1' }],
+      [],
+    ];
+    for (let i = 1; i < edits.length; i++) {
+      const a = applyChanges(snap, edits[i - 1]!), b = applyChanges(snap, edits[i]!);
+      const c = stepChange(snap, edits[i - 1]!, edits[i]!);
+      expect(c && applyChanges(a, [c])).toBe(b);
+      // As small as a whole-text diff.
+      expect(c).toEqual(diffTexts(a, b)[0]);
+    }
+    // An edit that rewrites a number as it was gives no step.
+    expect(stepChange(snap, [{ from: x, to: x + 1, insert: '0' }], [])).toBeNull();
   });
 });

@@ -3,7 +3,7 @@
 // keys as nudges, and the stage selection kept in step with the editor's cursor.
 import type { EditorView } from '@codemirror/view';
 import type { AdlDocument, View } from '../adl/index.ts';
-import { applyChanges, dragEdit, nudgeStep, type DragTarget, type EditResult } from '../adl/edit/index.ts';
+import { dragEdit, nudgeStep, type DragTarget, type EditResult } from '../adl/edit/index.ts';
 import { TextDrag } from '../editor/drag-history.ts';
 import { definingPiece, fromStage } from '../editor/selection-sync.ts';
 import type { Studio } from '../editor/state.ts';
@@ -142,7 +142,7 @@ export class StageEditor implements StageInteraction {
       s.refused = true;
       return;
     }
-    if (!s.text.update(applyChanges(s.doc.text, r.changes), r.selection)) {
+    if (!s.text.update(r.changes, r.selection)) {
       this.host.notice.alert('The text changed while dragging, so the drag stopped writing.');
       this.session = null;
     }

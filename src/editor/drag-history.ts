@@ -10,7 +10,7 @@
 // redo give back exactly the snapshot and the final text.
 import { isolateHistory, undo } from '@codemirror/commands';
 import { Annotation, Transaction, type EditorState, type Text, type TransactionSpec } from '@codemirror/state';
-import { diffTexts } from '../adl/edit/index.ts';
+import type { TextChange } from '../adl/edit/index.ts';
 
 /** Marks a drag's transactions: its first step, a later step, or the release. */
 export const dragStep = Annotation.define<'start' | 'move' | 'end'>();
@@ -29,11 +29,42 @@ export interface EditorHost {
   dispatch(tr: Transaction): void;
 }
 
+/**
+ * The one change turning `snapshot + a` into `snapshot + b` (a and b: sorted changes of the
+ * snapshot), or null when they give the same text. Only the stretch of the snapshot the changes
+ * touch is looked at, so a step costs the same in a 5,000-line file as in a 50-line one.
+ */
+export function stepChange(snapshot: string, a: readonly TextChange[], b: readonly TextChange[]): TextChange | null {
+  if (a.length === 0 && b.length === 0) return null;
+  let from = Infinity, to = -Infinity;
+  for (const c of [...a, ...b]) {
+    from = Math.min(from, c.from);
+    to = Math.max(to, c.to);
+  }
+  // Outside [from, to) both texts are the snapshot; inside, each is its own changes applied.
+  const region = (cs: readonly TextChange[]) => {
+    let out = '', at = from;
+    for (const c of cs) {
+      out += snapshot.slice(at, c.from) + c.insert;
+      at = c.to;
+    }
+    return out + snapshot.slice(at, to);
+  };
+  const ra = region(a), rb = region(b);
+  if (ra === rb) return null;
+  let p = 0;
+  while (p < ra.length && p < rb.length && ra.charCodeAt(p) === rb.charCodeAt(p)) p++;
+  let q = 0;
+  while (q < ra.length - p && q < rb.length - p && ra.charCodeAt(ra.length - 1 - q) === rb.charCodeAt(rb.length - 1 - q)) q++;
+  return { from: from + p, to: from + ra.length - q, insert: rb.slice(p, rb.length - q) };
+}
+
 /** One drag's text session: the snapshot, the steps written so far, and how it ends. */
 export class TextDrag {
   /** The text when the drag began. */
   readonly snapshot: string;
-  private current: string;
+  /** What the text is now: the snapshot with these changes. */
+  private current: readonly TextChange[] = [];
   private doc: Text;
   private readonly time = Date.now();
   private stepped = false;
@@ -41,7 +72,6 @@ export class TextDrag {
   constructor(private readonly view: EditorHost) {
     this.doc = view.state.doc;
     this.snapshot = this.doc.toString();
-    this.current = this.snapshot;
   }
 
   /** Someone else changed the text since the last step: the drag stops writing. */
@@ -49,26 +79,27 @@ export class TextDrag {
     return this.view.state.doc !== this.doc;
   }
 
-  /** The text the drag has written (the snapshot before any step). */
-  get text(): string {
-    return this.current;
-  }
-
-  /** Makes the text `text` (snapshot + this step's edit), cursor at `cursor`. False when interrupted. */
-  update(text: string, cursor?: number): boolean {
+  /**
+   * Makes the text the snapshot with `changes` (offsets into the snapshot, as the edit layer
+   * returns them), the cursor at `cursor` (an offset into the result). False when interrupted.
+   */
+  update(changes: readonly TextChange[], cursor?: number): boolean {
     if (this.interrupted) return false;
-    const changes = diffTexts(this.current, text);
-    if (changes.length === 0) return true;
+    const change = stepChange(this.snapshot, this.current, changes);
+    this.current = changes;
+    if (!change) return true;
     const first = !this.stepped;
+    const head = this.view.state.selection.main.head;
+    // The cursor (and the scroll) only moves when it has somewhere new to be.
+    const moveCursor = cursor !== undefined && (first || cursor !== head);
     this.dispatch({
-      changes,
-      ...(cursor !== undefined ? { selection: { anchor: Math.min(cursor, text.length) } } : {}),
-      scrollIntoView: cursor !== undefined,
+      changes: change,
+      ...(moveCursor ? { selection: { anchor: cursor } } : {}),
+      scrollIntoView: moveCursor,
       annotations: [dragStep.of(first ? 'start' : 'move'), Transaction.time.of(this.time), ...(first ? [isolateHistory.of('before')] : [])],
       ...(first ? { userEvent: DRAG_USER_EVENT } : {}),
     });
     this.stepped = true;
-    this.current = text;
     this.doc = this.view.state.doc;
     return true;
   }
@@ -86,9 +117,9 @@ export class TextDrag {
    */
   cancel(): void {
     if (!this.stepped || this.interrupted) return;
-    if (this.current !== this.snapshot) this.update(this.snapshot);
+    this.update([]);
     undo({ state: this.view.state, dispatch: (tr) => this.view.dispatch(tr) });
-    this.current = this.snapshot;
+    this.current = [];
     this.doc = this.view.state.doc;
     this.stepped = false;
   }

@@ -54,6 +54,9 @@ export class StageRenderer {
       antialias: false, roundPixels: true, background: STAGE_BACKGROUND,
       // Keep the last frame readable (screenshots, toDataURL) between on-demand renders.
       preserveDrawingBuffer: true,
+      // The stage handles pointer input itself; PixiJS's own hit testing of the overlay sprites
+      // on every pointer move cost several milliseconds per move while dragging.
+      eventFeatures: { move: false, globalMove: false, click: false, wheel: false },
     });
     const stage = new StageRenderer(renderer);
     stage.dpr = dpr;

@@ -1,0 +1,154 @@
+// Drag frame rate: a scripted mouse drag of 120 moves (one frame pixel each, so every move
+// rewrites the text), on the demo and on a 5,000-line file, in the rest pose (the SKELETON entry)
+// and in a frame (its own piece). In the page, a requestAnimationFrame loop records frame times
+// during the drag and a listener after the app's records how long each move took to handle (text
+// edit, re-parse, compose, draw). Writes bench/drag.json. Figures, not pass/fail: the goal is
+// 60 fps with no dropped frames. Run: npx vite build && npx playwright test -c e2e/bench/playwright.config.ts drag
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { test, type Page } from '@playwright/test';
+import type { View } from '../../src/adl/index.ts';
+import { demoText } from '../support/core.ts';
+import { pasteText, pixelOf, showFrame } from '../support/drag.ts';
+import { framePixelOnPage, hook, openStudio, pause, pickAnimation, setZoom } from '../support/studio.ts';
+
+const MOVES = 120;
+/** A frame at 60 Hz; a gap longer than 1.5 of these is a dropped frame. */
+const FRAME_MS = 1000 / 60;
+
+const results: Record<string, unknown> = { date: new Date().toISOString(), machine: `${process.platform} ${process.arch}, Chromium (software GL)`, moves: MOVES };
+
+function stats(ms: number[]) {
+  const s = [...ms].sort((a, b) => a - b);
+  const q = (p: number) => s[Math.min(s.length - 1, Math.floor(p * s.length))]!;
+  const r = (v: number) => Math.round(v * 100) / 100;
+  return { n: s.length, p50: r(q(0.5)), p95: r(q(0.95)), max: r(s[s.length - 1]!), mean: r(s.reduce((a, b) => a + b, 0) / s.length) };
+}
+
+/** A valid ADL of about `lines` lines: the demo plus generated animations of 8 frames each (as editor.bench.ts). */
+function bigAdl(lines: number): string {
+  const out = [demoText().trimEnd()];
+  let n = out[0]!.split('\n').length;
+  for (let a = 0; n < lines; a++) {
+    const name = 'ANIM_' + [a % 26, Math.floor(a / 26) % 26, Math.floor(a / 676) % 26].map((k) => String.fromCharCode(65 + k)).join('');
+    out.push(`${name}=DELAY 0.1;ROW ${a + 4};SKELETON SKELETON_STAND`);
+    for (let f = 1; f <= 8; f++) out.push(`${name}_${f}=LEG_FRONT ${f % 3},0;LEG_BACK -${f % 2},0;ALL 0,${f % 2}`);
+    n += 9;
+  }
+  return out.join('\n') + '\n';
+}
+
+/** The drag's path: 30 pixels right, 30 up, 30 left, 30 down — every move a new pixel. */
+function path(from: readonly [number, number]): [number, number][] {
+  const out: [number, number][] = [];
+  let [c, r] = from;
+  const leg = MOVES / 4;
+  for (const [dc, dr] of [[1, 0], [0, -1], [-1, 0], [0, 1]] as const) {
+    for (let i = 0; i < leg; i++) out.push([(c += dc), (r += dr)]);
+  }
+  return out;
+}
+
+interface Measured {
+  frames: number[];
+  handled: number[];
+  texts: number;
+}
+
+/** Drags with the real mouse along the path while the page records frames and move handling. */
+async function measureDrag(page: Page, from: readonly [number, number]): Promise<Record<string, unknown>> {
+  const points = await Promise.all(path(from).map(([c, r]) => framePixelOnPage(page, c, r)));
+  const start = await framePixelOnPage(page, from[0], from[1]);
+  await page.evaluate(() => {
+    const w = window as unknown as { __drag: Measured & { on: boolean; last: number } };
+    w.__drag = { frames: [], handled: [], texts: 0, on: true, last: window.__adlStudio!.draws() };
+    const loop = (t: number) => {
+      if (!w.__drag.on) return;
+      w.__drag.frames.push(t);
+      requestAnimationFrame(loop);
+    };
+    requestAnimationFrame(loop);
+    // Registered after the app's canvas listener: it runs once the move has been handled.
+    window.addEventListener('pointermove', (e) => {
+      if (!w.__drag.on) return;
+      w.__drag.handled.push(performance.now() - e.timeStamp);
+      const draws = window.__adlStudio!.draws();
+      if (draws !== w.__drag.last) w.__drag.texts++;
+      w.__drag.last = draws;
+    });
+  });
+  const before = await hook(page, 'history');
+  await page.mouse.move(start.x, start.y);
+  await page.mouse.down();
+  for (const p of points) await page.mouse.move(p.x, p.y);
+  await page.mouse.up();
+  const m = await page.evaluate(() => {
+    const w = window as unknown as { __drag: Measured & { on: boolean } };
+    w.__drag.on = false;
+    return { frames: w.__drag.frames, handled: w.__drag.handled, texts: w.__drag.texts };
+  });
+  const after = await hook(page, 'history');
+  const gaps = m.frames.slice(1).map((t, i) => t - m.frames[i]!);
+  const span = m.frames[m.frames.length - 1]! - m.frames[0]!;
+  return {
+    durationMs: Math.round(span),
+    frames: m.frames.length,
+    fps: Math.round(((m.frames.length - 1) / span) * 1000 * 10) / 10,
+    droppedFrames: gaps.reduce((n, g) => n + Math.max(0, Math.round(g / FRAME_MS) - 1), 0),
+    longestFrameMs: Math.round(Math.max(...gaps) * 10) / 10,
+    frameMs: stats(gaps),
+    moveHandledMs: stats(m.handled),
+    movesHandled: m.handled.length,
+    redraws: m.texts,
+    undoStepsAdded: after.undo - before.undo,
+  };
+}
+
+async function setUp(page: Page, text: string | null, view: View) {
+  await openStudio(page);
+  await pause(page);
+  if (text) await pasteText(page, text);
+  await setZoom(page, 4);
+  if (view.kind === 'skeleton') await pickAnimation(page, `Rest pose: ${view.skeleton}`);
+  else await showFrame(page, view.animation, view.frame);
+}
+
+const REST: View = { kind: 'skeleton', skeleton: 'SKELETON_STAND' };
+const RUN2: View = { kind: 'animation', animation: 'ANIM_RUN', frame: 2 };
+
+test.use({ permissions: ['clipboard-read', 'clipboard-write'] });
+
+for (const [name, big] of [['demo', false], ['lines5000', true]] as const) {
+  test(`drag frame rate on ${big ? 'a 5,000-line file' : 'the demo'}`, async ({ page }) => {
+    const text = big ? bigAdl(5000) : demoText();
+    const out: Record<string, unknown> = { lines: text.split('\n').length - 1 };
+    for (const [label, view] of [['restPose', REST], ['frame', RUN2]] as const) {
+      await setUp(page, big ? text : null, view);
+      const from = pixelOf(text, view, 'HEAD');
+      // Warm-up: a short drag, undone.
+      await page.mouse.move(0, 0);
+      const a = await framePixelOnPage(page, from[0], from[1]);
+      await page.mouse.move(a.x, a.y);
+      await page.mouse.down();
+      for (let i = 1; i <= 8; i++) {
+        const p = await framePixelOnPage(page, from[0] + i, from[1]);
+        await page.mouse.move(p.x, p.y);
+      }
+      await page.keyboard.press('Escape');
+      await page.mouse.up();
+      out[label] = await measureDrag(page, from);
+    }
+    results[name] = out;
+    if (big) {
+      const r = out.restPose as { fps: number }, f = out.frame as { fps: number };
+      results.fps5000 = Math.min(r.fps, f.fps);
+    }
+  });
+}
+
+test.afterAll(() => {
+  const demo = results.demo as { restPose?: { fps: number }; frame?: { fps: number } } | undefined;
+  if (demo?.restPose && demo.frame) (results.demo as Record<string, unknown>).fps = Math.min(demo.restPose.fps, demo.frame.fps);
+  mkdirSync('bench', { recursive: true });
+  writeFileSync('bench/drag.json', JSON.stringify(results, null, 2) + '\n');
+  console.log(JSON.stringify(results, null, 2));
+});
