@@ -265,3 +265,22 @@ test('on the flipped stage a drag to the right moves the joint left in the frame
   await page.keyboard.press('ArrowRight');
   await expectText(page, swap(text, 'HEAD 0,17', 'HEAD -3,17'));
 });
+
+test('a joint without a part (HELD_ITEM) is grabbed by its handle when the Joints overlay shows it', async ({ page }) => {
+  await start(page);
+  await pickAnimation(page, 'Rest pose: SKELETON_STAND');
+  await setToggle(page, 'Joints', true);
+  const text = demoText();
+  // HELD_ITEM 3,9 sits on frame pixel (28 + 3, 55 - 9); its handle is drawn over ARM_FRONT.
+  const at: Pixel = [31, 46];
+  await dragPixels(page, at, by(at, 2, -1));
+  const want = swap(text, 'HELD_ITEM 3,9', 'HELD_ITEM 5,10');
+  await expectText(page, want);
+  await expect(selectedPart(page)).toHaveText('HELD_ITEM');
+  await expectStageShows(page, want, REST);
+  // Without the overlay, the same press picks the part under it.
+  await setToggle(page, 'Joints', false);
+  await clickPixel(page, pixelOf(want, REST, 'TORSO'));
+  await clickPixel(page, at);
+  await expect(selectedPart(page)).not.toHaveText('HELD_ITEM');
+});
