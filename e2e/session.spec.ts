@@ -88,7 +88,7 @@ test('reopening the page restores text, images, undo history and view exactly', 
   // Undo history came back too: undo walks back through the typing to the file as opened, redo forward again.
   await editorContent(page).click();
   await undoUntil(page, 'Control+z', foxText());
-  await undoUntil(page, 'Control+Shift+z', text);
+  await undoUntil(page, 'Control+y', text);
 });
 
 test('work never saved to a file is offered back with Restore previous session', async ({ page }) => {

@@ -35,10 +35,13 @@ export interface Files {
 const isImageName = (name: string): boolean => IMAGE_EXTENSIONS.includes(splitExtension(name)[1].toLowerCase());
 
 export function mountFiles(host: FilesHost): Files {
+  // The Parts column sits right of the stage only, so the toolbar and the timeline keep their width.
   const side = document.createElement('aside');
   side.className = 'side-column';
-  host.shell.workspace.append(side);
-  host.shell.workspace.classList.add('with-side');
+  const row = document.createElement('div');
+  row.className = 'stage-row';
+  host.shell.stage.replaceWith(row);
+  row.append(host.shell.stage, side);
   const notices = mountNotices(side);
   const ctx = createContext(host, notices, emptyHeld());
   const importer = createImporter(ctx);

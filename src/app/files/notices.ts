@@ -62,6 +62,8 @@ export function mountNotices(parent: HTMLElement): Notices {
           list.append(h('li', {}, line.path ? h('span', { class: 'notice-path', text: line.path }) : null, line.path ? ': ' : null, line.text));
         }
         if (lines.length > MAX_LINES) list.append(h('li', { class: 'notice-more', text: `…and ${lines.length - MAX_LINES} more` }));
+        // A long list scrolls: it must be reachable from the keyboard.
+        if (lines.length > 6) list.tabIndex = 0;
         el.append(list);
       }
       if (notice.actions?.length) {

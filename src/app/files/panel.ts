@@ -44,7 +44,8 @@ interface RowEls {
 const statusClass = (row: PartRow): string => (!row.used ? 'unused' : row.image);
 
 export function mountPanels(ctx: FilesContext, parent: HTMLElement): { update(studio: Studio): void } {
-  const list = h('ul', { class: 'part-list', 'aria-label': 'Body parts' });
+  // Focusable, so the list scrolls from the keyboard too.
+  const list = h('ul', { class: 'part-list', 'aria-label': 'Body parts', tabindex: 0 });
   const empty = h('p', { class: 'panel-empty', text: 'No BODYPARTS: this file names no part images.' });
   const parts = h('section', { class: 'side-panel parts-panel', 'aria-label': 'Parts' },
     h('div', { class: 'pane-head' }, h('h2', { text: 'Parts' }), h('span', { class: 'pane-hint', text: 'drop an image on a part to replace it' })),
@@ -69,9 +70,8 @@ export function mountPanels(ctx: FilesContext, parent: HTMLElement): { update(st
     slotEls.set(slot, { el, thumb, name, clear, image: null });
   }
   const layerBox = h('div', { class: 'layers', role: 'group', 'aria-label': 'Layers' });
-  const preview = h('section', { class: 'side-panel preview-panel', 'aria-label': 'Preview' },
-    h('div', { class: 'pane-head' }, h('h2', { text: 'Preview' }), h('span', { class: 'pane-hint', text: 'not part of the file' })),
-    h('p', { class: 'panel-note', text: 'Drop any image on a slot to see it as the game draws equipment.' }),
+  const preview = h('section', { class: 'side-panel preview-panel', 'aria-label': 'Preview', title: 'Drop any image on a slot to see it drawn as the game draws equipment; it is not part of the file or of any export.' },
+    h('div', { class: 'pane-head' }, h('h2', { text: 'Preview' }), h('span', { class: 'pane-hint', text: 'equipment, not in the file' })),
     slots, layerBox);
 
   parent.append(parts, preview);
