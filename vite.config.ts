@@ -40,7 +40,8 @@ export default defineConfig({
   test: {
     include: ['tests/**/*.test.ts'],
     environment: 'node',
-    testTimeout: 20000,
+    // Generous: the suite shares two cores with browser tests in CI.
+    testTimeout: 60000,
     benchmark: { include: ['tests/**/*.bench.ts'] },
   },
 });
