@@ -1,8 +1,10 @@
 // Lex + model + diagnostics (loadAdl) on generated valid files of 10 KB, 1 MB and 10 MB
 // (animations × 24 frames × 20 joints). Goal: 1 MB well under 50 ms, cost linear in size.
+// Then typing: loadAdl given the previous document after a one-character edit in the middle of a
+// 5,000-line file (500 animations × 8 frames × 3 joints) and of the 1 MB file. Goal: a few ms.
 //   npx vitest bench --run tests/core.bench.ts
 import { bench, describe } from 'vitest';
-import { loadAdl, parseProperties } from '../src/adl/index.ts';
+import { loadAdl, parseProperties, type AdlDocument } from '../src/adl/index.ts';
 import { bigAdl } from './support/gen.ts';
 
 const FRAMES = 24;
@@ -30,5 +32,27 @@ for (const [label, text, options] of SIZES) {
     bench('parseProperties (lex only)', () => {
       parseProperties(text);
     }, options);
+  });
+}
+
+const TYPED = [
+  ['5,000 lines', bigAdl(500, 8, 3)],
+  ['1 MB', sized(1_000_000)],
+] as const;
+
+for (const [label, text] of TYPED) {
+  // A digit typed into the last number of a frame near the middle, then deleted, and so on.
+  const at = text.indexOf('\n', text.length >> 1) - 1;
+  const texts = [text, text.slice(0, at) + '1' + text.slice(at)];
+  describe(`typing in the middle of ${label} (${(text.length / 1e6).toFixed(2)} MB, ${text.split('\n').length} lines)`, () => {
+    let doc: AdlDocument = loadAdl(text);
+    let i = 0;
+    bench('loadAdl(text, previous)', () => {
+      doc = loadAdl(texts[++i % 2]!, doc);
+      if (doc.refused) throw new Error('the edited file should load');
+    }, { time: 2000, warmupIterations: 20 });
+    bench('loadAdl(text) (no previous)', () => {
+      loadAdl(texts[++i % 2]!);
+    }, { time: 1000, warmupIterations: 3 });
   });
 }

@@ -1,4 +1,5 @@
 import type { DiagnosticSink } from './diagnostics.ts';
+import { coreOf } from './entry.ts';
 import { RESERVED_KEYS, type AdlModel } from './model.ts';
 import { printable } from './vectors.ts';
 
@@ -10,7 +11,6 @@ export function crossChecks(model: AdlModel, sink: DiagnosticSink): void {
   for (const anim of model.animations.values()) {
     usedKeys.add(anim.name);
     if (anim.skeleton) usedKeys.add(anim.skeleton);
-    for (const f of anim.frames.values()) usedKeys.add(f.key);
     maxFrames = Math.max(maxFrames, anim.frameCount);
     const zero = model.table.get(`${anim.name}_0`);
     if (zero) {
@@ -26,6 +26,9 @@ export function crossChecks(model: AdlModel, sink: DiagnosticSink): void {
     }
   }
   for (const { key, entry } of model.table.values()) {
+    // A frame of an animation: readFrames took every frame key from 1 to the highest number.
+    const scan = coreOf(entry).scan;
+    if (scan?.frame && scan.n >= 1 && model.animations.has(scan.anim)) continue;
     // A reserved key behind a byte-order mark already has its error.
     if (usedKeys.has(key) || (key.charCodeAt(0) === 0xfeff && usedKeys.has(key.slice(1)))) continue;
     const m = /_([0-9]+)$/.exec(key);

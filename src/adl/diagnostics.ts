@@ -71,8 +71,39 @@ export const DIAGNOSTIC_CODES = {
 
 export type DiagnosticCode = keyof typeof DIAGNOSTIC_CODES;
 
+/** A report as it was made, before the sink dropped repeats: replayed later in the same order. */
+export interface Recorded {
+  code: DiagnosticCode;
+  from: number;
+  to: number;
+  message: string;
+  subject: string | undefined;
+}
+
+/** Where checks report what they find. */
+export interface Reporter {
+  add(code: DiagnosticCode, span: Span, message: string, subject?: string): void;
+}
+
+const NO_REPORTS: readonly Recorded[] = [];
+
+/** Keeps reports to replay them later, with `shift` taken off their offsets (the entry's own offsets). */
+export class Recorder implements Reporter {
+  private list: Recorded[] | null = null;
+
+  constructor(private readonly shift: number) {}
+
+  add(code: DiagnosticCode, span: Span, message: string, subject?: string): void {
+    (this.list ??= []).push({ code, from: span.from - this.shift, to: span.to - this.shift, message, subject });
+  }
+
+  get reports(): readonly Recorded[] {
+    return this.list ?? NO_REPORTS;
+  }
+}
+
 /** Collects diagnostics, each with the severity its code carries. */
-export class DiagnosticSink {
+export class DiagnosticSink implements Reporter {
   readonly list: Diagnostic[] = [];
   private readonly seen = new Set<string>();
 
@@ -84,6 +115,11 @@ export class DiagnosticSink {
     const d: Diagnostic = { severity: DIAGNOSTIC_CODES[code], code, message, from: span.from, to: span.to };
     if (subject !== undefined) d.subject = subject;
     this.list.push(d);
+  }
+
+  /** Reports recorded ones, moved by `shift`, as if they were made now. */
+  replay(list: readonly Recorded[], shift: number): void {
+    for (const r of list) this.add(r.code, { from: r.from + shift, to: r.to + shift }, r.message, r.subject);
   }
 
   get hasError(): boolean {

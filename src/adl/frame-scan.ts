@@ -1,6 +1,7 @@
-import type { DiagnosticSink } from './diagnostics.ts';
-import type { AdlModel, Animation, Frame, FrameMove, KeyedEntry } from './model.ts';
-import type { Piece } from './pieces.ts';
+import { Recorder, type DiagnosticSink, type Reporter } from './diagnostics.ts';
+import { coreOf, shiftOf, type EntryCore, type Keyed } from './entry.ts';
+import type { AdlModel, Animation, Frame, FrameMove, KeyedEntry, Skeleton } from './model.ts';
+import { plainVectorName } from './pieces.ts';
 import type { PropEntry } from './properties.ts';
 import { checkVectorPiece, printable } from './vectors.ts';
 
@@ -9,49 +10,75 @@ const FRAME_SUFFIX = /_[0-9]+/;
 const FRAME_KEY = /^ANIM_[A-Z]+_[0-9]+$/;
 const JAVA_INT = /^[+-]?[0-9]+$/;
 
+/** What the scan of `_digits` keys found for one animation (or stray key). */
+export interface Found {
+  /** The highest frame number. */
+  count: number;
+  /** Frame keys spelled as the engine looks them up (`ANIM_RUN_1`, not `_01`), one per number, in table order. */
+  frames: KeyedEntry[] | null;
+}
+
 /** What the scan of `_digits` keys found. */
 export interface FrameScan {
-  /** Animation (or stray key) to its highest frame number. */
-  counts: Map<string, number>;
-  /** Animation to its frame keys spelled as the engine looks them up (`ANIM_RUN_1`, not `_01`). */
-  frames: Map<string, Map<number, KeyedEntry>>;
-  /** Every scanned key, sorted, to find look-alikes by prefix. */
-  sorted: string[];
+  anims: Map<string, Found>;
+  /** Every scanned key, sorted, to find look-alikes by prefix (made when first needed). */
+  sorted: string[] | null;
+  table: AdlModel['table'];
+}
+
+/** What a key says as a frame key; it depends on the key alone, so it is kept on the entry's core. */
+export interface FrameKeyInfo {
+  /** No `_digits`: not scanned; `bad`: the tail after the last `_` is not an int. */
+  kind: 'none' | 'bad' | 'number';
+  n: number;
+  /** The animation the number counts for (the key itself when it is not ANIM_ + letters + _n). */
+  anim: string;
+  /** A frame as the engine looks it up (`ANIM_RUN_1`, not `_01`). */
+  frame: boolean;
+}
+
+const NOT_SCANNED: FrameKeyInfo = { kind: 'none', n: 0, anim: '', frame: false };
+const BAD_NUMBER: FrameKeyInfo = { kind: 'bad', n: 0, anim: '', frame: false };
+
+function frameKeyInfo(key: string): FrameKeyInfo {
+  if (!FRAME_SUFFIX.test(key)) return NOT_SCANNED;
+  const cut = key.lastIndexOf('_');
+  const tail = key.slice(cut + 1);
+  const parsed = JAVA_INT.test(tail) ? Number(tail) : NaN;
+  if (!(parsed >= -2147483648 && parsed <= 2147483647)) return BAD_NUMBER;
+  const n = parsed | 0;
+  const isFrame = FRAME_KEY.test(key);
+  return { kind: 'number', n, anim: isFrame ? key.slice(0, cut) : key, frame: isFrame && tail === String(n) };
 }
 
 /** Every key with `_digits` is scanned for a frame number; this sets cols and frame counts. */
 export function scanFrameKeys(model: AdlModel, sink: DiagnosticSink): FrameScan {
-  const scan: FrameScan = { counts: new Map(), frames: new Map(), sorted: [] };
+  const scan: FrameScan = { anims: new Map(), sorted: null, table: model.table };
   for (const keyed of model.table.values()) {
     const { key, entry } = keyed;
-    if (!FRAME_SUFFIX.test(key)) continue;
-    const cut = key.lastIndexOf('_');
-    const tail = key.slice(cut + 1);
-    const parsed = JAVA_INT.test(tail) ? Number(tail) : NaN;
-    if (!(parsed >= -2147483648 && parsed <= 2147483647)) {
+    const core = coreOf(entry);
+    const info = (core.scan ??= frameKeyInfo(key));
+    if (info.kind === 'none') continue;
+    if (info.kind === 'bad') {
+      const cut = key.lastIndexOf('_');
       const tailSpan = entry.keyMap.span(cut + 1, key.length);
       sink.add('frame-number-invalid', tailSpan.from < tailSpan.to ? tailSpan : entry.keySpan,
         `The game reads every key containing "_" and digits as a frame, and "${printable(key.slice(cut + 1))}" after the last "_" of ${printable(entry.key)} is not a whole number, so it fails to load this file. Rename the key.`);
       continue;
     }
-    const n = parsed | 0;
-    scan.sorted.push(key);
-    const isFrame = FRAME_KEY.test(key);
-    const anim = isFrame ? key.slice(0, cut) : key;
-    scan.counts.set(anim, Math.max(scan.counts.get(anim) ?? n, n));
-    model.cols = Math.max(model.cols, n);
-    if (isFrame && tail === String(n)) {
-      let frames = scan.frames.get(anim);
-      if (!frames) scan.frames.set(anim, (frames = new Map()));
-      frames.set(n, keyed);
-    }
+    const { n, anim } = info;
+    let found = scan.anims.get(anim);
+    if (!found) scan.anims.set(anim, (found = { count: n, frames: null }));
+    else if (n > found.count) found.count = n;
+    if (n > model.cols) model.cols = n;
+    if (info.frame) (found.frames ??= []).push(keyed);
   }
-  scan.sorted.sort();
   return scan;
 }
 
 /** The first scanned key starting with `prefix`, by binary search. */
-export function firstWithPrefix(sorted: string[], prefix: string): string | undefined {
+export function firstWithPrefix(scan: FrameScan, prefix: string): string | undefined {
+  const sorted = (scan.sorted ??= [...scan.table.values()].filter((k) => coreOf(k.entry).scan?.kind === 'number').map((k) => k.key).sort());
   let lo = 0, hi = sorted.length;
   while (lo < hi) {
     const mid = (lo + hi) >> 1;
@@ -72,16 +99,22 @@ class LoadedFrame implements Frame {
   constructor(
     readonly key: string,
     readonly number: number,
-    readonly entry: PropEntry,
-    /** The pieces the game accepts as moves, in order. */
-    private readonly accepted: readonly Piece[],
+    private readonly keyed: KeyedEntry,
+    /** Indices of the pieces the game accepts as moves, in order; null: all. */
+    readonly accepted: readonly number[] | null,
     /** Upper-cased joint name to the skeleton's own string, shared by the moves. */
-    private readonly jointNames: ReadonlyMap<string, string> | null,
+    readonly jointNames: ReadonlyMap<string, string> | null,
   ) {}
+
+  get entry(): PropEntry {
+    return this.keyed.entry;
+  }
 
   get moves(): FrameMove[] {
     if (!this.built) {
-      this.built = this.accepted.map((p) => {
+      const pieces = this.keyed.pieces;
+      const chosen = this.accepted ? this.accepted.map((i) => pieces[i]!) : pieces;
+      this.built = chosen.map((p) => {
         const upper = p.name.toUpperCase();
         return { joint: upper === 'ALL' ? 'ALL' : this.jointNames?.get(upper) ?? upper, dx: p.x, dy: p.y, piece: p };
       });
@@ -90,42 +123,72 @@ class LoadedFrame implements Frame {
   }
 }
 
-const NO_PIECES: readonly Piece[] = [];
+const NONE: readonly number[] = [];
+
+/** A skeleton's joint names, and a text naming it and them: frames checked against the same text check the same. */
+interface JointSet {
+  names: ReadonlyMap<string, string> | null;
+  context: string;
+}
+
+const NO_SKELETON: JointSet = { names: null, context: '' };
+const jointSets = new WeakMap<Skeleton, JointSet>();
+/** Sets of recent loads by their text, so that an unchanged skeleton gives the very same set. */
+let recentSets = new Map<string, JointSet>();
+
+function jointSet(skeleton: Skeleton): JointSet {
+  let set = jointSets.get(skeleton);
+  if (set) return set;
+  const names = new Map(skeleton.joints.map((j) => [j.name, j.name]));
+  const context = JSON.stringify([skeleton.name, ...names.keys()]);
+  set = recentSets.get(context);
+  if (!set) {
+    if (recentSets.size >= 64) recentSets = new Map();
+    recentSets.set(context, (set = { names, context }));
+  }
+  jointSets.set(skeleton, set);
+  return set;
+}
+
+const numberOf = (keyed: KeyedEntry) => coreOf(keyed.entry).scan!.n;
+
+/** The frames numbered from 1 to count, ascending (usually they already are). */
+function frameOrder(found: readonly KeyedEntry[] | null, count: number): KeyedEntry[] {
+  const list: KeyedEntry[] = [];
+  let ascending = true, last = 0;
+  for (const keyed of found ?? []) {
+    const n = numberOf(keyed);
+    if (n < 1 || n > count) continue;
+    if (n < last) ascending = false;
+    last = n;
+    list.push(keyed);
+  }
+  return ascending ? list : list.sort((a, b) => numberOf(a) - numberOf(b));
+}
 
 /** Reads an animation's frames 1..frameCount, checking each move against its skeleton. */
-export function readFrames(model: AdlModel, anim: Animation, found: Map<number, KeyedEntry> | undefined, sink: DiagnosticSink) {
-  const joints = anim.skeleton ? model.skeletons.get(anim.skeleton)!.joints : null;
-  const jointNames = joints ? new Map(joints.map((j) => [j.name, j.name])) : null;
+export function readFrames(model: AdlModel, anim: Animation, found: readonly KeyedEntry[] | null, sink: DiagnosticSink) {
+  const joints = anim.skeleton ? jointSet(model.skeletons.get(anim.skeleton)!) : NO_SKELETON;
   // Walk the frames that exist, not 1..count: a stray `_2147483647` makes the count huge.
-  const numbers = [...(found?.keys() ?? [])].filter((n) => n >= 1 && n <= anim.frameCount).sort((a, b) => a - b);
-  for (const n of numbers) {
-    const keyed = found!.get(n)!;
-    const pieces = keyed.pieces;
-    // One piece with an empty name is no change; otherwise each must be JOINT dx,dy or ALL dx,dy.
-    const empty = pieces.length === 1 && pieces[0]!.name === '';
-    let accepted: Piece[] | null = null;
-    if (!empty) {
-      const label = () => `frame ${printable(keyed.entry.key)}`;
-      for (let i = 0; i < pieces.length; i++) {
-        const p = pieces[i]!;
-        let ok = checkVectorPiece(p, i === pieces.length - 1, label, sink);
-        if (ok && jointNames) {
-          const upper = p.name.toUpperCase();
-          if (upper !== 'ALL' && !jointNames.has(upper)) {
-            sink.add('frame-unknown-joint', p.nameSpan,
-              `${p.name} is not a joint of ${anim.skeleton}: the game fails to load this file. Use one of: ${[...jointNames.keys()].join(', ')}, or ALL.`);
-            ok = false;
-          }
-        }
-        // Keep the list shared with the entry until some piece is left out.
-        if (!ok && !accepted) accepted = pieces.slice(0, i);
-        else if (ok && accepted) accepted.push(p);
-      }
+  const frames = frameOrder(found, anim.frameCount);
+  for (const k of frames) {
+    const keyed = k as Keyed;
+    const n = numberOf(keyed);
+    const core = coreOf(keyed.entry);
+    const shift = shiftOf(keyed.entry);
+    let memo = core.frame;
+    if (!memo || memo.context !== joints.context) {
+      const rec = new Recorder(shift);
+      memo = core.frame = { context: joints.context, accepted: checkFrame(core, keyed, anim, joints.names, rec), reports: rec.reports };
     }
-    const moves = empty ? NO_PIECES : accepted ?? pieces;
-    anim.frames.set(n, new LoadedFrame(keyed.key, n, keyed.entry, moves, jointNames));
+    sink.replay(memo.reports, shift);
+    let frame = keyed.frame;
+    if (!(frame instanceof LoadedFrame && frame.number === n && frame.accepted === memo.accepted && frame.jointNames === joints.names)) {
+      keyed.frame = frame = new LoadedFrame(keyed.key, n, keyed, memo.accepted, joints.names);
+    }
+    anim.frames.set(n, frame);
   }
-  const missingCount = anim.frameCount - numbers.length;
+  const missingCount = anim.frameCount - frames.length;
   if (missingCount > 0) {
     const first: number[] = [];
     for (let n = 1; first.length < 3 && n <= anim.frameCount; n++) if (!anim.frames.has(n)) first.push(n);
@@ -134,5 +197,39 @@ export function readFrames(model: AdlModel, anim: Animation, found: Map<number, 
     const list = missingCount > 3 ? `${names.join(', ')} and ${missingCount - 3} more` : names.join(', ');
     sink.add('frame-missing', last ? last.entry.keySpan : anim.entry.keySpan,
       `${list} ${missingCount === 1 ? 'is' : 'are'} missing: the game needs every frame from 1 to ${anim.frameCount} and fails to load this file. Add ${names[0]}= (empty is fine).`);
+  }
+}
+
+/** A frame's checks; returns the indices of the accepted pieces (null: all). */
+function checkFrame(core: EntryCore, keyed: KeyedEntry, anim: Animation, jointNames: ReadonlyMap<string, string> | null, sink: Reporter): readonly number[] | null {
+  const v = core.value;
+  // One piece with an empty name is no change; otherwise each must be JOINT dx,dy or ALL dx,dy.
+  if (!v.includes(';') && (v === '' || v.charCodeAt(0) === 0x20)) return NONE;
+  const label = () => `frame ${printable(keyed.entry.key)}`;
+  let accepted: number[] | null = null;
+  for (let i = 0, start = 0; ; i++) {
+    let end = v.indexOf(';', start);
+    if (end < 0) end = v.length;
+    const isLast = end === v.length;
+    // Most pieces are plain moves of known joints: those are checked on the text itself.
+    const upper = plainVectorName(v, start, end);
+    let ok = upper !== null && (jointNames === null || upper === 'ALL' || jointNames.has(upper));
+    if (!ok) {
+      const p = keyed.pieces[i]!;
+      ok = checkVectorPiece(p, isLast, label, sink);
+      if (ok && jointNames) {
+        const name = p.name.toUpperCase();
+        if (name !== 'ALL' && !jointNames.has(name)) {
+          sink.add('frame-unknown-joint', p.nameSpan,
+            `${p.name} is not a joint of ${anim.skeleton}: the game fails to load this file. Use one of: ${[...jointNames.keys()].join(', ')}, or ALL.`);
+          ok = false;
+        }
+      }
+    }
+    // All pieces until some piece is left out.
+    if (!ok && !accepted) accepted = Array.from({ length: i }, (_, k) => k);
+    else if (ok && accepted) accepted.push(i);
+    if (isLast) return accepted;
+    start = end + 1;
   }
 }

@@ -1,53 +1,48 @@
+import { readAnimations, readUnusedSkeletons } from './animations.ts';
 import { DiagnosticSink, sortDiagnostics } from './diagnostics.ts';
-import {
-  RESERVED_KEYS, type AdlDocument, type AdlModel, type Animation, type Joint, type Part, type Skeleton,
-} from './model.ts';
-import { firstCode, floatToInt, splitPieces, type Piece } from './pieces.ts';
-import { parseProperties, type PropEntry } from './properties.ts';
+import { RESERVED_KEYS, type AdlDocument, type AdlModel, type Part } from './model.ts';
+import { keyedOf, type Entry } from './entry.ts';
+import { reparseProperties } from './incremental.ts';
+import { floatToInt } from './pieces.ts';
+import { parseProperties, type PropEntry, type PropertiesResult } from './properties.ts';
 import type { Span } from './span.ts';
 import { checkVectorPiece, printable } from './vectors.ts';
 import { crossChecks } from './crosschecks.ts';
-import { firstWithPrefix, readFrames, scanFrameKeys, type FrameScan } from './frame-scan.ts';
-
-const ANIM_NAME = /^ANIM_[A-Z]+$/;
+import { scanFrameKeys } from './frame-scan.ts';
 
 /**
  * Reads an ADL text as the game's loader (ADProperties) does, building as much of the model as
  * can be trusted and reporting every problem with its source range. Never throws.
+ * With `previous` (the document of an earlier text, typically before an edit), what did not
+ * change is reused; the result is the same as without it.
  */
-export function loadAdl(text: string): AdlDocument {
-  const props = parseProperties(text);
+export function loadAdl(text: string, previous?: AdlDocument): AdlDocument {
+  if (previous && previous.text === text) return previous;
+  const props = previous ? reparseProperties(text, previous.text, previous.props) : parseProperties(text);
   const sink = new DiagnosticSink();
   for (const e of props.errors) sink.add(e.code, e.span, e.message);
   const model = emptyModel();
   const lineOf = lineFinder(text);
 
-  // The engine's propTable: upper-cased keys. Which of two case variants wins is decided by a
-  // hash order in the engine; the later one in the text is taken here, and both are flagged.
-  const byUpper = new Map<string, PropEntry>();
-  for (const entry of props.entries) {
-    const winner = props.map.get(entry.key);
-    if (winner !== entry) {
-      sink.add('duplicate-key', entry.keySpan,
-        `"${printable(entry.key)}" is given again on line ${lineOf(winner!.span.from)}; the game keeps only the last one and ignores this one.`);
-      continue;
+  // The engine's propTable: upper-cased keys. Usually no key repeats, even in upper case.
+  const table = model.table;
+  let distinct = true;
+  for (const entry of props.entries as Entry[]) {
+    const keyed = keyedOf(entry);
+    const size = table.size;
+    if (table.set(keyed.key, keyed).size === size) {
+      distinct = false;
+      break;
     }
-    const upper = entry.key.toUpperCase();
-    const other = byUpper.get(upper);
-    if (other) {
-      sink.add('duplicate-key-case', entry.keySpan,
-        `"${printable(entry.key)}" and "${printable(other.key)}" (line ${lineOf(other.span.from)}) are the same key to the game, which ignores case here; ` +
-        'which one it uses is unpredictable. Keep one.');
-    }
-    byUpper.set(upper, entry);
   }
-  for (const [key, entry] of byUpper) model.table.set(key, { key, entry, pieces: splitPieces(entry) });
-
-  checkReserved(props.entries, props.map, sink, text);
+  if (!distinct) {
+    table.clear();
+    readRepeatedKeys(props, table, sink, lineOf);
+  }
+  checkReserved(props.entries, distinct ? (name) => table.get(name)?.entry.key === name : (name) => props.map.has(name), sink, text);
   readHeader(model, sink);
   readBodyparts(model, sink);
-  const scan = scanFrameKeys(model, sink);
-  readAnimations(model, scan, sink);
+  readAnimations(model, scanFrameKeys(model, sink), sink);
   readUnusedSkeletons(model);
   crossChecks(model, sink);
   if (model.animations.size === 0) {
@@ -58,6 +53,30 @@ export function loadAdl(text: string): AdlDocument {
   }
   const diagnostics = sortDiagnostics(sink.list);
   return { text, props, model, diagnostics, refused: sink.hasError };
+}
+
+/**
+ * The table when keys repeat. Which of two case variants wins is decided by a hash order in the
+ * engine; the later one in the text is taken here, and both are flagged. (A key's slot in the
+ * table is where its first variant was met.)
+ */
+function readRepeatedKeys(props: PropertiesResult, table: AdlModel['table'], sink: DiagnosticSink, lineOf: (offset: number) => number) {
+  for (const entry of props.entries as Entry[]) {
+    const winner = props.map.get(entry.key);
+    if (winner !== entry) {
+      sink.add('duplicate-key', entry.keySpan,
+        `"${printable(entry.key)}" is given again on line ${lineOf(winner!.span.from)}; the game keeps only the last one and ignores this one.`);
+      continue;
+    }
+    const keyed = keyedOf(entry);
+    const other = table.get(keyed.key);
+    if (other) {
+      sink.add('duplicate-key-case', entry.keySpan,
+        `"${printable(entry.key)}" and "${printable(other.entry.key)}" (line ${lineOf(other.entry.span.from)}) are the same key to the game, which ignores case here; ` +
+        'which one it uses is unpredictable. Keep one.');
+    }
+    table.set(keyed.key, keyed);
+  }
 }
 
 function emptyModel(): AdlModel {
@@ -90,9 +109,9 @@ export function lineFinder(text: string): (offset: number) => number {
 }
 
 /** The loader first demands the four reserved keys, spelled exactly in upper case. */
-function checkReserved(entries: PropEntry[], exact: Map<string, PropEntry>, sink: DiagnosticSink, text: string) {
+function checkReserved(entries: PropEntry[], exact: (key: string) => boolean, sink: DiagnosticSink, text: string) {
   for (const name of RESERVED_KEYS) {
-    if (exact.has(name)) continue;
+    if (exact(name)) continue;
     const variant = entries.find((e) => e.key.toUpperCase() === name);
     if (variant) {
       sink.add('reserved-key-case', variant.keySpan,
@@ -210,93 +229,3 @@ function readBodyparts(model: AdlModel, sink: DiagnosticSink) {
   });
 }
 
-/**
- * A cheap exact pre-check for a piece named SKELETON in any case, so frames skip building a map:
- * a name starting with an ASCII character other than s/S cannot upper-case to SKELETON.
- */
-function mayBeSkeleton(p: Piece): boolean {
-  const c = firstCode(p);
-  if (c === 0x53 || c === 0x73 || c >= 0x80) return p.name.toUpperCase() === 'SKELETON';
-  return false;
-}
-
-function readAnimations(model: AdlModel, scan: FrameScan, sink: DiagnosticSink) {
-  for (const keyed of model.table.values()) {
-    if (!keyed.pieces.some(mayBeSkeleton)) continue;
-    // The engine keeps the last piece of each name (any case).
-    const byName = new Map<string, Piece>();
-    for (const p of keyed.pieces) byName.set(p.name.toUpperCase(), p);
-    const skel = byName.get('SKELETON');
-    if (!skel) continue;
-    const anim: Animation = {
-      name: keyed.key, entry: keyed.entry, delay: null, row: null, skeleton: null,
-      frameCount: 0, frames: new Map(),
-    };
-    model.animations.set(keyed.key, anim);
-    const label = printable(keyed.entry.key);
-    readSkeletonRef(model, anim, skel, sink);
-    const delay = byName.get('DELAY');
-    if (!delay) sink.add('anim-delay-missing', keyed.entry.keySpan, `${label} needs DELAY seconds (e.g. DELAY 0.15): the game fails to load without it.`);
-    else if (delay.kind !== 'float') sink.add('anim-delay-invalid', delay.inputSpan ?? delay.span, `DELAY needs a number of seconds such as 0.15 (digits before the point: 0.5, not .5), but has "${delay.input ?? ''}": the game fails to load this file.`);
-    else {
-      anim.delay = delay.num;
-      if (delay.num < 0) sink.add('delay-negative', delay.inputSpan!, `A negative DELAY is taken as the game's shortest, 0.0625 s (1/16 s) per frame.`);
-      else if (delay.num < 0.0625) sink.add('delay-clamped', delay.inputSpan!, `The game shows a frame at least 0.0625 s (1/16 s); DELAY ${delay.input} plays as 0.0625.`);
-    }
-    const row = byName.get('ROW');
-    if (!row) sink.add('anim-row-missing', keyed.entry.keySpan, `${label} needs ROW n, its row in the sheet starting at 1: the game fails to load without it.`);
-    else if (row.kind !== 'float') sink.add('anim-row-invalid', row.inputSpan ?? row.span, `ROW needs a whole number starting at 1, but has "${row.input ?? ''}": the game fails to load this file.`);
-    else {
-      anim.row = floatToInt(row.num);
-      if (!Number.isInteger(row.num)) sink.add('row-fraction', row.inputSpan!, `The game drops the fraction: ROW ${row.input} is row ${anim.row}.`);
-      if (anim.row < 1) sink.add('row-below-one', row.inputSpan!, `Rows start at 1; ROW ${anim.row} lies above the sheet and is never drawn.`);
-      model.rows = Math.max(model.rows, anim.row);
-    }
-    const count = scan.counts.get(keyed.key);
-    if (count === undefined) {
-      const lookalike = firstWithPrefix(scan.sorted, keyed.key + '_');
-      if (!ANIM_NAME.test(keyed.key) && lookalike) {
-        sink.add('anim-bad-name', keyed.entry.keySpan,
-          `The game finds frames only for animations named ANIM_ followed by letters (no digits, no second "_"); ${label} never finds ${lookalike}, so the game fails to load this file. Rename it, e.g. ANIM_${keyed.key.replace(/^ANIM_/, '').replace(/[^A-Z]/g, '')}.`);
-      } else {
-        sink.add('anim-no-frames', keyed.entry.keySpan, `${label} has no frames: add ${keyed.key}_1= (an empty frame shows the skeleton as it is).`);
-      }
-      continue;
-    }
-    anim.frameCount = Math.max(count, 0);
-    readFrames(model, anim, scan.frames.get(keyed.key), sink);
-  }
-}
-
-function readSkeletonRef(model: AdlModel, anim: Animation, skel: Piece, sink: DiagnosticSink) {
-  if (skel.kind !== 'string' || skel.input === '') {
-    sink.add('skeleton-ref-invalid', skel.inputSpan ?? skel.span, 'SKELETON needs the name of a skeleton key, e.g. SKELETON SKELETON_STAND: the game fails to load this file.');
-    return;
-  }
-  const name = skel.input!.toUpperCase();
-  const keyed = model.table.get(name);
-  if (!keyed) {
-    sink.add('skeleton-missing', skel.inputSpan!, `There is no key ${skel.input}: the game fails to load this file. Define ${name}=JOINT x,y;… or fix the name.`);
-    return;
-  }
-  anim.skeleton = name;
-  if (model.skeletons.has(name)) return;
-  const skeleton: Skeleton = { name, entry: keyed.entry, joints: [], used: true };
-  keyed.pieces.forEach((p, i) => {
-    if (!checkVectorPiece(p, i === keyed.pieces.length - 1, () => `skeleton ${printable(keyed.entry.key)}`, sink)) return;
-    skeleton.joints.push({ name: p.name.toUpperCase(), x: p.x, y: p.y, piece: p });
-  });
-  model.skeletons.set(name, skeleton);
-}
-
-/** Keys named SKELETON_* that no animation uses still get a rest pose in the editor. */
-function readUnusedSkeletons(model: AdlModel) {
-  for (const keyed of model.table.values()) {
-    if (!keyed.key.startsWith('SKELETON') || model.skeletons.has(keyed.key) || model.animations.has(keyed.key)) continue;
-    const joints: Joint[] = [];
-    for (const p of keyed.pieces) {
-      if (p.kind === 'ivec2' && !Number.isNaN(p.x) && !Number.isNaN(p.y)) joints.push({ name: p.name.toUpperCase(), x: p.x, y: p.y, piece: p });
-    }
-    if (joints.length > 0) model.skeletons.set(keyed.key, { name: keyed.key, entry: keyed.entry, joints, used: false });
-  }
-}

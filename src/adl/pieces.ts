@@ -230,6 +230,36 @@ class ParsedPiece implements Piece {
   }
 }
 
+/**
+ * The upper-cased name of the piece v[from, to) when it is a `NAME x,y` that checkVectorPiece
+ * accepts without a word (both numbers in the int range, no blank in the name, nothing after),
+ * else null. Checking frames this way makes no Piece; any other piece takes the full check.
+ */
+export function plainVectorName(v: string, from: number, to: number): string | null {
+  let sp = from;
+  let ownUpper = true; // ASCII without a lower-case letter is its own upper case
+  for (; sp < to; sp++) {
+    const c = v.charCodeAt(sp);
+    if (c === 0x20) break;
+    if (c < 0x20 || c > 0x7e) return null; // may be a blank to /\s/: the full check decides
+    if (c >= 0x61 && c <= 0x7a) ownUpper = false;
+  }
+  if (sp === to) return null;
+  let inStart = sp;
+  while (inStart < to && v.charCodeAt(inStart) === 0x20) inStart++;
+  let inEnd = inStart;
+  while (inEnd < to && v.charCodeAt(inEnd) !== 0x20) inEnd++;
+  let rest = inEnd;
+  while (rest < to && v.charCodeAt(rest) === 0x20) rest++;
+  if (rest < to) return null;
+  const comma = ivec2Comma(v, inStart, inEnd);
+  if (comma < 0) return null;
+  const at = inStart + comma;
+  if (Number.isNaN(parseInt32(v, inStart, at)) || Number.isNaN(parseInt32(v, at + 1, inEnd))) return null;
+  const name = v.slice(from, sp);
+  return ownUpper ? name : name.toUpperCase();
+}
+
 function makePiece(v: string, from: number, to: number, map: TextMap): Piece {
   // Scan by hand within the piece: indexOf could run on through every later piece.
   let sp = from;

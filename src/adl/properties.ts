@@ -1,3 +1,4 @@
+import { Entry, EntryCore } from './entry.ts';
 import { TextMap, type Span } from './span.ts';
 
 /** One `key=value` entry of a .properties text, as java.util.Properties.load reads it. */
@@ -51,14 +52,57 @@ function fromCodes(codes: Uint16Array, n: number): string {
  * (the logic of its LineReader.readLine and load0), keeping source spans. Never throws.
  */
 export function parseProperties(text: string): PropertiesResult {
-  const entries: PropEntry[] = [];
-  const map = new Map<string, PropEntry>();
+  const entries: Entry[] = [];
   const comments: Span[] = [];
+  lex(text, 0, entries, comments, null, false);
+  return finish(entries, comments);
+}
+
+/** A copy of s that does not keep the text it was sliced from alive (V8 slices long strings by reference). */
+function own(s: string): string {
+  return s.length < 13 ? s : (s + ' ').slice(0, -1);
+}
+
+/** A lexer's result; the key map is built when first read (loading a document rarely needs it). */
+class Result implements PropertiesResult {
+  private built: Map<string, PropEntry> | null = null;
+
+  constructor(readonly entries: Entry[], readonly comments: Span[], readonly errors: PropError[]) {}
+
+  get map(): Map<string, PropEntry> {
+    if (!this.built) {
+      this.built = new Map();
+      for (const e of this.entries) this.built.set(e.key, e);
+    }
+    return this.built;
+  }
+}
+
+/** The result for these entries and comments (the error list follows from the entries). */
+export function finish(entries: Entry[], comments: Span[]): PropertiesResult {
   const errors: PropError[] = [];
+  for (const e of entries) {
+    const errs = e.core.errors;
+    if (!errs) continue;
+    for (const x of errs) errors.push(e.shift ? { ...x, span: { from: x.span.from + e.shift, to: x.span.to + e.shift } } : x);
+  }
+  return new Result(entries, comments, errors);
+}
+
+/**
+ * Reads entries from offset `start` (where the reader begins a logical line) into `entries` and
+ * `comments`. After each entry, `stop(offset)` may end the reading where it begins the next one;
+ * returns that offset, or -1 when the text ran out. With `detach`, keys and values are copied:
+ * entries read after an edit outlive their text, which must not stay in memory for them.
+ */
+export function lex(
+  text: string, start: number, entries: Entry[], comments: Span[], stop: ((offset: number) => boolean) | null, detach: boolean,
+): number {
+  let errors: PropError[] | null = null;
   const n = text.length;
   // Source offset of each char of the current logical line (Java's lineBuf).
   let src = new Int32Array(256);
-  let off = 0;
+  let off = start;
   // Source range of the logical line from its first kept char; a dropped final `\` included.
   let lineFrom = 0;
   let lineTo = 0;
@@ -153,12 +197,16 @@ export function parseProperties(text: string): PropertiesResult {
 
   const charAt = (i: number) => text.charCodeAt(src[i]!);
 
-  // Java's loadConvert over lineBuf[from, to), with a map back to the source.
-  const convert = (from: number, to: number): { s: string; map: TextMap } => {
+  // Java's loadConvert over lineBuf[from, to), with a map back to the source (into convS, convMap).
+  let convS = '';
+  let convMap = TextMap.linear(0, 0);
+  const convert = (from: number, to: number): void => {
     const len = to - from;
     if (len <= 0) {
       const at = from < lineLimit ? src[from]! : lineEnd;
-      return { s: '', map: TextMap.linear(at, 0) };
+      convS = '';
+      convMap = TextMap.linear(at, 0);
+      return;
     }
     const first = src[from]!;
     let plain = src[to - 1]! - first === len - 1;
@@ -170,7 +218,11 @@ export function parseProperties(text: string): PropertiesResult {
         }
       }
     }
-    if (plain) return { s: text.slice(first, first + len), map: TextMap.linear(first, len) };
+    if (plain) {
+      convS = detach ? own(text.slice(first, first + len)) : text.slice(first, first + len);
+      convMap = TextMap.linear(first, len);
+      return;
+    }
     // Typed buffers: a multi-megabyte escaped line must not become millions of small strings.
     const codes = new Uint16Array(len);
     const starts = new Int32Array(len);
@@ -206,7 +258,7 @@ export function parseProperties(text: string): PropertiesResult {
         }
         if (!ok) {
           const end = Math.min(to, i + 4);
-          errors.push({
+          (errors ??= []).push({
             code: 'bad-unicode-escape',
             message:
               'Malformed \\u escape: \\u must be followed by exactly four hex digits (0-9, A-F). ' +
@@ -223,14 +275,16 @@ export function parseProperties(text: string): PropertiesResult {
       }
       emit(c === 0x74 ? TAB : c === 0x72 ? CR : c === 0x6e ? LF : c === 0x66 ? FF : c, at, src[i - 1]! + 1);
     }
-    return { s: fromCodes(codes, k), map: new TextMap(first, k, starts.slice(0, k), ends.slice(0, k), src[to - 1]! + 1) };
+    convS = fromCodes(codes, k);
+    convMap = new TextMap(first, k, starts.slice(0, k), ends.slice(0, k), src[to - 1]! + 1);
   };
 
   let lineEnd = 0;
   let lineLimit = 0;
   for (;;) {
+    const readFrom = off;
     const limit = readLine();
-    if (limit < 0) break;
+    if (limit < 0) return -1;
     lineLimit = limit;
     // A line of just a continuation backslash is an entry with an empty key, as in Java.
     lineEnd = limit > 0 ? src[limit - 1]! + 1 : lineFrom;
@@ -259,20 +313,16 @@ export function parseProperties(text: string): PropertiesResult {
       }
       valueStart++;
     }
-    const key = convert(0, keyLen);
-    const value = convert(valueStart, limit);
-    const entry: PropEntry = {
-      key: key.s,
-      value: value.s,
-      keyMap: key.map,
-      valueMap: value.map,
-      keySpan: key.map.span(0, key.s.length),
-      valueSpan: value.map.span(0, value.s.length),
-      span: { from: lineFrom, to: lineTo },
-      index: entries.length,
-    };
-    entries.push(entry);
-    map.set(entry.key, entry);
+    convert(0, keyLen);
+    const key = convS, keyMap = convMap;
+    convert(valueStart, limit);
+    const keyFrom = keyMap.start(0), valueFrom = convMap.start(0);
+    const core = new EntryCore(key, convS, keyMap, convMap,
+      keyFrom, key.length ? keyMap.end(key.length - 1) : keyFrom,
+      valueFrom, convS.length ? convMap.end(convS.length - 1) : valueFrom,
+      lineFrom, lineTo, readFrom, off, errors);
+    errors = null;
+    entries.push(new Entry(core, 0, entries.length));
+    if (stop && stop(off)) return off;
   }
-  return { entries, map, comments, errors };
 }

@@ -20,9 +20,17 @@ export class TextMap {
     starts: Int32Array | null = null,
     ends: Int32Array | null = null,
     private readonly endOffset: number = base + length,
+    /** Added to the tables' offsets: a map reused after an edit earlier in the text. */
+    private readonly shift: number = 0,
   ) {
     this.starts = starts;
     this.ends = ends;
+  }
+
+  /** The same map for text that moved by `delta` (the tables are shared, not copied). */
+  shifted(delta: number): TextMap {
+    if (delta === 0) return this;
+    return new TextMap(this.base + delta, this.length, this.starts, this.ends, this.endOffset + delta, this.shift + delta);
   }
 
   /** A map where decoded char i sits at source offset base + i. */
@@ -34,14 +42,14 @@ export class TextMap {
   start(i: number): number {
     if (i >= this.length) return this.endOffset;
     if (i < 0) i = 0;
-    return this.starts ? this.starts[i]! : this.base + i;
+    return this.starts ? this.starts[i]! + this.shift : this.base + i;
   }
 
   /** Source offset just after decoded char i. */
   end(i: number): number {
     if (i >= this.length) return this.endOffset;
     if (i < 0) return this.start(0);
-    return this.ends ? this.ends[i]! : this.base + i + 1;
+    return this.ends ? this.ends[i]! + this.shift : this.base + i + 1;
   }
 
   /** The source range of decoded chars [a, b). An empty range sits where char a would start. */

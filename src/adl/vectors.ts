@@ -1,4 +1,4 @@
-import type { DiagnosticSink } from './diagnostics.ts';
+import type { Reporter } from './diagnostics.ts';
 import type { Piece } from './pieces.ts';
 import type { Span } from './span.ts';
 
@@ -8,7 +8,7 @@ import type { Span } from './span.ts';
  * `label` names the place for messages, e.g. "BODYPARTS" or "frame ANIM_RUN_2"; it is a function
  * because valid pieces, by far the most common, never need it.
  */
-export function checkVectorPiece(p: Piece, isLast: boolean, label: string | (() => string), sink: DiagnosticSink): boolean {
+export function checkVectorPiece(p: Piece, isLast: boolean, label: string | (() => string), sink: Reporter): boolean {
   if (p.kind === 'ivec2') {
     if (Number.isNaN(p.x) || Number.isNaN(p.y)) {
       const bad = Number.isNaN(p.x) ? p.xSpan : p.ySpan;

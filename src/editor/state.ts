@@ -40,7 +40,7 @@ let cachedDoc: AdlDocument | null = null;
 /** loadAdl, remembering the last text: the lint extender and the field share one parse. */
 export function parseAdl(text: string): AdlDocument {
   if (cachedDoc && text === cachedText) return cachedDoc;
-  cachedDoc = loadAdl(text);
+  cachedDoc = loadAdl(text, cachedDoc ?? undefined);
   cachedText = text;
   return cachedDoc;
 }

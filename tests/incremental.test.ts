@@ -1,0 +1,210 @@
+// loadAdl(text, previous) must be observably the same as loadAdl(text), whatever the previous
+// document was: random texts (valid, damaged, token soup, the game's samples) under random edits.
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import {
+  inspectModel, inspectProperties, layoutFrame, listViews, loadAdl,
+  type AdlDocument, type Piece, type PropEntry, type Span, type TextMap,
+} from '../src/adl/index.ts';
+import { Entry } from '../src/adl/entry.ts';
+import { commonPrefix, commonSuffix } from '../src/adl/incremental.ts';
+import { VALID, sample, sampleNames } from './support/adl.ts';
+import { bigAdl, genModel, renderAdl } from './support/gen.ts';
+
+const RUNS = 300;
+/** Each property stops after this long (fast-check then reports the runs it made). */
+const TIME = 9000;
+
+const sp = (s: Span | null) => (s ? [s.from, s.to] : null);
+
+function mapOf(m: TextMap, length: number) {
+  const out: number[] = [];
+  for (let i = -1; i <= length; i++) out.push(m.start(i), m.end(i));
+  return out;
+}
+
+function piece(p: Piece) {
+  return [p.text, p.from, p.to, sp(p.span), sp(p.mark), p.name, sp(p.nameSpan), p.kind, p.input, sp(p.inputSpan),
+    p.x, p.y, sp(p.xSpan), sp(p.ySpan), p.num, sp(p.restSpan)];
+}
+
+function entry(e: PropEntry) {
+  return [e.index, e.key, e.value, sp(e.keySpan), sp(e.valueSpan), sp(e.span), mapOf(e.keyMap, e.key.length), mapOf(e.valueMap, e.value.length)];
+}
+
+/** Everything the editor, the stage and the CLI read from a document, as plain data. */
+function snapshot(doc: AdlDocument) {
+  const { props, model: m } = doc;
+  const indexOf = (e: PropEntry) => {
+    // Entries the model points at are the document's own (the editor compares them by identity).
+    if (props.entries[e.index] !== e) throw new Error(`entry ${e.key} is not the document's`);
+    return e.index;
+  };
+  const pieceIn = (p: Piece, e: PropEntry) => {
+    const keyed = m.table.get(e.key.toUpperCase());
+    if (keyed && keyed.entry === e && !keyed.pieces.includes(p)) throw new Error(`piece ${p.text} is not its entry's`);
+    return piece(p);
+  };
+  return {
+    text: doc.text,
+    refused: doc.refused,
+    diagnostics: doc.diagnostics.map((d) => ({ ...d })),
+    entries: props.entries.map(entry),
+    map: [...props.map].map(([k, e]) => [k, indexOf(e)]),
+    comments: props.comments.map(sp),
+    errors: props.errors.map((e) => [e.code, e.message, sp(e.span)]),
+    inspect: inspectModel(doc),
+    properties: inspectProperties(doc),
+    model: [m.spritesheet, m.extension, m.sizeW, m.sizeH, m.originX, m.frameWidth, m.frameHeight, m.rows, m.cols],
+    table: [...m.table].map(([k, t]) => [k, t.key, indexOf(t.entry), t.pieces.map(piece)]),
+    parts: m.parts.map((p) => [p.name, p.anchorX, p.anchorY, p.file, piece(p.piece)]),
+    partByName: [...m.partByName].map(([k, p]) => [k, m.parts.indexOf(p)]),
+    skeletons: [...m.skeletons].map(([k, s]) => [k, s.name, indexOf(s.entry), s.used,
+      s.joints.map((j) => [j.name, j.x, j.y, pieceIn(j.piece, s.entry)])]),
+    animations: [...m.animations].map(([k, a]) => [k, a.name, indexOf(a.entry), a.delay, a.row, a.skeleton, a.frameCount,
+      [...a.frames].map(([n, f]) => [n, f.key, f.number, indexOf(f.entry), f.moves.map((mv) => [mv.joint, mv.dx, mv.dy, pieceIn(mv.piece, f.entry)])])]),
+    layouts: listViews(m).slice(0, 40).map((v) => {
+      const l = layoutFrame(m, v);
+      return l && [l.frameWidth, l.frameHeight, l.originX, l.joints.map((j) => [j.joint, j.x, j.y, j.col, j.row, j.part?.name, j.left, j.top])];
+    }),
+  };
+}
+
+// Edits: what an artist types, and what breaks the line structure (continuations, comments, line ends).
+const INSERTS = [
+  '\\', '\\\\', '\n', '\r\n', '\r', ';', ';;', '#', '!', ' ', '  ', '\t', '\f', '=', ':', ',', '_', '0', '1', '-', '7,',
+  'A', 'x', 'é', '\ufeff', '\\u0041', '\\u00', '\\u', '\\\n', '\\\r\n', '\\\n  ', ' \\\n', 'HEAD 1,2', ';ALL 0,1', 'SKELETON ',
+  'ANIM_', '_2', 'DELAY 0.1;', 'ROW 1;',
+];
+const LINES = [
+  'ANIM_IDLE_3=HEAD 0,1', '# note', '! note\\', 'SKELETON_STAND=HEAD 0,32;TORSO 0,22', 'anim_idle_1=', 'ANIM_IDLE_0=',
+  'ANIM_WALK=DELAY 0.1;ROW 1;SKELETON SKELETON_STAND', 'ANIM_WALK_2=ALL 1,1', 'BODYPARTS=HEAD 1,1', 'CONFIG=SIZE 4,5;ORIGINX 2',
+  '\\', '   ', '', 'X_12=', 'S_2ND=1', 'KEY=a;\\', '  #a\\',
+];
+const LINE_ENDS = ['\n', '\r\n', '\r'];
+
+type Edit = { at: number; del: number; kind: number; token: string; from: number };
+const edit: fc.Arbitrary<Edit> = fc.record({
+  at: fc.nat(),
+  del: fc.oneof(fc.constant(0), fc.nat(3), fc.nat(40)),
+  kind: fc.nat(9),
+  token: fc.oneof(fc.constantFrom(...INSERTS), fc.tuple(fc.constantFrom(...LINES), fc.constantFrom(...LINE_ENDS)).map(([l, e]) => l + e)),
+  from: fc.nat(),
+});
+
+function apply(t: string, e: Edit): string {
+  const i = e.at % (t.length + 1);
+  const del = Math.min(e.del, t.length - i);
+  if (e.kind === 0) {
+    // Move a piece of the text elsewhere: whole lines change places, keys repeat.
+    const j = e.from % (t.length + 1);
+    return t.slice(0, i) + t.slice(j, j + e.del) + t.slice(i);
+  }
+  if (e.kind === 1) {
+    // Delete the line around i.
+    const a = Math.max(t.lastIndexOf('\n', i - 1) + 1, 0);
+    const b = t.indexOf('\n', i);
+    return t.slice(0, a) + (b < 0 ? '' : t.slice(b + 1));
+  }
+  if (e.kind <= 4) return t.slice(0, i) + t.slice(i + Math.min(del, 3));
+  return t.slice(0, i) + e.token + t.slice(i + (e.kind <= 6 ? 0 : del));
+}
+
+/** Loads each text with and without the previous document and compares what comes out. */
+function checkChain(start: string, edits: Edit[], peek: boolean[]) {
+  let prev = loadAdl(start);
+  const first = peek[0] ? snapshot(prev) : null;
+  const firstDoc = prev;
+  let text = start;
+  edits.forEach((e, k) => {
+    text = apply(text, e);
+    const incremental = loadAdl(text, prev);
+    // Sometimes read the fresh result first, sometimes the incremental one: lazy parts must not care.
+    const fresh = loadAdl(text);
+    if (peek[k + 1]) expect(snapshot(incremental)).toEqual(snapshot(fresh));
+    else {
+      const b = snapshot(fresh);
+      expect(snapshot(incremental)).toEqual(b);
+    }
+    prev = incremental;
+  });
+  // The documents reused along the way are unchanged.
+  if (first) expect(snapshot(firstDoc)).toEqual(first);
+}
+
+const TOKENS = [
+  'SPRITESHEET', 'EXTENSION', 'CONFIG', 'BODYPARTS', 'SKELETON', 'SKELETON_STAND', 'ANIM_RUN', 'ANIM_RUN_1', 'ANIM_RUN_2',
+  'anim_run_3', 'ANIM_X_0', 'ANIM_RUN2_1', 'WALK_1', '_2ND', 'DELAY', 'ROW', 'SIZE', 'ORIGINX', 'ALL', 'HEAD', 'HELD_ITEM',
+  '=', ':', ';', ' ', '  ', '\t', '\\', '\\\n', '\\\r\n', '\\u', '\\u0041', '\n', '\r', '\r\n', '0', '1', '-7', '48', '0.15',
+  '.5', '2147483648', ',', '.', '#', '!', '_', '\ufeff', 'é',
+];
+const header = 'SPRITESHEET=a/\nEXTENSION=.tga\nCONFIG=SIZE 48,56;ORIGINX 29\nBODYPARTS=HEAD 1,1;TORSO 2,2\nSKELETON_STAND=HEAD 0,3;TORSO 1,1\n';
+const soup = fc.array(fc.constantFrom(...TOKENS), { maxLength: 100 }).map((ts) => header + ts.join(''));
+const valid = fc.tuple(genModel, fc.integer()).map(([m, seed]) => renderAdl(m, seed));
+const damaged = fc.tuple(valid, fc.array(edit, { maxLength: 4 })).map(([t, es]) => es.reduce(apply, t));
+const edits = fc.array(edit, { minLength: 1, maxLength: 4 });
+const peeks = fc.array(fc.boolean(), { minLength: 5, maxLength: 5 });
+const options = { numRuns: RUNS, interruptAfterTimeLimit: TIME };
+
+describe('loadAdl(text, previous) is loadAdl(text)', () => {
+  it('on valid generated files under random edits', () => {
+    fc.assert(fc.property(valid, edits, peeks, checkChain), options);
+  });
+
+  it('on damaged files under random edits', () => {
+    fc.assert(fc.property(damaged, edits, peeks, checkChain), options);
+  });
+
+  it('on token soup under random edits', () => {
+    fc.assert(fc.property(soup, edits, peeks, checkChain), options);
+  });
+
+  it('on the game\'s samples and a regular file under random edits', () => {
+    const starts = [...sampleNames().map(sample), VALID, bigAdl(3, 4, 5)];
+    fc.assert(fc.property(fc.constantFrom(...starts), edits, peeks, checkChain), options);
+  });
+
+  it('on the same text, and from an unrelated previous document', () => {
+    fc.assert(fc.property(valid, soup, (a, b) => {
+      const doc = loadAdl(a);
+      expect(loadAdl(a, doc)).toBe(doc);
+      expect(snapshot(loadAdl(b, doc))).toEqual(snapshot(loadAdl(b)));
+      expect(snapshot(loadAdl('', doc))).toEqual(snapshot(loadAdl('')));
+      expect(snapshot(loadAdl(a, loadAdl('')))).toEqual(snapshot(loadAdl(a)));
+    }), { numRuns: 100, interruptAfterTimeLimit: TIME });
+  });
+});
+
+describe('incremental reading', () => {
+  it('finds the common prefix and suffix of long texts', () => {
+    const base = bigAdl(2, 24, 20);
+    fc.assert(fc.property(fc.nat(), fc.nat(), fc.string({ maxLength: 3 }), fc.nat(300), (a, d, ins, cut) => {
+      const i = a % (base.length + 1);
+      const other = base.slice(0, i) + ins + base.slice(Math.min(base.length, i + (d % 4)));
+      const shorter = base.slice(cut);
+      for (const [x, y] of [[base, other], [other, base], [base, shorter], [shorter, base]] as const) {
+        let p = 0;
+        while (p < Math.min(x.length, y.length) && x[p] === y[p]) p++;
+        const max = Math.min(x.length, y.length) - p;
+        let s = 0;
+        while (s < max && x[x.length - 1 - s] === y[y.length - 1 - s]) s++;
+        expect([commonPrefix(x, y), commonSuffix(x, y, max)]).toEqual([p, s]);
+      }
+    }), { numRuns: 200, interruptAfterTimeLimit: TIME });
+  });
+
+  it('reads again only the lines around a one-character edit', () => {
+    const text = bigAdl(40, 24, 20);
+    const doc = loadAdl(text);
+    const middle = text.indexOf('ANIM_T_5=');
+    const edited = text.slice(0, middle + 14) + '1' + text.slice(middle + 14);
+    const next = loadAdl(edited, doc);
+    const before = doc.props.entries as Entry[], after = next.props.entries as Entry[];
+    const fresh = after.filter((e, i) => e.core !== before[i]!.core);
+    expect(fresh.map((e) => e.key)).toEqual(['ANIM_T_5']);
+    // Lines before the edit are the same objects; lines after it share their core, moved by one.
+    expect(after[10]).toBe(before[10]);
+    expect(after.at(-1)!.shift).toBe(1);
+    expect(snapshot(next)).toEqual(snapshot(loadAdl(edited)));
+  });
+});
