@@ -11,8 +11,11 @@ const GROUPS: { group: EditCommand['group']; label: string }[] = [
   { group: 'joint', label: 'Joint' },
 ];
 
-/** Mounts the toolbar after `after`; returns the function that refreshes which buttons apply. */
-export function mountEditToolbar(after: HTMLElement, list: readonly EditCommand[], commands: Commands): () => void {
+/**
+ * Mounts the toolbar before `before` (the editor: the commands write the text, and the stage
+ * keeps all its height); returns the function that refreshes which buttons apply.
+ */
+export function mountEditToolbar(before: HTMLElement, list: readonly EditCommand[], commands: Commands): () => void {
   const buttons: { c: EditCommand; b: HTMLButtonElement }[] = [];
   const groups = GROUPS.map(({ group, label }) => {
     const items = list.filter((c) => c.group === group).map((c) => {
@@ -26,11 +29,13 @@ export function mountEditToolbar(after: HTMLElement, list: readonly EditCommand[
       return b;
     });
     // No group names: tests and users find the buttons by their own labels ("Add frame", …).
+    // The label stays on the line of its first button when the bar wraps.
+    const [first, ...rest] = items;
     return h('div', { class: 'group' },
-      h('span', { class: 'group-label', 'aria-hidden': 'true', text: label }), ...items);
+      h('span', { class: 'edit-lead' }, h('span', { class: 'group-label', 'aria-hidden': 'true', text: label }), first), ...rest);
   });
   const bar = h('div', { class: 'toolbar edit-toolbar', role: 'toolbar', 'aria-label': 'Edit' }, ...groups);
-  after.after(bar);
+  before.before(bar);
   return () => {
     for (const { c, b } of buttons) {
       const off = !c.available();

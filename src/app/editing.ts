@@ -29,7 +29,7 @@ export function installEditing(app: EditingApp): StageEditor {
   const notice = mountNotice(shell.stage);
   const dialog = createRenameDialog(shell.root);
   const list = registerEditCommands(commands, { ui, editor: () => editor, studio, resolved: () => stage.resolved(), notice, dialog });
-  const updateBar = mountEditToolbar(shell.toolbar, list, commands);
+  const updateBar = mountEditToolbar(shell.editorHost, list, commands);
   const stageEditor = new StageEditor({ ui, stage, stageElement: shell.stage, editor: () => editor, studio, notice });
   stage.interaction = stageEditor;
   editor.dispatch({
