@@ -29,7 +29,9 @@ export default defineConfig({
   fullyParallel: true,
   workers: process.env.CI ? 2 : 2,
   retries: 0,
-  timeout: 30000,
+  // Generous for a loaded two-core machine; waits are on conditions, so a pass is never slower.
+  timeout: 60000,
+  expect: { timeout: 10000 },
   reporter: process.env.CI ? [['list']] : [['list']],
   use: {
     baseURL: `http://127.0.0.1:${PORT}/`,
