@@ -1,6 +1,7 @@
 // An animated PNG writer: full RGBA frames, exact alpha, delays as exact fractions of a second.
 import { zlibSync } from 'fflate';
 import { PNG_SIGNATURE } from './codecs/png.ts';
+import { pngChunk as chunk } from './codecs/png-encode.ts';
 import type { RgbaImage } from './image.ts';
 
 export interface ApngOptions {
@@ -29,32 +30,6 @@ export function apngDelay(seconds: number): [number, number] {
     x = 1 / (x - a);
   }
   return best;
-}
-
-let crcTable: Uint32Array | null = null;
-
-function crc32(b: Uint8Array, start: number, end: number): number {
-  if (crcTable === null) {
-    crcTable = new Uint32Array(256);
-    for (let n = 0; n < 256; n++) {
-      let c = n;
-      for (let k = 0; k < 8; k++) c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1;
-      crcTable[n] = c >>> 0;
-    }
-  }
-  let c = 0xffffffff;
-  for (let i = start; i < end; i++) c = crcTable[(c ^ b[i]!) & 255]! ^ (c >>> 8);
-  return (c ^ 0xffffffff) >>> 0;
-}
-
-function chunk(type: string, body: Uint8Array): Uint8Array {
-  const out = new Uint8Array(body.length + 12);
-  const v = new DataView(out.buffer);
-  v.setUint32(0, body.length);
-  for (let i = 0; i < 4; i++) out[4 + i] = type.charCodeAt(i);
-  out.set(body, 8);
-  v.setUint32(8 + body.length, crc32(out, 4, 8 + body.length));
-  return out;
 }
 
 function fields(size: number, write: (v: DataView) => void): Uint8Array {

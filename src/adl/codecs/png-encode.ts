@@ -4,7 +4,8 @@ import { PNG_SIGNATURE } from './png.ts';
 
 let crcTable: Uint32Array | null = null;
 
-function crc32(b: Uint8Array, start: number, end: number): number {
+/** The PNG chunk CRC (ISO 3309) of b[start, end). */
+export function crc32(b: Uint8Array, start: number, end: number): number {
   if (crcTable === null) {
     crcTable = new Uint32Array(256);
     for (let n = 0; n < 256; n++) {
@@ -18,7 +19,8 @@ function crc32(b: Uint8Array, start: number, end: number): number {
   return (c ^ 0xffffffff) >>> 0;
 }
 
-function chunk(type: string, body: Uint8Array): Uint8Array {
+/** One PNG chunk: length, type, body, CRC. */
+export function pngChunk(type: string, body: Uint8Array): Uint8Array {
   const out = new Uint8Array(body.length + 12);
   const v = new DataView(out.buffer);
   v.setUint32(0, body.length);
@@ -87,9 +89,9 @@ export function encodePng(image: RgbaImage): Uint8Array {
   ihdr[9] = 6; // RGBA
   const parts = [
     new Uint8Array(PNG_SIGNATURE),
-    chunk('IHDR', ihdr),
-    chunk('IDAT', zlibSync(filterRows(data, width, height), { level: 6 })),
-    chunk('IEND', new Uint8Array(0)),
+    pngChunk('IHDR', ihdr),
+    pngChunk('IDAT', zlibSync(filterRows(data, width, height), { level: 6 })),
+    pngChunk('IEND', new Uint8Array(0)),
   ];
   const out = new Uint8Array(parts.reduce((n, p) => n + p.length, 0));
   let o = 0;
