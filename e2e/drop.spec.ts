@@ -4,6 +4,9 @@ import { composeFrame, decodeImage, encodePng, loadAdl, type RgbaImage } from '.
 import { dropFiles, dropTree, expect, files, foxText, kitImages, kitText, lastNotice, partRow, partsPanel, publicFile, test } from './support/files.ts';
 import { editorContent, hook, openStudio, pause } from './support/studio.ts';
 
+// The demo does not start playing: less drawing, steadier timing on slow machines.
+test.use({ reducedMotion: 'reduce' });
+
 function kitImage(part: string): RgbaImage {
   const r = decodeImage(new Uint8Array(publicFile(`demo/kit/kit_${part}.tga`)), part);
   if (!r.ok) throw new Error(r.error);

@@ -12,6 +12,9 @@ import { decodeImage, encodeAnimation, encodePng, loadAdl, type RgbaImage } from
 import { dropTree, expect, type FakeFile, foxText, KIT_PARTS, kitImages, publicFile, replaceEditorText, test } from './support/files.ts';
 import { hook, openStudio, pause } from './support/studio.ts';
 
+// The demo does not start playing: less drawing, steadier timing on slow machines.
+test.use({ reducedMotion: 'reduce' });
+
 const ROOT = fileURLToPath(new URL('../', import.meta.url));
 const TREE: FakeFile[] = [{ path: 'game/chars/fox.properties', bytes: foxText() }, ...kitImages('fox_', 'game/sprites/fox/')];
 

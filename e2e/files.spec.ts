@@ -7,6 +7,9 @@ import { readFileSync } from 'node:fs';
 import { expect, files, foxText, kitImages, lastNotice, partRow, test } from './support/files.ts';
 import { editorContent, hook, openStudio } from './support/studio.ts';
 
+// The demo does not start playing: less drawing, steadier timing on slow machines.
+test.use({ reducedMotion: 'reduce' });
+
 /** Replaces the pickers with stand-ins that record what is written; `__fsa.open` is what Open reads. */
 async function fakePickers(page: Page): Promise<void> {
   await page.addInitScript(() => {
@@ -138,6 +141,14 @@ test('with the File System Access API: Save writes back to the opened file, Save
   expect(Buffer.from(w.written['copy.properties']!).toString('utf8')).toBe(crlf(`${bom}\n# one\n# two`));
   expect(Buffer.from(w.written['fox.properties']!).toString('utf8')).toBe(crlf(`${bom}\n# one`));
   expect(w.writes).toBe(3);
+  // Reopening the saved file gives back exactly the text that was saved, as a clean document.
+  const saved = await hook(page, 'text');
+  await page.evaluate((b) => { (window as unknown as { __fsa: { open: unknown } }).__fsa.open = { name: 'copy.properties', bytes: b }; }, w.written['copy.properties']!);
+  await page.keyboard.press('Control+o');
+  await expect(page.locator('.file-name')).toHaveText('copy.properties');
+  expect(await hook(page, 'text')).toBe(saved);
+  expect(await files(page, 'lineEnding')).toBe('\r\n');
+  await expect(page.locator('.unsaved-mark')).toBeHidden();
 });
 
 test('a new document saves through the save picker, named untitled.properties', async ({ page }) => {

@@ -3,6 +3,9 @@
 import { expect, files, partRow, test } from './support/files.ts';
 import { editorContent, hook, openStudio } from './support/studio.ts';
 
+// The demo does not start playing: less drawing, steadier timing on slow machines.
+test.use({ reducedMotion: 'reduce' });
+
 const drawn = () => (window.__adlStudio?.draws() ?? 0) > 0 && window.__adlStudio?.frame() !== null;
 
 test('after one visit the app loads offline, with the demo character', async ({ page, context }) => {

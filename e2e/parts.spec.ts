@@ -5,6 +5,9 @@ import { composePreview, type PreviewExtras } from '../src/io/preview.ts';
 import { dropFiles, expect, files, KIT_PARTS, kitText, lastNotice, partRow, partsPanel, publicFile, replaceEditorText, test } from './support/files.ts';
 import { hook, openStudio, pause, pickAnimation } from './support/studio.ts';
 
+// The demo does not start playing: less drawing, steadier timing on slow machines.
+test.use({ reducedMotion: 'reduce' });
+
 function kitImage(part: string): RgbaImage {
   const r = decodeImage(new Uint8Array(publicFile(`demo/kit/kit_${part}.tga`)), part);
   if (!r.ok) throw new Error(r.error);

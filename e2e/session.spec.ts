@@ -5,6 +5,9 @@ import type { Page } from '@playwright/test';
 import { dropTree, expect, files, foxText, kitImages, lastNotice, partRow, test } from './support/files.ts';
 import { editorContent, hook, openStudio, pause, pickAnimation, setZoom } from './support/studio.ts';
 
+// The demo does not start playing: less drawing, steadier timing on slow machines.
+test.use({ reducedMotion: 'reduce' });
+
 async function typeAtEnd(page: Page, text: string): Promise<void> {
   await editorContent(page).click();
   await page.keyboard.press('Control+End');
