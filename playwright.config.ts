@@ -13,15 +13,15 @@ function chromiumPath(): string | undefined {
 const PORT = Number(process.env.E2E_PORT ?? 4173);
 const DIST = process.env.E2E_DIST ?? 'dist';
 
-// `npm test` and CI run the whole suite on a plain desktop, on high-density displays and in a
-// small window; a focused local run (`npx playwright test x.spec.ts`) takes the desktop only.
+// `npm run test:displays` runs the whole suite on a plain desktop, on high-density displays and
+// in a small window; `npm test` and a focused run take the desktop only.
 const ALL_DISPLAYS = [
   { name: 'desktop', use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 } },
   { name: 'dpr-1.5', use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1.5 } },
   { name: 'dpr-2', use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 2 } },
   { name: 'small-window', use: { viewport: { width: 1024, height: 700 }, deviceScaleFactor: 1 } },
 ];
-const DISPLAYS = process.env.CI || process.env.E2E_DISPLAYS === 'all' ? ALL_DISPLAYS : ALL_DISPLAYS.slice(0, 1);
+const DISPLAYS = process.env.E2E_DISPLAYS === 'all' ? ALL_DISPLAYS : ALL_DISPLAYS.slice(0, 1);
 
 export default defineConfig({
   testDir: 'e2e',
