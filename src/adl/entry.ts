@@ -7,7 +7,7 @@ import type { FrameKeyInfo } from './frame-scan.ts';
 import type { Frame, KeyedEntry } from './model.ts';
 import { splitPieces, type Piece } from './pieces.ts';
 import type { PropEntry, PropError } from './properties.ts';
-import type { Span, TextMap } from './span.ts';
+import { TextMap, type Span } from './span.ts';
 
 /** A frame's checks against one skeleton, kept for the next document with the same joints. */
 export interface FrameMemo {
@@ -42,8 +42,9 @@ export class EntryCore {
   constructor(
     readonly key: string,
     readonly value: string,
-    readonly keyMap: TextMap,
-    readonly valueMap: TextMap,
+    /** Maps back to the source; null for plain text, which maps linearly from keyFrom (valueFrom). */
+    readonly keyMap: TextMap | null,
+    readonly valueMap: TextMap | null,
     readonly keyFrom: number,
     readonly keyTo: number,
     readonly valueFrom: number,
@@ -93,11 +94,13 @@ export class Entry implements PropEntry {
   }
 
   get keyMap(): TextMap {
-    return (this.kmap ??= this.core.keyMap.shifted(this.shift));
+    const { keyMap, keyFrom, key } = this.core;
+    return (this.kmap ??= keyMap ? keyMap.shifted(this.shift) : TextMap.linear(keyFrom + this.shift, key.length));
   }
 
   get valueMap(): TextMap {
-    return (this.vmap ??= this.core.valueMap.shifted(this.shift));
+    const { valueMap, valueFrom, value } = this.core;
+    return (this.vmap ??= valueMap ? valueMap.shifted(this.shift) : TextMap.linear(valueFrom + this.shift, value.length));
   }
 
   get readFrom(): number {

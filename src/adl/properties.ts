@@ -197,15 +197,17 @@ export function lex(
 
   const charAt = (i: number) => text.charCodeAt(src[i]!);
 
-  // Java's loadConvert over lineBuf[from, to), with a map back to the source (into convS, convMap).
+  // Java's loadConvert over lineBuf[from, to), into convS with its source range and a map back
+  // to the source (null when the text is a plain slice of it, as nearly all are).
   let convS = '';
-  let convMap = TextMap.linear(0, 0);
+  let convMap: TextMap | null = null;
+  let convFrom = 0, convTo = 0;
   const convert = (from: number, to: number): void => {
     const len = to - from;
+    convMap = null;
     if (len <= 0) {
-      const at = from < lineLimit ? src[from]! : lineEnd;
       convS = '';
-      convMap = TextMap.linear(at, 0);
+      convFrom = convTo = from < lineLimit ? src[from]! : lineEnd;
       return;
     }
     const first = src[from]!;
@@ -220,7 +222,8 @@ export function lex(
     }
     if (plain) {
       convS = detach ? own(text.slice(first, first + len)) : text.slice(first, first + len);
-      convMap = TextMap.linear(first, len);
+      convFrom = first;
+      convTo = first + len;
       return;
     }
     // Typed buffers: a multi-megabyte escaped line must not become millions of small strings.
@@ -277,6 +280,8 @@ export function lex(
     }
     convS = fromCodes(codes, k);
     convMap = new TextMap(first, k, starts.slice(0, k), ends.slice(0, k), src[to - 1]! + 1);
+    convFrom = convMap.start(0);
+    convTo = convMap.end(k - 1);
   };
 
   let lineEnd = 0;
@@ -314,13 +319,9 @@ export function lex(
       valueStart++;
     }
     convert(0, keyLen);
-    const key = convS, keyMap = convMap;
+    const key = convS, keyMap = convMap, keyFrom = convFrom, keyTo = convTo;
     convert(valueStart, limit);
-    const keyFrom = keyMap.start(0), valueFrom = convMap.start(0);
-    const core = new EntryCore(key, convS, keyMap, convMap,
-      keyFrom, key.length ? keyMap.end(key.length - 1) : keyFrom,
-      valueFrom, convS.length ? convMap.end(convS.length - 1) : valueFrom,
-      lineFrom, lineTo, readFrom, off, errors);
+    const core = new EntryCore(key, convS, keyMap, convMap, keyFrom, keyTo, convFrom, convTo, lineFrom, lineTo, readFrom, off, errors);
     errors = null;
     entries.push(new Entry(core, 0, entries.length));
     if (stop && stop(off)) return off;
