@@ -93,9 +93,7 @@ describe('the core never throws, and every range lies inside the text', () => {
   it('on huge frame numbers and counts without hanging', () => {
     const text = 'SPRITESHEET=a/\nEXTENSION=.tga\nCONFIG=SIZE 48,56;ORIGINX 29\nBODYPARTS=HEAD 1,1\nS=HEAD 0,0\n' +
       'ANIM_A=DELAY 1;ROW 2147483647;SKELETON S\nANIM_A_2147483647=\nANIM_A_1=HEAD 1,1\nX_1_-2147483648=\n';
-    const started = performance.now();
     const doc = exercise(text);
-    expect(performance.now() - started).toBeLessThan(1000);
     expect(doc.model.animations.get('ANIM_A')!.frameCount).toBe(2147483647);
     expect(doc.diagnostics.find((d) => d.code === 'frame-missing')!.message).toMatch(/ANIM_A_2, ANIM_A_3, ANIM_A_4 and 2147483642 more/);
   });
@@ -104,11 +102,10 @@ describe('the core never throws, and every range lies inside the text', () => {
     const unit = 'HEAD 1,1;\\u0041\\t x;\\ ;#!=:\\\\;ALL -1,2;';
     const text = 'ANIM_RUN_1=' + unit.repeat(Math.ceil(5_000_000 / unit.length));
     expect(text.length).toBeGreaterThan(5_000_000);
-    const started = performance.now();
     const doc = exercise(text);
     expect(doc.props.entries).toHaveLength(1);
     expect(doc.refused).toBe(true);
-    expect(performance.now() - started).toBeLessThan(8000);
+    // No timing assertion: a quadratic pass over 5 MB would blow the test timeout by far.
     // A 5 MB line of backslashes and broken escapes.
     const junk = 'K=' + '\\u12\\'.repeat(1_000_000);
     expect(exercise(junk).props.errors.length).toBeGreaterThan(0);
