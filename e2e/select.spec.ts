@@ -95,7 +95,7 @@ test('the cursor on a joint or part name in the text selects it on stage, and Es
   await editorContent(page).locator('.cm-line', { hasText: 'LEG_BACK -1,7' }).getByText('LEG_BACK').click();
   await expect(selectedPart(page)).toHaveText('LEG_BACK');
   // Numbers, keys and DELAY/ROW/SKELETON leave the selection alone.
-  await cursorAtEndOf(page, 'ANIM_RUN=DELAY 0.08;ROW 3;SKELETON SKELETON_STAND');
+  await cursorAtEndOf(page, 'ANIM_IDLE=DELAY 0.3;ROW 1;SKELETON SKELETON_STAND');
   await expect(selectedPart(page)).toHaveText('LEG_BACK');
 
   await stage(page).focus();
