@@ -1,6 +1,6 @@
-// The autosaved session: every change reaches IndexedDB within half a second; reopening the page
-// restores text, images, undo history, what is on stage and the zoom; unsaved work is offered
-// back; storage that is full or missing is reported and editing goes on.
+// The autosaved session: every change reaches IndexedDB within half a second; a reload restores
+// text, images, undo history, what is on stage and the zoom; a new tab restores a saved document
+// and offers unsaved work back; storage that is full or missing is reported and editing goes on.
 import type { Page } from '@playwright/test';
 import { dropTree, expect, files, foxText, kitImages, lastNotice, partRow, test } from './support/files.ts';
 import { editorContent, hook, openStudio, pause, pickAnimation, setZoom } from './support/studio.ts';
@@ -56,17 +56,12 @@ test('every change is autosaved within half a second', async ({ page }) => {
   expect((await files(page, 'autosave')).failures).toBe(0);
 });
 
-test('reopening the page restores text, images, undo history and view exactly', async ({ page }) => {
-  await noPickers(page);
+test('a reload restores text, images, undo history and view exactly, unsaved work included', async ({ page }) => {
   await openStudio(page);
   await pause(page);
   await openFox(page);
   await typeAtEnd(page, '\n# first');
   await typeAtEnd(page, '\n# second');
-  // Saved to a file, so reopening restores silently.
-  const download = page.waitForEvent('download');
-  await page.keyboard.press('Control+s');
-  await download;
   await pickAnimation(page, 'ANIM_WALK');
   await page.getByRole('button', { name: 'Next frame' }).click();
   await page.getByRole('button', { name: 'Next frame' }).click();
@@ -79,7 +74,9 @@ test('reopening the page restores text, images, undo history and view exactly', 
   await reload(page);
   await expect(page.locator('.file-name')).toHaveText('fox.properties');
   expect(await hook(page, 'text')).toBe(text);
-  await expect(page.locator('.unsaved-mark')).toBeHidden();
+  // Still not saved to a file, and still said so.
+  await expect(page.locator('.unsaved-mark')).toBeVisible();
+  await expect(page.locator('.file-notice', { hasText: 'Unsaved work from an earlier visit' })).toHaveCount(0);
   const after = await hook(page, 'ui');
   expect(after.picked).toEqual({ kind: 'animation', animation: 'ANIM_WALK', frame: 3 });
   expect(after.picked).toEqual(ui.picked);
@@ -94,14 +91,43 @@ test('reopening the page restores text, images, undo history and view exactly', 
   await undoUntil(page, 'Control+y', text);
 });
 
-test('work never saved to a file is offered back with Restore previous session', async ({ page }) => {
+test('a document saved to a file comes back silently in a new tab', async ({ page, context }) => {
+  await noPickers(page);
   await openStudio(page);
   await openFox(page);
-  await typeAtEnd(page, '\n# unsaved work');
+  await typeAtEnd(page, '\n# saved');
+  const download = page.waitForEvent('download');
+  await page.keyboard.press('Control+s');
+  await download;
   const text = await hook(page, 'text');
   await files(page, 'flushAutosave');
+  await page.close();
 
-  await reload(page);
+  const again = await context.newPage();
+  await openStudio(again);
+  await expect(again.locator('.file-name')).toHaveText('fox.properties');
+  expect(await hook(again, 'text')).toBe(text);
+  await expect(again.locator('.unsaved-mark')).toBeHidden();
+  await expect(again.locator('.file-notice', { hasText: 'Unsaved work from an earlier visit' })).toHaveCount(0);
+  await expect(partRow(again, 'HEAD').locator('.part-status')).toHaveText('loaded');
+});
+
+/** Closes the tab (as a crash or a closed window would end it) and opens the app in a new one. */
+async function reopen(page: Page): Promise<Page> {
+  await files(page, 'flushAutosave');
+  const context = page.context();
+  await page.close();
+  const next = await context.newPage();
+  await openStudio(next);
+  return next;
+}
+
+test('work never saved to a file, left in a closed tab, is offered back with Restore previous session', async ({ page: first }) => {
+  await openStudio(first);
+  await openFox(first);
+  await typeAtEnd(first, '\n# unsaved work');
+  const text = await hook(first, 'text');
+  const page = await reopen(first);
   // The page opens fresh (the demo) and offers the unsaved work back.
   await expect(page.locator('.file-name')).toHaveText('kit.properties');
   const offer = page.locator('.file-notice', { hasText: 'Unsaved work from an earlier visit' });
@@ -116,11 +142,10 @@ test('work never saved to a file is offered back with Restore previous session',
   await undoUntil(page, 'Control+z', foxText());
 });
 
-test('declining the previous session keeps it aside and starts fresh', async ({ page }) => {
-  await openStudio(page);
-  await typeAtEnd(page, '\n# draft');
-  await files(page, 'flushAutosave');
-  await reload(page);
+test('declining the previous session keeps it aside and starts fresh', async ({ page: first }) => {
+  await openStudio(first);
+  await typeAtEnd(first, '\n# draft');
+  const page = await reopen(first);
   const offer = page.locator('.file-notice', { hasText: 'Unsaved work from an earlier visit' });
   await offer.getByRole('button', { name: 'Start fresh' }).click();
   await expect(offer).toHaveCount(0);

@@ -1,6 +1,7 @@
 // The autosaved session: every change is written to IndexedDB within half a second (text,
-// images, undo history, what is on stage, zoom); reopening the page restores it, and work that was
-// never saved to a file is offered back with `Restore previous session`.
+// images, undo history, what is on stage, zoom). A reload restores it exactly; a page opened
+// afresh restores a saved document silently, and offers work that was never saved to a file (a
+// crash, a closed tab) with `Restore previous session`.
 import { historyField } from '@codemirror/commands';
 import { EditorState, type Extension } from '@codemirror/state';
 import { decodeImage } from '../../adl/codecs/index.ts';
@@ -55,6 +56,12 @@ function heldFrom(record: SessionRecord, library: Library): HeldImages {
 
 function identityFrom(record: SessionRecord): DocIdentity {
   return { fileName: record.fileName, handle: null, lastSavedText: record.lastSavedText, lineEnding: record.lineEnding ?? '\n' };
+}
+
+/** This page load is a reload (or back/forward) of the same tab. */
+function reloaded(): boolean {
+  const nav = performance.getEntriesByType?.('navigation')[0] as PerformanceNavigationTiming | undefined;
+  return nav?.type === 'reload' || nav?.type === 'back_forward';
 }
 
 function when(t: number): string {
@@ -136,6 +143,8 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
       }
       record = r.value;
       startup = startupAction(record);
+      // A reload of this very tab is not a crash or a closed tab: it comes back as it was, unsaved work included.
+      if (startup === 'prompt' && reloaded()) startup = 'restore';
     },
 
     initialState(text, extensions) {
