@@ -18,6 +18,14 @@ describe('session records', () => {
     expect(bad.ok && bad.record.view.autoFit).toBe(undefined);
   });
 
+  it('keeps a file handle, and only something shaped like one', () => {
+    const handle = { kind: 'file', name: 'fofu.properties' };
+    const r = parseSessionRecord({ ...rec('A', 'A'), fileHandle: handle });
+    expect(r.ok && r.record.fileHandle).toBe(handle);
+    const bad = parseSessionRecord({ ...rec('A', 'A'), fileHandle: { kind: 'directory', name: 'x' } });
+    expect(bad.ok && 'fileHandle' in bad.record).toBe(false);
+  });
+
   it('stamps version and time', () => {
     expect(rec('A', 'A')).toMatchObject({ version: 1, savedAt: 5 });
   });

@@ -62,6 +62,11 @@ export interface SessionRecord {
   layers?: SessionLayer[];
   /** The opened file's line ending (`\r\n`, `\r` or `\n`), restored when saving; the editor keeps `\n`. */
   lineEnding?: string;
+  /**
+   * The file's File System Access handle, so Save still writes back to it after a reload (IndexedDB
+   * stores real handles; the browser asks for write permission again on the first save).
+   */
+  fileHandle?: unknown;
 }
 
 /** Fields the UI fills in; version and savedAt are added here. */
@@ -130,6 +135,7 @@ export function parseSessionRecord(x: unknown): ParsedSession {
   if (typeof view.playing === 'boolean') record.view.playing = view.playing;
   if (typeof view.autoFit === 'boolean') record.view.autoFit = view.autoFit;
   if (x.lineEnding === '\n' || x.lineEnding === '\r\n' || x.lineEnding === '\r') record.lineEnding = x.lineEnding;
+  if (isObj(x.fileHandle) && x.fileHandle.kind === 'file' && isStr(x.fileHandle.name)) record.fileHandle = x.fileHandle;
   if (Array.isArray(x.equipment)) record.equipment = parseImages(x.equipment, 'slot');
   if (Array.isArray(x.layers)) {
     record.layers = x.layers.filter(isObj).filter((l) => (l.kind === 'glow' || l.kind === 'emsv') && isStr(l.text)).map((l) => ({

@@ -17,6 +17,7 @@ import { defaultView } from '../selection.ts';
 import { sessionEquipment, sessionLayers, type EquipmentItem, type HeldImages, type Library } from './assets.ts';
 import { UNTITLED, type DocIdentity, type FilesContext } from './context.ts';
 import { confirmReplace } from './dialogs.ts';
+import type { FileHandle } from './fsa.ts';
 
 export interface SessionWiring {
   /** Reads the stored session (call early; the editor waits for it). */
@@ -54,8 +55,16 @@ function heldFrom(record: SessionRecord, library: Library): HeldImages {
   return { library, parts: decodeSessionImages(record.images), equipment, layers };
 }
 
+/** A handle IndexedDB can keep: a real FileSystemFileHandle (stand-ins in tests cannot be stored). */
+function storableHandle(handle: unknown): unknown {
+  const Ctor = (globalThis as { FileSystemFileHandle?: abstract new () => unknown }).FileSystemFileHandle;
+  return typeof Ctor === 'function' && handle instanceof Ctor ? handle : undefined;
+}
+
 function identityFrom(record: SessionRecord): DocIdentity {
-  return { fileName: record.fileName, handle: null, lastSavedText: record.lastSavedText, lineEnding: record.lineEnding ?? '\n' };
+  const h = record.fileHandle as FileHandle | undefined;
+  const handle = h && typeof h.createWritable === 'function' && h.name === record.fileName ? h : null;
+  return { fileName: record.fileName, handle, lastSavedText: record.lastSavedText, lineEnding: record.lineEnding ?? '\n' };
 }
 
 /** This page load is a reload (or back/forward) of the same tab. */
@@ -109,6 +118,7 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
       equipment: sessionEquipment(ctx.held),
       layers: sessionLayers(ctx.held),
       lineEnding: ctx.doc.lineEnding,
+      ...(storableHandle(ctx.doc.handle) ? { fileHandle: ctx.doc.handle } : {}),
     });
   }
 
