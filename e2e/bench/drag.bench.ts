@@ -5,6 +5,7 @@
 // edit, re-parse, compose, draw). Writes bench/drag.json. Figures, not pass/fail: the goal is
 // 60 fps with no dropped frames. Run: npx vite build && npx playwright test -c e2e/bench/playwright.config.ts drag
 import { mkdirSync, writeFileSync } from 'node:fs';
+import { cpus, loadavg } from 'node:os';
 import { test, type Page } from '@playwright/test';
 import type { View } from '../../src/adl/index.ts';
 import { demoText } from '../support/core.ts';
@@ -15,7 +16,11 @@ const MOVES = 120;
 /** A frame at 60 Hz; a gap longer than 1.5 of these is a dropped frame. */
 const FRAME_MS = 1000 / 60;
 
-const results: Record<string, unknown> = { date: new Date().toISOString(), machine: `${process.platform} ${process.arch}, Chromium (software GL)`, moves: MOVES };
+const results: Record<string, unknown> = {
+  date: new Date().toISOString(), machine: `${process.platform} ${process.arch}, ${cpus().length} cores, Chromium (software GL)`, moves: MOVES,
+};
+/** The 1-minute load average: on a shared machine the figures only mean something next to it. */
+const load = () => Math.round(loadavg()[0]! * 100) / 100;
 
 function stats(ms: number[]) {
   const s = [...ms].sort((a, b) => a - b);
@@ -135,7 +140,8 @@ for (const [name, big] of [['demo', false], ['lines5000', true]] as const) {
       }
       await page.keyboard.press('Escape');
       await page.mouse.up();
-      out[label] = await measureDrag(page, from);
+      const loadBefore = load();
+      out[label] = { ...(await measureDrag(page, from)), loadBefore, loadAfter: load() };
     }
     results[name] = out;
     if (big) {

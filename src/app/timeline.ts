@@ -87,18 +87,36 @@ export function mountTimeline(el: HTMLElement, ui: Ui, commands: Commands, onPic
     thumbs.forEach((b, i) => b.setAttribute('aria-pressed', String(view?.kind === 'animation' ? view.frame === i + 1 : i === 0)));
   }
 
+  /** What the strip's elements depend on: while it stays the same, only the pictures are repainted. */
+  let stripShape = '';
+
   function drawStrip(studio: Studio, s: UiState, res: Resolved) {
     const view = res.view;
-    thumbs.length = 0;
     if (!view) {
+      thumbs.length = 0;
+      stripShape = '';
       strip.replaceChildren(h('span', { class: 'strip-empty', text: 'No frames to show.' }));
       return;
     }
     const model = studio.doc.model;
+    const count = Math.min(res.count, MAX_THUMBS);
+    const compose = (n: number) => composeForDisplay(model, withFrame(view, n), studio.partImages, { checker: s.checker, headroom: false, cell: 4 }, { flip: s.flip, onion: null, count: res.count });
+    const shape = `${viewValue(view)}|${res.count}|${model.frameWidth}x${model.frameHeight}`;
+    if (shape === stripShape && thumbs.length === count) {
+      // Repainted in place (a drag changes the pictures on every move): no new elements, so the
+      // page needs no new style or layout for them. A picture of another size rebuilds the strip.
+      const canvases = thumbs.map((b) => b.querySelector('canvas')!);
+      const pictures = canvases.map((_, i) => compose(i + 1));
+      if (pictures.every((c, i) => c && c.display.width === canvases[i]!.width && c.display.height === canvases[i]!.height)) {
+        pictures.forEach((c, i) => canvases[i]!.getContext('2d')?.putImageData(new ImageData(new Uint8ClampedArray(c!.display.data), c!.display.width, c!.display.height), 0, 0));
+        return;
+      }
+    }
+    stripShape = shape;
+    thumbs.length = 0;
     const items: HTMLElement[] = [];
-    for (let n = 1; n <= Math.min(res.count, MAX_THUMBS); n++) {
-      const v = withFrame(view, n);
-      const c = composeForDisplay(model, v, studio.partImages, { checker: s.checker, headroom: false, cell: 4 }, { flip: s.flip, onion: null, count: res.count });
+    for (let n = 1; n <= count; n++) {
+      const c = compose(n);
       const canvas = h('canvas', { class: 'thumb', 'aria-hidden': 'true' });
       if (c) {
         canvas.width = c.display.width;
