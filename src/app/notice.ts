@@ -32,6 +32,7 @@ export function mountNotice(parent: HTMLElement): Notice {
     timer = window.setTimeout(clear, SHOWN_MS);
   };
   const clear = () => {
+    if (!wrap.dataset.shown) return;
     alertText.textContent = '';
     statusText.textContent = '';
     delete wrap.dataset.shown;
