@@ -1,5 +1,6 @@
 import { defineConfig } from '@playwright/test';
 import { existsSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
 
 // Debian's Chromium (or CHROMIUM_PATH); else Playwright's own browser where one is installed.
 function chromiumPath(): string | undefined {
@@ -56,6 +57,8 @@ export default defineConfig({
   webServer: {
     command: `npx vite preview --port ${PORT} --strictPort --host 127.0.0.1 --outDir ${DIST} --bypass-lock`,
     url: `http://127.0.0.1:${PORT}/`,
+    // The repo root, also for the bench and docs configs that live in sub-folders.
+    cwd: fileURLToPath(new URL('.', import.meta.url)),
     reuseExistingServer: !process.env.CI,
     timeout: 60000,
   },
