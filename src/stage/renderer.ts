@@ -52,8 +52,8 @@ export class StageRenderer {
       preference: 'webgl',
       width, height, resolution: dpr, autoDensity: true,
       antialias: false, roundPixels: true, background: STAGE_BACKGROUND,
-      // Keep the last frame readable (screenshots, toDataURL) between on-demand renders.
-      preserveDrawingBuffer: true,
+      // No preserved buffer: the compositor swaps instead of copying the canvas every frame.
+      preserveDrawingBuffer: false,
       // The stage handles pointer input itself; PixiJS's own hit testing of the overlay sprites
       // on every pointer move cost several milliseconds per move while dragging.
       eventFeatures: { move: false, globalMove: false, click: false, wheel: false },
