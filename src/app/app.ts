@@ -8,7 +8,7 @@ import { NEW_TEMPLATE } from '../io/templates.ts';
 import { frameAt } from '../stage/playback.ts';
 import { registerActions } from './actions.ts';
 import { isTextTarget } from './commands.ts';
-import { h, icon, ICONS } from './dom.ts';
+import { h, icon, ICONS, setProp } from './dom.ts';
 import { installEditing } from './editing.ts';
 import { installHook } from './hook.ts';
 import { mountFiles } from './files/index.ts';
@@ -67,7 +67,7 @@ export async function startApp(parent: HTMLElement): Promise<void> {
     const view = editor!;
     startupNote = '';
     view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: text }, userEvent: 'input.replace', scrollIntoView: true });
-    shell.fileName.textContent = name;
+    setProp(shell.fileName, 'textContent', name);
     files.replaced(name);
     ui.set({ picked: defaultView(studio().doc.model), selectedPart: null, run: ui.get().playing ? { startedAt: performance.now(), startFrame: 1 } : null });
     stage.fit();
@@ -84,18 +84,18 @@ export async function startApp(parent: HTMLElement): Promise<void> {
     updateProblems(st.diagnostics, (pos) => editor!.state.doc.lineAt(Math.min(pos, editor!.state.doc.length)).number);
     updateStatus(st, s);
     const errors = st.diagnostics.filter((d) => d.severity === 'error').length;
-    shell.loadState.className = `load-state ${st.refused ? 'refused' : 'ok'}`;
-    shell.loadState.textContent = st.refused ? `Game would refuse · ${errors} error${errors === 1 ? '' : 's'}` : 'Game loads this file';
+    setProp(shell.loadState, 'className', `load-state ${st.refused ? 'refused' : 'ok'}`);
+    setProp(shell.loadState, 'textContent', st.refused ? `Game would refuse · ${errors} error${errors === 1 ? '' : 's'}` : 'Game loads this file');
     const stale = stage.drawn?.stale ?? false;
     const notes: string[] = startupNote ? [startupNote] : [];
     if (st.refused) notes.push(`The game would refuse this file (${errors} error${errors === 1 ? '' : 's'}, see Problems). The stage shows what the text still defines.`);
     if (stage.tooLarge) notes.push('This frame is too large to preview live (over 2048 × 2048 pixels).');
     else if (stale) notes.push(`${res.title} cannot be built from the text right now; showing the last frame that could.`);
-    shell.stageBanner.hidden = notes.length === 0;
-    shell.stageBanner.textContent = notes.join(' ');
+    setProp(shell.stageBanner, 'hidden', notes.length === 0);
+    setProp(shell.stageBanner, 'textContent', notes.join(' '));
     shell.stageBanner.classList.toggle('error', st.refused);
-    shell.stageEmpty.hidden = stage.drawn !== null;
-    shell.stageEmpty.textContent = stage.drawn ? '' : 'Nothing to draw yet: the text needs CONFIG (SIZE and ORIGINX) and an animation or skeleton.';
+    setProp(shell.stageEmpty, 'hidden', stage.drawn !== null);
+    setProp(shell.stageEmpty, 'textContent', stage.drawn ? '' : 'Nothing to draw yet: the text needs CONFIG (SIZE and ORIGINX) and an animation or skeleton.');
   }
 
   // Playback runs on animation frames, only while playing; the frame is a pure function of time.
@@ -162,14 +162,14 @@ export async function startApp(parent: HTMLElement): Promise<void> {
   let text = NEW_TEMPLATE;
   let assets: AssetSet = { images: new Map(), unreadable: new Map(), ready: false };
   if (loaded instanceof Error) {
-    shell.fileName.textContent = 'untitled.properties';
+    setProp(shell.fileName, 'textContent', 'untitled.properties');
     startupNote = `The demo could not be loaded (${loaded.message}); this is the New template.`;
-    demoButton.disabled = true;
+    setProp(demoButton, 'disabled', true);
   } else {
     demo = loaded;
     text = loaded.text;
     assets = { images: loaded.images, unreadable: loaded.unreadable, ready: true };
-    shell.fileName.textContent = loaded.path.split('/').pop()!;
+    setProp(shell.fileName, 'textContent', loaded.path.split('/').pop()!);
   }
   const shadow = shell.editorHost.attachShadow({ mode: 'open' });
   const mount = document.createElement('div');

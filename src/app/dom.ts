@@ -48,3 +48,16 @@ export const ICONS = {
   file: 'M3 1h6l4 4v10H3zm6 1.5V6h3.5z',
   demo: 'M8 1l2 4.5 5 .5-3.8 3.3 1.1 4.9L8 11.6 3.7 14.2l1.1-4.9L1 6l5-.5z',
 };
+
+/**
+ * Writes a property only when it changes. Panels refresh on every keystroke and drag move; an
+ * unchanged write still invalidates style or layout, and those add up to dropped frames.
+ */
+export function setProp<T extends object, K extends keyof T>(el: T, key: K, value: T[K]): void {
+  if (el[key] !== value) el[key] = value;
+}
+
+/** setAttribute, only when the value changes (see setProp). */
+export function setAttr(el: Element, name: string, value: string): void {
+  if (el.getAttribute(name) !== value) el.setAttribute(name, value);
+}

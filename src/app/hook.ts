@@ -2,7 +2,7 @@
 // composed and drawn, and where. Nothing here changes state.
 import { redoDepth, undoDepth } from '@codemirror/commands';
 import type { EditorView } from '@codemirror/view';
-import { studioOf } from '../editor/state.ts';
+import { docText, studioOf } from '../editor/state.ts';
 import type { Commands } from './commands.ts';
 import type { StageView } from './stage-view.ts';
 import type { Ui } from './ui.ts';
@@ -37,7 +37,7 @@ const copy = (img: { width: number; height: number; data: Uint8Array }) => ({ wi
 export function installHook(app: { editor: EditorView; ui: Ui; stage: StageView; commands: Commands }): void {
   const { editor, ui, stage, commands } = app;
   window.__adlStudio = Object.freeze({
-    text: () => editor.state.doc.toString(),
+    text: () => docText(editor.state.doc),
     ui: () => ({ ...ui.get() }),
     frame: () => (stage.drawn ? copy(stage.drawn.frame) : null),
     display: () => (stage.drawn ? copy(stage.drawn.display) : null),

@@ -2,7 +2,7 @@
 // editor's cursor on it.
 import type { EditorView } from '@codemirror/view';
 import type { Diagnostic } from '../adl/diagnostics.ts';
-import { h } from './dom.ts';
+import { h, setProp } from './dom.ts';
 
 /** More than this many are summarised; a 5,000-line file should not build 5,000 list items. */
 const LIMIT = 400;
@@ -14,6 +14,7 @@ export function mountProblems(el: HTMLElement, editor: () => EditorView) {
   const empty = h('p', { class: 'problems-empty', text: 'No problems: the game loads this file as it is.' });
   el.append(h('div', { class: 'pane-head' }, h('h2', { text: 'Problems' }), count), list, empty);
   let shown: readonly Diagnostic[] | null = null;
+  let shownKey: string | null = null;
 
   function jump(d: Diagnostic) {
     const view = editor();
@@ -26,13 +27,17 @@ export function mountProblems(el: HTMLElement, editor: () => EditorView) {
   return (diagnostics: readonly Diagnostic[], lineOf: (pos: number) => number) => {
     if (diagnostics === shown) return;
     shown = diagnostics;
+    // A drag or a keystroke elsewhere keeps the same problems at the same lines: keep the list.
+    const key = diagnostics.slice(0, LIMIT + 1).map((d) => `${d.severity}|${lineOf(d.from)}|${d.code}|${d.message}`).join('\n');
+    if (key === shownKey) return;
+    shownKey = key;
     const errors = diagnostics.filter((d) => d.severity === 'error').length;
     const warnings = diagnostics.filter((d) => d.severity === 'warning').length;
     const infos = diagnostics.length - errors - warnings;
-    count.textContent = diagnostics.length === 0 ? 'none'
+    setProp(count, 'textContent', diagnostics.length === 0 ? 'none'
       : [errors && `${errors} error${errors > 1 ? 's' : ''}`, warnings && `${warnings} warning${warnings > 1 ? 's' : ''}`, infos && `${infos} info`]
-        .filter(Boolean).join(' · ');
-    count.className = `count ${errors ? 'has-error' : warnings ? 'has-warning' : ''}`;
+        .filter(Boolean).join(' · '));
+    setProp(count, 'className', `count ${errors ? 'has-error' : warnings ? 'has-warning' : ''}`);
     const items = diagnostics.slice(0, LIMIT).map((d, i) => {
       const line = lineOf(d.from);
       const id = `problem-${i}`;
@@ -46,11 +51,12 @@ export function mountProblems(el: HTMLElement, editor: () => EditorView) {
         h('span', { class: 'message', id, text: d.message }),
         h('span', { class: 'code', text: d.code }),
       );
-      b.addEventListener('click', () => jump(d));
+      // The list outlives edits that keep its content: jump to where the problem is now.
+      b.addEventListener('click', () => jump(shown?.[i] ?? d));
       return h('li', { class: `problem-item sev-${d.severity}` }, b);
     });
     if (diagnostics.length > LIMIT) items.push(h('li', { class: 'problem-more', text: `…and ${diagnostics.length - LIMIT} more` }));
     list.replaceChildren(...items);
-    empty.hidden = diagnostics.length > 0;
+    setProp(empty, 'hidden', diagnostics.length > 0);
   };
 }

@@ -3,7 +3,7 @@
 import type { Studio } from '../editor/state.ts';
 import { deviceZoom } from '../stage/camera.ts';
 import { frameToAdl } from '../stage/coords.ts';
-import { h } from './dom.ts';
+import { h, setProp } from './dom.ts';
 import { geometryOf } from './frames.ts';
 import type { UiState } from './ui.ts';
 
@@ -20,17 +20,17 @@ export function mountStatusBar(el: HTMLElement) {
   return (studio: Studio, s: UiState) => {
     const m = studio.doc.model;
     const g = geometryOf(m);
-    frame.textContent = g ? `${g.frameWidth} × ${g.frameHeight}` : 'unknown';
-    frame.title = g ? `SIZE ${g.sizeW},${g.sizeH} plus 32 columns and 16 rows of headroom` : '';
-    sheet.textContent = g && m.cols > 0 && m.rows > 0 ? `${m.cols * g.frameWidth} × ${m.rows * g.frameHeight}` : 'none';
-    sheet.title = g && m.cols > 0 ? `${m.cols} columns × ${m.rows} rows of frames` : '';
+    setProp(frame, 'textContent', g ? `${g.frameWidth} × ${g.frameHeight}` : 'unknown');
+    setProp(frame, 'title', g ? `SIZE ${g.sizeW},${g.sizeH} plus 32 columns and 16 rows of headroom` : '');
+    setProp(sheet, 'textContent', g && m.cols > 0 && m.rows > 0 ? `${m.cols * g.frameWidth} × ${m.rows * g.frameHeight}` : 'none');
+    setProp(sheet, 'title', g && m.cols > 0 ? `${m.cols} columns × ${m.rows} rows of frames` : '');
     if (g && s.pointer) {
       const p = frameToAdl(s.pointer, g);
-      cursor.textContent = `${p.x}, ${p.y}`;
+      setProp(cursor, 'textContent', `${p.x}, ${p.y}`);
     } else cursor.textContent = '–';
-    part.textContent = s.selectedPart ?? 'none';
-    zoom.textContent = `${s.camera.level}× (${deviceZoom(s.camera.level, devicePixelRatio || 1)} device px)`;
+    setProp(part, 'textContent', s.selectedPart ?? 'none');
+    setProp(zoom, 'textContent', `${s.camera.level}× (${deviceZoom(s.camera.level, devicePixelRatio || 1)} device px)`);
     const m2 = studio.doc.model;
-    counts.textContent = `${m2.animations.size} animation${m2.animations.size === 1 ? '' : 's'} · ${m2.skeletons.size} skeleton${m2.skeletons.size === 1 ? '' : 's'} · ${m2.parts.length} parts`;
+    setProp(counts, 'textContent', `${m2.animations.size} animation${m2.animations.size === 1 ? '' : 's'} · ${m2.skeletons.size} skeleton${m2.skeletons.size === 1 ? '' : 's'} · ${m2.parts.length} parts`);
   };
 }

@@ -5,7 +5,7 @@ import { frameSeconds } from '../adl/layout.ts';
 import type { Studio } from '../editor/state.ts';
 import { SPEEDS } from '../stage/playback.ts';
 import type { Commands } from './commands.ts';
-import { h, icon, ICONS } from './dom.ts';
+import { h, icon, ICONS, setAttr, setProp } from './dom.ts';
 import { composeForDisplay } from './frames.ts';
 import { viewOptions, viewValue, withFrame, type Resolved } from './selection.ts';
 import { mountOnion } from './toolbar.ts';
@@ -72,7 +72,7 @@ export function mountTimeline(el: HTMLElement, ui: Ui, commands: Commands, onPic
       if (missing) select.append(h('option', { value: picked, disabled: true, text: `${res.title} (not in the file)` }));
     }
     if (select.value !== picked) select.value = picked;
-    select.disabled = opts.length === 0;
+    setProp(select, 'disabled', opts.length === 0);
   }
 
   function fillStrip(studio: Studio, s: UiState, res: Resolved) {
@@ -84,7 +84,7 @@ export function mountTimeline(el: HTMLElement, ui: Ui, commands: Commands, onPic
       // Thumbnails are drawn on the next frame so typing never waits for them.
       stripJob = requestAnimationFrame(() => drawStrip(studio, s, res));
     }
-    thumbs.forEach((b, i) => b.setAttribute('aria-pressed', String(view?.kind === 'animation' ? view.frame === i + 1 : i === 0)));
+    thumbs.forEach((b, i) => setAttr(b, 'aria-pressed', String(view?.kind === 'animation' ? view.frame === i + 1 : i === 0)));
   }
 
   /** What the strip's elements depend on: while it stays the same, only the pictures are repainted. */
@@ -146,22 +146,23 @@ export function mountTimeline(el: HTMLElement, ui: Ui, commands: Commands, onPic
     lastModel = studio.doc.model;
     fillOptions(studio.doc.model, s, res);
     const frame = res.view?.kind === 'animation' ? res.view.frame : res.view ? 1 : 0;
-    counter.textContent = res.count > 0 ? `${frame} / ${res.count}` : '– / –';
+    setProp(counter, 'textContent', res.count > 0 ? `${frame} / ${res.count}` : '– / –');
     const label = s.playing ? 'Pause' : 'Play';
     const text = play.querySelector('.btn-text')!;
     if (text.textContent !== label) {
-      text.textContent = label;
+      setProp(text, 'textContent', label);
       play.replaceChild(icon(s.playing ? ICONS.pause : ICONS.play), play.querySelector('svg')!);
     }
-    play.setAttribute('aria-keyshortcuts', 'Space');
+    setAttr(play, 'aria-keyshortcuts', 'Space');
     const canPlay = res.view?.kind === 'animation' && res.count > 1;
-    play.disabled = !canPlay && !s.playing;
-    prev.disabled = next.disabled = !canPlay;
-    loop.setAttribute('aria-pressed', String(s.loop));
+    setProp(play, 'disabled', !canPlay && !s.playing);
+    setProp(prev, 'disabled', !canPlay);
+    setProp(next, 'disabled', !canPlay);
+    setAttr(loop, 'aria-pressed', String(s.loop));
     if (speed.value !== String(s.speed)) speed.value = String(s.speed);
-    hold.textContent = res.view?.kind === 'animation'
+    setProp(hold, 'textContent', res.view?.kind === 'animation'
       ? `${String(+frameSeconds(res.delay).toFixed(4))} s per frame${s.speed !== 1 ? ` at ${s.speed}×` : ''}`
-      : res.view ? 'rest pose' : '';
+      : res.view ? 'rest pose' : '');
     updateOnion(s);
     fillStrip(studio, s, res);
   };

@@ -1,7 +1,7 @@
 // The stage toolbar: zoom (buttons and the Zoom control), overlay toggles, onion-skin settings.
 import { MAX_ZOOM, MIN_ZOOM } from '../stage/camera.ts';
 import type { Commands } from './commands.ts';
-import { h, icon, ICONS } from './dom.ts';
+import { h, icon, ICONS, setAttr, setProp } from './dom.ts';
 import type { Ui, UiState } from './ui.ts';
 
 type Toggle = { id: string; key: keyof UiState; label: string; title: string };
@@ -46,7 +46,7 @@ export function mountToolbar(el: HTMLElement, commands: Commands, onZoom: (level
 
   return (s) => {
     if (zoomSelect.value !== String(s.camera.level)) zoomSelect.value = String(s.camera.level);
-    for (const { t, b } of toggles) b.setAttribute('aria-pressed', String(Boolean(s[t.key])));
+    for (const { t, b } of toggles) setAttr(b, 'aria-pressed', String(Boolean(s[t.key])));
   };
 }
 
@@ -66,11 +66,11 @@ export function mountOnion(el: HTMLElement, ui: Ui, commands: Commands): (s: UiS
     h('label', { class: 'field', for: 'onion-range' }, h('span', { class: 'field-label', text: 'Range' })), range,
   ));
   return (s) => {
-    toggle.setAttribute('aria-pressed', String(s.onion));
+    setAttr(toggle, 'aria-pressed', String(s.onion));
     const pct = String(Math.round(s.onionOpacity * 100));
     if (opacity.value !== pct) opacity.value = pct;
     if (range.value !== String(s.onionRange)) range.value = String(s.onionRange);
-    opacity.disabled = !s.onion;
-    range.disabled = !s.onion;
+    setProp(opacity, 'disabled', !s.onion);
+    setProp(range, 'disabled', !s.onion);
   };
 }

@@ -11,6 +11,7 @@
 import { isolateHistory, undo } from '@codemirror/commands';
 import { Annotation, Transaction, type EditorState, type Text, type TransactionSpec } from '@codemirror/state';
 import type { TextChange } from '../adl/edit/index.ts';
+import { docText } from './state.ts';
 
 /** Marks a drag's transactions: its first step, a later step, or the release. */
 export const dragStep = Annotation.define<'start' | 'move' | 'end'>();
@@ -71,7 +72,7 @@ export class TextDrag {
 
   constructor(private readonly view: EditorHost) {
     this.doc = view.state.doc;
-    this.snapshot = this.doc.toString();
+    this.snapshot = docText(this.doc);
   }
 
   /** Someone else changed the text since the last step: the drag stops writing. */

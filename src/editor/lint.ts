@@ -5,7 +5,7 @@ import { linter, setDiagnosticsEffect, type Action, type Diagnostic as LintDiagn
 import { EditorState, type Extension } from '@codemirror/state';
 import type { AdlDocument, Diagnostic } from '../adl/index.ts';
 import { quickFixes, type ImageSizes } from '../adl/edit/index.ts';
-import { assetsField, deriveStudio, parseAdl, setAssets, type AssetSet } from './state.ts';
+import { assetsField, deriveStudio, docText, parseAdl, setAssets, type AssetSet } from './state.ts';
 
 const FIXABLE = new Set<string>([
   'frame-missing', 'reserved-key-case', 'missing-reserved-key', 'empty-piece', 'space-after-semicolon',
@@ -24,7 +24,7 @@ function actionsFor(doc: AdlDocument, d: Diagnostic, assets?: AssetSet): Action[
     name: f.title,
     apply: (view) => {
       // Only apply to the text the fix was computed for.
-      if (view.state.doc.toString() !== doc.text) return;
+      if (docText(view.state.doc) !== doc.text) return;
       view.dispatch({ changes: f.changes, userEvent: 'input.fix', scrollIntoView: true });
     },
   }));
@@ -66,7 +66,7 @@ const diagnosticsInTransaction = EditorState.transactionExtender.of((tr) => {
   if (!tr.docChanged && !assetsChanged) return null;
   let assets = tr.startState.field(assetsField);
   for (const e of tr.effects) if (e.is(setAssets)) assets = e.value;
-  const doc = parseAdl(tr.newDoc.toString());
+  const doc = parseAdl(docText(tr.newDoc));
   const studio = deriveStudio(doc, assets);
   return { effects: setDiagnosticsEffect.of(toLintDiagnostics(tr.newDoc.length, doc, studio.diagnostics, assets)) };
 });

@@ -1,6 +1,6 @@
 // The ADL model lives in the editor state: derived from the text on every change, so the text
 // stays the single source of truth and undo covers everything that edits it.
-import { StateEffect, StateField, type EditorState } from '@codemirror/state';
+import { StateEffect, StateField, type EditorState, type Text } from '@codemirror/state';
 import {
   loadAdl, partImageDiagnostics, sortDiagnostics, type AdlDocument, type Diagnostic, type PartImageStatus, type RgbaImage,
 } from '../adl/index.ts';
@@ -34,6 +34,21 @@ export const assetsField = StateField.define<AssetSet>({
   },
 });
 
+const texts = new WeakMap<Text, string>();
+
+/**
+ * The document as one string, joined once per document version: the lint extender, the model
+ * field, the unsaved mark and autosave all ask for it on every keystroke.
+ */
+export function docText(doc: Text): string {
+  let s = texts.get(doc);
+  if (s === undefined) {
+    s = doc.toString();
+    texts.set(doc, s);
+  }
+  return s;
+}
+
 let cachedText: string | null = null;
 let cachedDoc: AdlDocument | null = null;
 
@@ -47,8 +62,8 @@ export function parseAdl(text: string): AdlDocument {
 
 /** The core's reading of the current text. */
 export const adlField = StateField.define<AdlDocument>({
-  create: (state) => parseAdl(state.doc.toString()),
-  update: (value, tr) => (tr.docChanged ? parseAdl(tr.newDoc.toString()) : value),
+  create: (state) => parseAdl(docText(state.doc)),
+  update: (value, tr) => (tr.docChanged ? parseAdl(docText(tr.newDoc)) : value),
 });
 
 /** Everything the editor, stage and panels need, derived from the text and the images. */

@@ -5,8 +5,9 @@ import { EditorState, type Extension } from '@codemirror/state';
 import { EditorView } from '@codemirror/view';
 import type { AdlModel } from '../../adl/model.ts';
 import { lineEnding } from '../../adl/edit/index.ts';
-import { setAssets, studioField, studioOf, type Studio } from '../../editor/state.ts';
+import { docText, setAssets, studioField, studioOf, type Studio } from '../../editor/state.ts';
 import type { Commands } from '../commands.ts';
+import { setProp } from '../dom.ts';
 import { defaultView, type Resolved } from '../selection.ts';
 import type { Shell } from '../shell.ts';
 import type { Ui } from '../ui.ts';
@@ -96,11 +97,11 @@ export function createContext(host: FilesHost, notices: Notices, held: HeldImage
     },
     model: () => studioOf(ctx.editor().state).doc.model,
     studio: () => studioOf(ctx.editor().state),
-    text: () => ctx.editor().state.doc.toString(),
+    text: () => docText(ctx.editor().state.doc),
     dirty() {
       const e = host.editor();
       if (!e) return false;
-      const text = e.state.doc.toString();
+      const text = docText(e.state.doc);
       return ctx.doc.lastSavedText === null ? text.length > 0 : text !== ctx.doc.lastSavedText;
     },
     displayName: () => ctx.doc.fileName ?? UNTITLED,
@@ -111,7 +112,7 @@ export function createContext(host: FilesHost, notices: Notices, held: HeldImage
     },
     openDocument(raw, id, next) {
       const state = EditorState.create({ doc: raw, extensions: ctx.extensions ?? [] });
-      const doc: DocIdentity = { fileName: id.fileName, handle: id.handle, lastSavedText: state.doc.toString(), lineEnding: lineEnding(raw) };
+      const doc: DocIdentity = { fileName: id.fileName, handle: id.handle, lastSavedText: docText(state.doc), lineEnding: lineEnding(raw) };
       ctx.installState(state, doc, next);
       const ui = host.ui;
       ui.set({ picked: defaultView(studioOf(state).doc.model), selectedPart: null, run: ui.get().playing ? { startedAt: performance.now(), startFrame: 1 } : null });
@@ -152,9 +153,9 @@ export function createContext(host: FilesHost, notices: Notices, held: HeldImage
   function updateTitle() {
     const dirty = ctx.dirty();
     const name = ctx.displayName();
-    host.shell.fileName.textContent = name;
-    host.shell.fileName.title = ctx.doc.handle ? `${name} (Save writes back to this file)` : name;
-    mark.hidden = !dirty;
+    setProp(host.shell.fileName, 'textContent', name);
+    setProp(host.shell.fileName, 'title', ctx.doc.handle ? `${name} (Save writes back to this file)` : name);
+    setProp(mark, 'hidden', !dirty);
     const title = `${dirty ? '● ' : ''}${name} — ADL Studio`;
     if (title !== lastTitle) document.title = lastTitle = title;
   }

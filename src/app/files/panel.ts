@@ -5,7 +5,7 @@ import type { Studio } from '../../editor/state.ts';
 import { baseName } from '../../io/files.ts';
 import { partRows, type PartRow } from '../../io/parts.ts';
 import { EQUIPMENT_SLOTS, slotsInModel, type EquipmentSlot } from '../../io/preview.ts';
-import { h } from '../dom.ts';
+import { h, setProp } from '../dom.ts';
 import { partStates } from './assets.ts';
 import type { FilesContext } from './context.ts';
 import { PART_DROP_ATTR, SLOT_DROP_ATTR } from './drop.ts';
@@ -99,7 +99,7 @@ export function mountPanels(ctx: FilesContext, parent: HTMLElement): { update(st
     if (layerBox.dataset.key === want) return;
     layerBox.dataset.key = want;
     layerBox.replaceChildren();
-    layerBox.hidden = ctx.held.layers.length === 0;
+    setProp(layerBox, 'hidden', ctx.held.layers.length === 0);
     ctx.held.layers.forEach((l, i) => {
       const id = `layer-toggle-${i}`;
       const box = h('input', { type: 'checkbox', id, class: 'layer-toggle' });
@@ -124,17 +124,17 @@ export function mountPanels(ctx: FilesContext, parent: HTMLElement): { update(st
         for (const name of [...rows.keys()]) if (!keep.has(name)) rows.delete(name);
         list.replaceChildren(...list2.map((r) => rowFor(r.name).li));
       }
-      empty.hidden = list2.length > 0;
+      setProp(empty, 'hidden', list2.length > 0);
       for (const row of list2) {
         const r = rowFor(row.name);
         if (r.file.textContent !== row.expectedFile) r.file.textContent = row.expectedFile;
-        r.file.title = row.expectedPath;
+        setProp(r.file, 'title', row.expectedPath);
         if (r.status.textContent !== row.status) r.status.textContent = row.status;
-        r.li.dataset.status = statusClass(row);
+        setProp(r.li.dataset, 'status', statusClass(row));
         // Where the image came from, when that is not a file of the expected name.
         const noteText = row.warning ?? (row.path && row.image === 'loaded' && baseName(row.path) !== row.expectedFile ? `from ${row.path}` : '');
-        r.note.textContent = noteText;
-        r.note.hidden = noteText === '';
+        setProp(r.note, 'textContent', noteText);
+        setProp(r.note, 'hidden', noteText === '');
         r.note.classList.toggle('warn', !!row.warning);
         const image = studio.partImages.get(row.name);
         if (image !== r.image) {
@@ -145,9 +145,9 @@ export function mountPanels(ctx: FilesContext, parent: HTMLElement): { update(st
       const present = slotsInModel(model);
       for (const [slot, s] of slotEls) {
         const item = ctx.held.equipment.get(slot);
-        s.name.textContent = item ? item.name : present.has(slot) ? 'drop an image here' : `no ${slot} joint in the skeleton`;
-        s.clear.hidden = !item;
-        s.el.dataset.state = item ? 'set' : present.has(slot) ? 'empty' : 'absent';
+        setProp(s.name, 'textContent', item ? item.name : present.has(slot) ? 'drop an image here' : `no ${slot} joint in the skeleton`);
+        setProp(s.clear, 'hidden', !item);
+        setProp(s.el.dataset, 'state', item ? 'set' : present.has(slot) ? 'empty' : 'absent');
         if (item?.image !== s.image) {
           s.image = item?.image;
           drawThumb(s.thumb, item?.image);

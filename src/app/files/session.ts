@@ -6,7 +6,7 @@ import { historyField } from '@codemirror/commands';
 import { EditorState, type Extension } from '@codemirror/state';
 import { decodeImage } from '../../adl/codecs/index.ts';
 import { loadAdl } from '../../adl/load.ts';
-import { studioOf } from '../../editor/state.ts';
+import { docText, studioOf } from '../../editor/state.ts';
 import { createAutosaver, flushOnHide, type Autosaver } from '../../io/autosave.ts';
 import { decodeSessionImages } from '../../io/importer.ts';
 import { EQUIPMENT_SLOTS, type EquipmentSlot } from '../../io/preview.ts';
@@ -34,7 +34,7 @@ function restoredState(record: SessionRecord, extensions: Extension): EditorStat
   if (record.history) {
     try {
       const state = EditorState.fromJSON(record.history, { extensions }, { history: historyField });
-      if (state.doc.toString() === record.text) return state;
+      if (docText(state.doc) === record.text) return state;
     } catch {
       // An unreadable history: the text alone is restored.
     }
@@ -110,7 +110,7 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
     const s = host.ui.get();
     return buildSessionRecord({
       fileName: ctx.doc.fileName,
-      text: state.doc.toString(),
+      text: docText(state.doc),
       images: ctx.held.parts.files,
       history: state.toJSON({ history: historyField }),
       view: { view: s.picked, zoom: s.camera.level, pan: { x: s.camera.panX, y: s.camera.panY }, playing: s.playing, autoFit: s.autoFit },
