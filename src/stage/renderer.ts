@@ -58,6 +58,7 @@ export class StageRenderer {
       // on every pointer move cost several milliseconds per move while dragging.
       eventFeatures: { move: false, globalMove: false, click: false, wheel: false },
     });
+    fewBatchTextures(renderer);
     const stage = new StageRenderer(renderer);
     stage.dpr = dpr;
     stage.root.scale.set(1 / dpr);
@@ -165,6 +166,21 @@ export class StageRenderer {
   destroy(): void {
     this.renderer.destroy({ removeView: true });
   }
+}
+
+/**
+ * The stage draws two textures (the frame and the overlays' white). PixiJS's batch shader
+ * otherwise chooses among 16 per pixel, which a software GL (SwiftShader, no GPU) pays for on
+ * every pixel: at 2 the stage's GPU time per draw fell by three quarters (e2e/bench/drag.bench.ts).
+ * Set before the first render, which builds the batcher; again after a lost context is restored.
+ */
+function fewBatchTextures(renderer: Renderer): void {
+  const r = renderer as unknown as { limits?: { maxBatchableTextures?: number }; runners?: { contextChange?: { add(item: object): void } } };
+  const apply = () => {
+    if (r.limits && typeof r.limits.maxBatchableTextures === 'number') r.limits.maxBatchableTextures = Math.min(2, r.limits.maxBatchableTextures);
+  };
+  apply();
+  r.runners?.contextChange?.add({ contextChange: apply });
 }
 
 /**
