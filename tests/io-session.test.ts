@@ -132,6 +132,40 @@ describe('createAutosaver', () => {
     expect(store.saves.at(-1)!.text).toBe('T2000');
   });
 
+  it('waits while busy (a drag under way), writes within delayMs after, and flushes at once even when busy', async () => {
+    const store = slowStore();
+    let busy = true;
+    const saver = createAutosaver(store, { busy: () => busy });
+    saver.schedule(() => rec('D', null));
+    await vi.advanceTimersByTimeAsync(2000);
+    expect(store.saves).toEqual([]);
+    busy = false;
+    await vi.advanceTimersByTimeAsync(300);
+    expect(store.saves.map((s) => s.text)).toEqual(['D']);
+    busy = true;
+    saver.schedule(() => rec('E', null));
+    await saver.flush();
+    expect(store.saves.map((s) => s.text)).toEqual(['D', 'E']);
+  });
+
+  describe('dragActive', () => {
+    it('is set by drag steps and cleared by the release and by any other transaction', async () => {
+      const { EditorState } = await import('@codemirror/state');
+      const { dragActive, dragStep } = await import('../src/editor/drag-history.ts');
+      let st = EditorState.create({ doc: 'A=1', extensions: [dragActive] });
+      expect(st.field(dragActive)).toBe(false);
+      st = st.update({ changes: { from: 2, to: 3, insert: '2' }, annotations: dragStep.of('start') }).state;
+      expect(st.field(dragActive)).toBe(true);
+      st = st.update({ changes: { from: 2, to: 3, insert: '3' }, annotations: dragStep.of('move') }).state;
+      expect(st.field(dragActive)).toBe(true);
+      st = st.update({ annotations: dragStep.of('end') }).state;
+      expect(st.field(dragActive)).toBe(false);
+      st = st.update({ annotations: dragStep.of('move') }).state;
+      st = st.update({ changes: { from: 0, insert: '#' } }).state;
+      expect(st.field(dragActive)).toBe(false);
+    });
+  });
+
   it('never runs two writes at once, and writes again right after a slow one', async () => {
     const store = slowStore(1000);
     const saver = createAutosaver(store);

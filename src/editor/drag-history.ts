@@ -9,7 +9,7 @@
 // release isolates the event from what follows. Composing recorded changes is exact, so undo and
 // redo give back exactly the snapshot and the final text.
 import { isolateHistory, undo } from '@codemirror/commands';
-import { Annotation, Transaction, type EditorState, type Text, type TransactionSpec } from '@codemirror/state';
+import { Annotation, StateField, Transaction, type EditorState, type Text, type TransactionSpec } from '@codemirror/state';
 import type { TextChange } from '../adl/edit/index.ts';
 import { docText } from './state.ts';
 
@@ -20,6 +20,18 @@ export const dragStep = Annotation.define<'start' | 'move' | 'end'>();
 export function joinDragSteps(tr: Transaction, adjacent: boolean): boolean {
   return tr.annotation(dragStep) === 'move' || adjacent;
 }
+
+/**
+ * Whether a drag is under way: set by its steps, cleared by the release or any other
+ * transaction (a cancel ends with an undo). Autosave waits for it, so a drag never stalls on a write.
+ */
+export const dragActive = StateField.define<boolean>({
+  create: () => false,
+  update: (_, tr) => {
+    const step = tr.annotation(dragStep);
+    return step === 'start' || step === 'move';
+  },
+});
 
 /** The user event of a drag's first step (later steps carry none, which the history requires to join them). */
 export const DRAG_USER_EVENT = 'input.drag';

@@ -10,7 +10,7 @@ import {
 } from '@codemirror/view';
 import type { View } from '../adl/index.ts';
 import { adlCompletions } from './complete.ts';
-import { joinDragSteps } from './drag-history.ts';
+import { dragActive, joinDragSteps } from './drag-history.ts';
 import { adlHighlight } from './highlight.ts';
 import { jointHover } from './hover.ts';
 import { adlLint } from './lint.ts';
@@ -58,6 +58,7 @@ export function editorExtensions(options: EditorOptions): Extension {
     highlightSpecialChars(),
     // Drag steps join into one undo step (see drag-history.ts).
     history({ joinToEvent: joinDragSteps }),
+    dragActive,
     drawSelection(),
     highlightActiveLine(),
     searchSlot.of(keymap.of([{ key: 'Mod-f', run: openSearchLazily, preventDefault: true }])),

@@ -7,6 +7,8 @@ export interface AutosaverOptions {
   delayMs?: number;
   /** Longest a change waits while changes keep coming (typing never postpones saving forever). */
   maxWaitMs?: number;
+  /** While true (a drag under way), a due write waits another delayMs; flush() never waits. */
+  busy?: () => boolean;
   /** Told the outcome of every write, for the UI's storage status. */
   onResult?: (result: StorageResult<void>) => void;
 }
@@ -70,6 +72,10 @@ export function createAutosaver(store: Pick<SessionStore, 'save'>, options: Auto
   function due(): void {
     timer = null;
     if (!snapshot || disposed) return;
+    if (options.busy?.()) {
+      timer = setTimeout(due, delayMs);
+      return;
+    }
     if (writing) writeWhenDone = true;
     else void write();
   }

@@ -6,6 +6,7 @@ import { historyField } from '@codemirror/commands';
 import { EditorState, type Extension } from '@codemirror/state';
 import { decodeImage } from '../../adl/codecs/index.ts';
 import { loadAdl } from '../../adl/load.ts';
+import { dragActive } from '../../editor/drag-history.ts';
 import { docText, studioOf } from '../../editor/state.ts';
 import { createAutosaver, flushOnHide, type Autosaver } from '../../io/autosave.ts';
 import { decodeSessionImages } from '../../io/importer.ts';
@@ -185,6 +186,8 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
         });
       }
       saver = createAutosaver(store, {
+        // Serialising the session mid-drag would cost the drag frames; it is written on release.
+        busy: () => ctx.editor().state.field(dragActive, false) ?? false,
         onResult(result) {
           if (result.ok) {
             saves++;
