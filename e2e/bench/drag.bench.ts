@@ -1,7 +1,7 @@
 // Drag frame rate: a scripted mouse drag of 120 moves (one frame pixel each, so every move
 // rewrites the text), on the demo and on a 5,000-line file, in the rest pose (the SKELETON entry)
 // and in a frame (its own piece). In the page, a requestAnimationFrame loop records frame times
-// during the drag and a listener after the app's records how long each move took to handle (text
+// during the drag and listeners on the window around the app's record how long each move took to handle (text
 // edit, re-parse, compose, draw). Writes bench/drag.json. Figures, not pass/fail: the goal is
 // 60 fps with no dropped frames. Run: npx vite build && npx playwright test -c e2e/bench/playwright.config.ts drag
 import { mkdirSync, writeFileSync } from 'node:fs';
@@ -42,6 +42,11 @@ function bigAdl(lines: number): string {
   return out.join('\n') + '\n';
 }
 
+/** Frames missed in a list of gaps between frames. */
+function dropped(gaps: number[]): number {
+  return gaps.reduce((n, g) => n + Math.max(0, Math.round(g / FRAME_MS) - 1), 0);
+}
+
 /** The drag's path: 30 pixels right, 30 up, 30 left, 30 down — every move a new pixel. */
 function path(from: readonly [number, number]): [number, number][] {
   const out: [number, number][] = [];
@@ -55,7 +60,11 @@ function path(from: readonly [number, number]): [number, number][] {
 
 interface Measured {
   frames: number[];
+  /** Per frame, the main thread's work for it: the move's handling, callbacks and rendering. */
+  busy: number[];
   handled: number[];
+  /** From the event's time stamp (the input's arrival) to handled: waiting for the frame included. */
+  latency: number[];
   texts: number;
 }
 
@@ -65,17 +74,34 @@ async function measureDrag(page: Page, from: readonly [number, number]): Promise
   const start = await framePixelOnPage(page, from[0], from[1]);
   await page.evaluate(() => {
     const w = window as unknown as { __drag: Measured & { on: boolean; last: number } };
-    w.__drag = { frames: [], handled: [], texts: 0, on: true, last: window.__adlStudio!.draws() };
+    w.__drag = { frames: [], busy: [], handled: [], latency: [], texts: 0, on: true, last: window.__adlStudio!.draws() };
+    // A message posted from a frame's callback arrives once the frame is rendered (style, layout,
+    // paint, commit): from the move's handler (or the callback) to then is the frame's main-thread work.
+    const channel = new MessageChannel();
+    let frameBegan = 0;
+    channel.port1.onmessage = () => { w.__drag.busy.push(performance.now() - frameBegan); };
+    let moveBegan = -1;
     const loop = (t: number) => {
       if (!w.__drag.on) return;
       w.__drag.frames.push(t);
+      frameBegan = moveBegan >= 0 ? moveBegan : performance.now();
+      moveBegan = -1;
+      channel.port2.postMessage(0);
       requestAnimationFrame(loop);
     };
     requestAnimationFrame(loop);
-    // Registered after the app's canvas listener: it runs once the move has been handled.
+    // Capture on the window runs before the app's canvas listener, bubbling on the window after
+    // it: the difference is the time the move took to handle (text edit, re-parse, compose, draw).
+    let began = 0;
+    window.addEventListener('pointermove', () => {
+      began = performance.now();
+      if (moveBegan < 0) moveBegan = began;
+    }, { capture: true });
     window.addEventListener('pointermove', (e) => {
       if (!w.__drag.on) return;
-      w.__drag.handled.push(performance.now() - e.timeStamp);
+      const now = performance.now();
+      w.__drag.handled.push(now - began);
+      w.__drag.latency.push(now - e.timeStamp);
       const draws = window.__adlStudio!.draws();
       if (draws !== w.__drag.last) w.__drag.texts++;
       w.__drag.last = draws;
@@ -89,7 +115,7 @@ async function measureDrag(page: Page, from: readonly [number, number]): Promise
   const m = await page.evaluate(() => {
     const w = window as unknown as { __drag: Measured & { on: boolean } };
     w.__drag.on = false;
-    return { frames: w.__drag.frames, handled: w.__drag.handled, texts: w.__drag.texts };
+    return { frames: w.__drag.frames, busy: w.__drag.busy, handled: w.__drag.handled, latency: w.__drag.latency, texts: w.__drag.texts };
   });
   const after = await hook(page, 'history');
   const gaps = m.frames.slice(1).map((t, i) => t - m.frames[i]!);
@@ -98,10 +124,19 @@ async function measureDrag(page: Page, from: readonly [number, number]): Promise
     durationMs: Math.round(span),
     frames: m.frames.length,
     fps: Math.round(((m.frames.length - 1) / span) * 1000 * 10) / 10,
-    droppedFrames: gaps.reduce((n, g) => n + Math.max(0, Math.round(g / FRAME_MS) - 1), 0),
+    droppedFrames: dropped(gaps),
+    // A frame dropped after a frame whose own work overran the budget is the app's doing; the
+    // others came while the main thread had nothing to do (the machine's scheduling: on two
+    // shared cores the browser, GPU process and test runner take turns).
+    droppedAfterBusyFrame: dropped(gaps.filter((_, i) => (m.busy[i] ?? 0) > FRAME_MS)),
+    droppedWhileIdle: dropped(gaps.filter((_, i) => (m.busy[i] ?? 0) <= FRAME_MS)),
+    framesOverBudget: m.busy.filter((b) => b > FRAME_MS).length,
+    frameWorkMs: stats(m.busy),
     longestFrameMs: Math.round(Math.max(...gaps) * 10) / 10,
     frameMs: stats(gaps),
     moveHandledMs: stats(m.handled),
+    slowestMoves: m.handled.map((ms, i) => ({ move: i, ms: Math.round(ms * 10) / 10 })).sort((a, b) => b.ms - a.ms).slice(0, 3),
+    moveLatencyMs: stats(m.latency),
     movesHandled: m.handled.length,
     redraws: m.texts,
     undoStepsAdded: after.undo - before.undo,

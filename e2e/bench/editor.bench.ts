@@ -29,20 +29,32 @@ function bigAdl(lines: number): string {
   return out.join('\n') + '\n';
 }
 
-/** Types `count` keystrokes at the cursor (alternating a digit and Backspace) and times each to the stage draw. */
-async function typeAndTime(page: Page, count: number): Promise<number[]> {
+/**
+ * Types `count` keystrokes at the cursor (alternating a digit and Backspace) and times each from
+ * the key's event time stamp to the stage draw (`latency`, what the user feels, waiting for a busy
+ * or descheduled main thread included) and from the start of its handling to the draw (`work`).
+ */
+async function typeAndTime(page: Page, count: number): Promise<{ latency: number[]; work: number[] }> {
   await page.evaluate(() => {
-    const w = window as unknown as { __keyAt: number };
-    document.addEventListener('keydown', (e) => { w.__keyAt = e.timeStamp; }, { capture: true });
+    const w = window as unknown as { __keyAt: number; __keyStart: number };
+    if ((window as unknown as { __keyTimed?: boolean }).__keyTimed) return;
+    (window as unknown as { __keyTimed?: boolean }).__keyTimed = true;
+    window.addEventListener('keydown', (e) => { w.__keyAt = e.timeStamp; w.__keyStart = performance.now(); }, { capture: true });
   });
-  const out: number[] = [];
+  const latency: number[] = [], work: number[] = [];
   for (let i = 0; i < count; i++) {
     const before = await hook(page, 'draws');
     await page.keyboard.press(i % 2 === 0 ? '1' : 'Backspace');
     await page.waitForFunction((b) => (window.__adlStudio?.draws() ?? 0) > b, before);
-    out.push(await page.evaluate(() => window.__adlStudio!.lastDrawAt() - (window as unknown as { __keyAt: number }).__keyAt));
+    const [l, k] = await page.evaluate(() => {
+      const w = window as unknown as { __keyAt: number; __keyStart: number };
+      const drawn = window.__adlStudio!.lastDrawAt();
+      return [drawn - w.__keyAt, drawn - w.__keyStart];
+    });
+    latency.push(l);
+    work.push(k);
   }
-  return out;
+  return { latency, work };
 }
 
 test('startup: first drawn frame and JavaScript loaded at start', async ({ browser }) => {
@@ -74,7 +86,9 @@ test('keystroke to stage on the demo', async ({ page }) => {
   await editorContent(page).locator('.cm-line', { hasText: 'ANIM_IDLE_2=WISP 0,1;TAIL 0,1' }).click();
   await page.keyboard.press('End');
   await typeAndTime(page, 10); // warm-up
-  results.keystrokeDemoMs = stats(await typeAndTime(page, 120));
+  const demo = await typeAndTime(page, 200);
+  results.keystrokeDemoMs = stats(demo.latency);
+  results.keystrokeDemoWorkMs = stats(demo.work);
 });
 
 test('keystroke to stage on a 5,000-line file', async ({ page, context }) => {
@@ -94,7 +108,9 @@ test('keystroke to stage on a 5,000-line file', async ({ page, context }) => {
   await page.keyboard.press('ArrowUp');
   await page.keyboard.press('End');
   await typeAndTime(page, 6);
-  results.keystroke5000Ms = { lines: text.split('\n').length - 1, ...stats(await typeAndTime(page, 60)) };
+  const big = await typeAndTime(page, 200);
+  results.keystroke5000Ms = { lines: text.split('\n').length - 1, ...stats(big.latency) };
+  results.keystroke5000WorkMs = stats(big.work);
 });
 
 test.afterAll(() => {
