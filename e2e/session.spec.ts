@@ -3,7 +3,9 @@
 // and offers unsaved work back; storage that is full or missing is reported and editing goes on.
 import type { Page } from '@playwright/test';
 import { dropTree, expect, files, foxText, kitImages, lastNotice, partRow, test } from './support/files.ts';
-import { editorContent, hook, openStudio, pause, pickAnimation, setZoom } from './support/studio.ts';
+import { dragPixels, expectText, pixelOf, swap } from './support/drag.ts';
+import { demoText } from './support/core.ts';
+import { editorContent, framePixelOnPage, hook, openStudio, pause, pickAnimation, setZoom } from './support/studio.ts';
 
 // The demo does not start playing: less drawing, steadier timing on slow machines.
 test.use({ reducedMotion: 'reduce' });
@@ -54,6 +56,32 @@ test('every change is autosaved within half a second', async ({ page }) => {
   // The autosaver writes at most 0.5 s after the change; the rest is the write itself and polling.
   expect(Date.now() - t0).toBeLessThan(1000);
   expect((await files(page, 'autosave')).failures).toBe(0);
+});
+
+test('a drag is written when the button is released, not while it is held, and a reload brings it back', async ({ page }) => {
+  await openStudio(page);
+  await pause(page);
+  await setZoom(page, 6);
+  await pickAnimation(page, 'Rest pose: SKELETON_STAND');
+  const text = demoText();
+  const from = pixelOf(text, { kind: 'skeleton', skeleton: 'SKELETON_STAND' }, 'HEAD');
+  // Settle: whatever the opening scheduled is written first.
+  await expect.poll(async () => (await files(page, 'autosave')).pending, { intervals: [50] }).toBe(false);
+  const before = (await files(page, 'autosave')).saves;
+  await dragPixels(page, from, [from[0] + 1, from[1]], { release: false });
+  await expectText(page, swap(text, 'HEAD 0,17', 'HEAD 1,17'));
+  // Held for well over the half second autosave otherwise takes, moving now and then.
+  for (let i = 2; i <= 4; i++) {
+    await page.waitForTimeout(400);
+    const p = await framePixelOnPage(page, from[0] + i, from[1]);
+    await page.mouse.move(p.x, p.y);
+  }
+  await expectText(page, swap(text, 'HEAD 0,17', 'HEAD 4,17'));
+  expect((await files(page, 'autosave')).saves).toBe(before);
+  await page.mouse.up();
+  await expect.poll(async () => (await files(page, 'autosave')).saves, { intervals: [25] }).toBeGreaterThan(before);
+  await reload(page);
+  expect(await hook(page, 'text')).toBe(swap(text, 'HEAD 0,17', 'HEAD 4,17'));
 });
 
 test('a reload restores text, images, undo history and view exactly, unsaved work included', async ({ page }) => {
