@@ -14,15 +14,14 @@ function chromiumPath(): string | undefined {
 const PORT = Number(process.env.E2E_PORT ?? 4173);
 const DIST = process.env.E2E_DIST ?? 'dist';
 
-// `npm run test:displays` runs the whole suite on a plain desktop, on high-density displays and
-// in a small window; `npm test` and a focused run take the desktop only.
-const ALL_DISPLAYS = [
+// Every browser test runs on a plain desktop, on high-density displays and in a small window
+// (`npm test`); `--project=desktop` (npm run test:e2e:desktop) takes the desktop only.
+const DISPLAYS = [
   { name: 'desktop', use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 } },
   { name: 'dpr-1.5', use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1.5 } },
   { name: 'dpr-2', use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 2 } },
   { name: 'small-window', use: { viewport: { width: 1024, height: 700 }, deviceScaleFactor: 1 } },
 ];
-const DISPLAYS = process.env.E2E_DISPLAYS === 'all' ? ALL_DISPLAYS : ALL_DISPLAYS.slice(0, 1);
 
 export default defineConfig({
   testDir: 'e2e',
