@@ -52,13 +52,22 @@ const sheet = find(/sheet assembly/, 'composeSheet');
 const keystroke = editor?.keystroke5000Ms?.p95;
 const firstFrame = editor?.firstFrameMs?.p50;
 const gzipKb = editor?.startupJs?.totalGzip !== undefined ? editor.startupJs.totalGzip / 1024 : undefined;
-const dragFps = drag?.fps5000?.p5 ?? drag?.fps5000?.min ?? drag?.fps5000 ?? drag?.demo?.fps;
+const dragFps = typeof drag?.fps5000 === 'number' ? drag.fps5000 : drag?.demo?.fps;
+const keystrokeWork = editor?.keystroke5000WorkMs?.p95;
+/** Drag runs (demo and 5,000 lines, rest pose and frame) as [label, figures]. */
+const dragRuns = ['demo', 'lines5000'].flatMap((k) => ['restPose', 'frame'].map((v) => [`${k} ${v}`, drag?.[k]?.[v]])).filter(([, r]) => r);
+const overBudget = dragRuns.length ? dragRuns.reduce((n, [, r]) => n + (r.framesOverBudget ?? 0), 0) : undefined;
+const dragFrames = dragRuns.reduce((n, [, r]) => n + (r.frameWorkMs?.n ?? 0), 0);
+const dragHandled = drag?.lines5000?.frame?.moveHandledMs?.p95;
 
 const goals = [
   ['1 MB ADL: lex + model + diagnostics (mean)', ms(oneMb?.mean), '< 50 ms', verdict(oneMb?.mean, 50)],
   ['Sheet 8 × 16 frames × 20 parts (mean)', ms(sheet?.mean), '< 30 ms', verdict(sheet?.mean, 30)],
   ['Keystroke to stage, 5,000-line file (p95)', ms(keystroke), '< 16 ms', verdict(keystroke, 16)],
-  ['Drag frame rate, 5,000-line file', dragFps === undefined ? 'not measured' : `${Number(dragFps).toFixed(1)} fps`, '60 fps', dragFps === undefined ? '–' : dragFps >= 58 ? 'met' : '**missed**'],
+  ['Keystroke to stage, 5,000-line file: handling only (p95)', ms(keystrokeWork), '< 16 ms', verdict(keystrokeWork, 16)],
+  ['Drag frame rate, 5,000-line file (observed)', dragFps === undefined ? 'not measured' : `${Number(dragFps).toFixed(1)} fps`, '60 fps', dragFps === undefined ? '–' : dragFps >= 59.5 ? 'met' : '**missed**'],
+  ['Drag: one move handled, 5,000-line file (p95)', ms(dragHandled), '< 16 ms', verdict(dragHandled, 16)],
+  ['Drag: frames whose own work overran 16.7 ms', overBudget === undefined ? 'not measured' : `${overBudget} of ${dragFrames}`, '0', overBudget === undefined ? '–' : overBudget === 0 ? 'met' : '**missed**'],
   ['Navigation to first drawn frame (p50)', ms(firstFrame), '< 1 s', verdict(firstFrame, 1000)],
   ['JavaScript loaded at start (gzip)', gzipKb === undefined ? 'not measured' : `${gzipKb.toFixed(0)} KB`, '< 350 KB', verdict(gzipKb, 350)],
 ];
@@ -96,6 +105,16 @@ const lines = [
 if (editor) {
   lines.push('## Editor (Playwright)', '', '```json', JSON.stringify({ ...editor, startupJs: { ...editor.startupJs, files: undefined } }, null, 2), '```', '');
 }
-if (drag) lines.push('## Drag (Playwright)', '', '```json', JSON.stringify(drag, null, 2), '```', '');
+if (drag) {
+  const f = (v) => (v === undefined ? '–' : String(v));
+  lines.push('## Drag (Playwright)', '',
+    'Observed frames include drops while the page\'s main thread had nothing to do: the software GPU',
+    'process, the display compositor and the test runner share the two cores. `after an overrun`',
+    'counts drops that followed a frame whose own main-thread work took longer than a frame.', '',
+    '| run | fps | dropped | after an overrun | while idle | move handled p50 / p95 | frame work p95 / max |',
+    '| --- | --- | --- | --- | --- | --- | --- |',
+    ...dragRuns.map(([label, r]) => `| ${label} | ${f(r.fps)} | ${f(r.droppedFrames)} | ${f(r.droppedAfterBusyFrame)} | ${f(r.droppedWhileIdle)} | ${f(r.moveHandledMs?.p50)} / ${f(r.moveHandledMs?.p95)} ms | ${f(r.frameWorkMs?.p95)} / ${f(r.frameWorkMs?.max)} ms |`),
+    '', '```json', JSON.stringify(drag, null, 2), '```', '');
+}
 writeFileSync('bench/results.md', lines.join('\n'));
 console.log(lines.slice(0, 22).join('\n'));

@@ -125,9 +125,9 @@ async function measureDrag(page: Page, from: readonly [number, number]): Promise
     frames: m.frames.length,
     fps: Math.round(((m.frames.length - 1) / span) * 1000 * 10) / 10,
     droppedFrames: dropped(gaps),
-    // A frame dropped after a frame whose own work overran the budget is the app's doing; the
-    // others came while the main thread had nothing to do (the machine's scheduling: on two
-    // shared cores the browser, GPU process and test runner take turns).
+    // A frame dropped after a frame whose own work overran the budget is the page's doing; the
+    // others came while its main thread had nothing to do (on two shared cores the software GPU
+    // process, the display compositor and the test runner take turns).
     droppedAfterBusyFrame: dropped(gaps.filter((_, i) => (m.busy[i] ?? 0) > FRAME_MS)),
     droppedWhileIdle: dropped(gaps.filter((_, i) => (m.busy[i] ?? 0) <= FRAME_MS)),
     framesOverBudget: m.busy.filter((b) => b > FRAME_MS).length,
