@@ -148,3 +148,20 @@ describe('joint hover', () => {
     expect(jointInfo(doc, DEMO.indexOf('HEAD 0,17') + 6, null)).toBeNull();
   });
 });
+
+describe('docText', () => {
+  it('gives each document its text: again, for an equal one rebuilt by a transaction, for a changed one, and back', async () => {
+    const { Text } = await import('@codemirror/state');
+    const { docText } = await import('../src/editor/state.ts');
+    const a = Text.of(['A=1', 'B=2']);
+    const s = docText(a);
+    expect(s).toBe('A=1\nB=2');
+    expect(docText(a)).toBe(s);
+    const b = a.replace(0, 1, Text.of(['A']));
+    expect(b).not.toBe(a);
+    expect(docText(b)).toBe(s);
+    const c = a.replace(0, 1, Text.of(['C']));
+    expect(docText(c)).toBe('C=1\nB=2');
+    expect(docText(a)).toBe('A=1\nB=2');
+  });
+});

@@ -35,6 +35,7 @@ export const assetsField = StateField.define<AssetSet>({
 });
 
 const texts = new WeakMap<Text, string>();
+let last: { doc: Text; text: string } | null = null;
 
 /**
  * The document as one string, joined once per document version: the lint extender, the model
@@ -43,9 +44,13 @@ const texts = new WeakMap<Text, string>();
 export function docText(doc: Text): string {
   let s = texts.get(doc);
   if (s === undefined) {
-    s = doc.toString();
+    // A transaction extender (the lint marks) rebuilds the transaction, and with it an equal
+    // document: comparing shared lines is cheaper than joining them, and the same string object
+    // lets parseAdl's cache answer by identity.
+    s = last && last.doc.length === doc.length && last.doc.eq(doc) ? last.text : doc.toString();
     texts.set(doc, s);
   }
+  last = { doc, text: s };
   return s;
 }
 
