@@ -121,3 +121,35 @@ test('choosing an animation, a frame or a rest pose changes the stage', async ({
   expect(rest!.data).toEqual(Array.from(expectedFrame(demoText(), { kind: 'skeleton', skeleton: 'SKELETON_STAND' }).data));
   await expect(page.getByRole('button', { name: 'Play', exact: true })).toBeDisabled();
 });
+
+test('typing that leaves the frame on stage as it was renders nothing; a change to it renders, pixel for pixel', async ({ page }) => {
+  await openStudio(page);
+  await pause(page);
+  await plainStage(page);
+  await pickAnimation(page, 'Rest pose: SKELETON_STAND');
+  const editor = page.locator('.cm-content');
+  // A comment at the end: the stage is brought up to date (a draw) without rendering again.
+  await editor.click();
+  await page.keyboard.press('Control+End');
+  const draws = await hook(page, 'draws'), renders = await hook(page, 'renders');
+  await page.keyboard.type('\n# x');
+  await expect.poll(() => hook(page, 'draws')).toBeGreaterThan(draws);
+  expect(await hook(page, 'renders')).toBe(renders);
+  // Moving the head in the rest pose changes the picture: it renders, and shows what the core composes.
+  const text = await hook(page, 'text');
+  const line = editor.locator('.cm-line', { hasText: 'HEAD 0,17' });
+  await line.click();
+  // The line ends in ";\": step back over both, then write 19 for 17.
+  await page.keyboard.press('End');
+  await page.keyboard.press('ArrowLeft');
+  await page.keyboard.press('ArrowLeft');
+  await page.keyboard.press('Backspace');
+  await page.keyboard.press('Backspace');
+  await page.keyboard.type('19');
+  const moved = text.replace('HEAD 0,17;', 'HEAD 0,19;');
+  await expect.poll(() => hook(page, 'text')).toBe(moved);
+  await expect.poll(() => hook(page, 'renders')).toBeGreaterThan(renders);
+  const shown = await hook(page, 'frame');
+  expect(shown!.data).toEqual(Array.from(expectedFrame(moved, { kind: 'skeleton', skeleton: 'SKELETON_STAND' }).data));
+  await expectStageMatches(page, await screenshot(page));
+});

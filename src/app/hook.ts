@@ -15,6 +15,8 @@ export interface StudioHook {
   display(): { width: number; height: number; data: number[] } | null;
   transform(): { zoom: number; offsetX: number; offsetY: number; flip: boolean; originX: number; dpr: number; width: number; height: number; stale: boolean } | null;
   draws(): number;
+  /** Draws that rendered (a draw whose picture is unchanged renders nothing). */
+  renders(): number;
   /** performance.now() of the first drawn frame (from navigation start) and of the last draw. */
   firstDrawAt(): number;
   lastDrawAt(): number;
@@ -46,6 +48,7 @@ export function installHook(app: { editor: EditorView; ui: Ui; stage: StageView;
       return d ? { ...d.transform, dpr: d.viewport.dpr, width: d.viewport.width, height: d.viewport.height, stale: d.stale } : null;
     },
     draws: () => stage.draws,
+    renders: () => stage.renders,
     firstDrawAt: () => stage.firstDrawAt,
     lastDrawAt: () => stage.lastDrawAt,
     diagnostics: () => studioOf(editor.state).diagnostics.map(({ severity, code, from, to }) => ({ severity, code, from, to })),

@@ -76,6 +76,10 @@ export class StageView {
     this.listen(canvas);
   }
 
+  get renders(): number {
+    return this.renderer?.renders ?? 0;
+  }
+
   get draws(): number {
     return this.renderer?.draws ?? 0;
   }

@@ -40,8 +40,12 @@ export class StageRenderer {
   private readonly lines = new RectLayer();
   private source: BufferImageSource | null = null;
   private dpr = 1;
-  /** Counts draws; the test hook and benchmarks watch it. */
+  /** Counts draws (the stage brought up to date); the test hook and benchmarks watch it. */
   draws = 0;
+  /** Counts the draws that rendered: a draw whose picture would not change renders nothing. */
+  renders = 0;
+  /** What the canvas shows now: the scene's image and a key of everything else drawn. */
+  private shown: { display: RgbaImage; key: string } | null = null;
 
   private constructor(readonly renderer: Renderer) {
     this.root.addChild(this.sprite, this.lines.container);
@@ -60,6 +64,8 @@ export class StageRenderer {
     });
     fewBatchTextures(renderer);
     const stage = new StageRenderer(renderer);
+    // A restored context starts blank: the next draw must render.
+    (renderer as unknown as { runners?: { contextChange?: { add(item: object): void } } }).runners?.contextChange?.add({ contextChange: () => { stage.shown = null; } });
     stage.dpr = dpr;
     stage.root.scale.set(1 / dpr);
     return stage;
@@ -71,6 +77,7 @@ export class StageRenderer {
 
   /** CSS size chosen so that css × dpr is a whole number of device pixels. */
   resize(cssWidth: number, cssHeight: number, dpr: number): void {
+    this.shown = null;
     this.dpr = dpr;
     this.root.scale.set(1 / dpr);
     this.renderer.resize(cssWidth, cssHeight, dpr);
@@ -78,13 +85,22 @@ export class StageRenderer {
 
   /** Draws nothing but the background (no frame can be built and none was built before). */
   clear(): void {
+    this.shown = null;
     this.sprite.visible = false;
     this.lines.clear();
     this.renderer.render(this.root);
     this.draws++;
+    this.renders++;
   }
 
   draw(scene: StageScene): void {
+    // Typing elsewhere in a big file rarely changes the frame on stage: then the canvas already
+    // shows it, and a software GL is spared the render and the compositor its read-back.
+    const key = sceneKey(scene, this.renderer.width, this.renderer.height, this.dpr);
+    const shown = this.shown;
+    this.draws++;
+    if (shown && shown.key === key && sameImage(shown.display, scene.display)) return;
+    this.shown = { display: scene.display, key };
     this.upload(scene.display);
     const t = scene.transform, g = scene.geometry;
     // The display image is already mirrored: its left edge is the displayed column of the
@@ -95,7 +111,7 @@ export class StageRenderer {
     this.sprite.scale.set(t.zoom);
     this.drawOverlays(scene, leftCol);
     this.renderer.render(this.root);
-    this.draws++;
+    this.renders++;
   }
 
   private upload(img: RgbaImage) {
@@ -166,6 +182,33 @@ export class StageRenderer {
   destroy(): void {
     this.renderer.destroy({ removeView: true });
   }
+}
+
+/** Everything a draw puts on the canvas besides the frame image, as a string. */
+function sceneKey(scene: StageScene, width: number, height: number, dpr: number): string {
+  const t = scene.transform, g = scene.geometry, o = scene.overlays;
+  const joints = scene.layout && (o.joints || scene.selectedPart) ? scene.layout.joints.map((j) => `${j.joint}:${j.col},${j.row}:${j.part ? 1 : 0}`).join(';') : '';
+  const b = scene.selectionBox;
+  return [
+    width, height, dpr, t.offsetX, t.offsetY, t.zoom, t.flip, t.originX, g.frameWidth, g.frameHeight, g.originX,
+    o.frameBox, o.origin, o.joints, o.grid, scene.refused, scene.selectedPart ?? '',
+    b ? `${b.left},${b.top},${b.width},${b.height}` : '', joints,
+  ].join('|');
+}
+
+/** Whether two images have the same size and bytes. */
+function sameImage(a: RgbaImage, b: RgbaImage): boolean {
+  if (a === b) return true;
+  if (a.width !== b.width || a.height !== b.height || a.data.length !== b.data.length) return false;
+  // Compared four bytes at a time where the buffers allow it.
+  if (a.data.byteOffset % 4 === 0 && b.data.byteOffset % 4 === 0 && a.data.length % 4 === 0) {
+    const x = new Uint32Array(a.data.buffer, a.data.byteOffset, a.data.length / 4);
+    const y = new Uint32Array(b.data.buffer, b.data.byteOffset, b.data.length / 4);
+    for (let i = 0; i < x.length; i++) if (x[i] !== y[i]) return false;
+    return true;
+  }
+  for (let i = 0; i < a.data.length; i++) if (a.data[i] !== b.data[i]) return false;
+  return true;
 }
 
 /**
