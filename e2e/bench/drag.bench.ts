@@ -186,6 +186,17 @@ for (const [name, big] of [['demo', false], ['lines5000', true]] as const) {
   });
 }
 
+// The control: the same scripted drag over the stage with its canvas hidden, so no move reaches
+// the app. What it drops, this machine and the scripted input drop with nothing to do.
+test('frame rate of the same mouse path when the app does nothing (control)', async ({ page }) => {
+  await setUp(page, null, RUN2);
+  const from = pixelOf(demoText(), RUN2, 'HEAD');
+  await page.locator('.stage-canvas canvas').evaluate((c) => { (c as HTMLElement).style.visibility = 'hidden'; });
+  const loadBefore = load();
+  const r = await measureDrag(page, from);
+  results.control = { fps: r.fps, droppedFrames: r.droppedFrames, longestFrameMs: r.longestFrameMs, frameWorkMs: r.frameWorkMs, movesHandled: r.movesHandled, redraws: r.redraws, loadBefore, loadAfter: load() };
+});
+
 test.afterAll(() => {
   const demo = results.demo as { restPose?: { fps: number }; frame?: { fps: number } } | undefined;
   if (demo?.restPose && demo.frame) (results.demo as Record<string, unknown>).fps = Math.min(demo.restPose.fps, demo.frame.fps);
