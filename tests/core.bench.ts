@@ -55,4 +55,16 @@ for (const [label, text] of TYPED) {
       loadAdl(texts[++i % 2]!);
     }, { time: 1000, warmupIterations: 3 });
   });
+
+  // A drag step: one digit of a frame near the middle changes, the length stays (the frame-only path).
+  const digit = text.slice(text.length >> 1).search(/[0-9],/) + (text.length >> 1);
+  const steps = [text, text.slice(0, digit) + (text[digit] === '3' ? '4' : '3') + text.slice(digit + 1)];
+  describe(`a drag step in the middle of ${label}`, () => {
+    let doc: AdlDocument = loadAdl(text);
+    let i = 0;
+    bench('loadAdl(text, previous)', () => {
+      doc = loadAdl(steps[++i % 2]!, doc);
+      if (doc.refused) throw new Error('the edited file should load');
+    }, { time: 2000, warmupIterations: 20 });
+  });
 }

@@ -175,6 +175,65 @@ describe('loadAdl(text, previous) is loadAdl(text)', () => {
   });
 });
 
+// Same-length edits inside frame values: a drag step, a nudge, a digit typed over. These take the
+// frame-only path (src/adl/frame-edit.ts) when nothing else can be touched; either way the result
+// must be a fresh load's.
+type Overwrite = { frame: number; at: number; chars: string };
+const OVERWRITE_CHARS = ['0', '1', '7', '9', '-', ',', ';', ' ', 'A', 'x', '#', '=', ':', '\\', 'é', '\t'];
+const overwrite: fc.Arbitrary<Overwrite> = fc.record({
+  frame: fc.nat(),
+  at: fc.nat(),
+  chars: fc.array(fc.constantFrom(...OVERWRITE_CHARS), { minLength: 1, maxLength: 3 }).map((cs) => cs.join('')),
+});
+
+/** Overwrites characters inside the value of one frame line (ANIM_X_N=…), keeping the length. */
+function overwriteFrame(t: string, w: Overwrite): string {
+  const lines = [...t.matchAll(/^ANIM_[A-Z]+_[0-9]+=([^\r\n]+)$/gm)];
+  if (lines.length === 0) return t;
+  const line = lines[w.frame % lines.length]!;
+  const valueFrom = line.index! + line[0].length - line[1]!.length;
+  const len = Math.min(w.chars.length, line[1]!.length);
+  const i = valueFrom + (w.at % (line[1]!.length - len + 1));
+  return t.slice(0, i) + w.chars.slice(0, len) + t.slice(i + len);
+}
+
+function checkOverwrites(start: string, steps: (Overwrite | Edit)[]) {
+  let prev = loadAdl(start);
+  let text = start;
+  for (const step of steps) {
+    text = 'chars' in step ? overwriteFrame(text, step) : apply(text, step);
+    const incremental = loadAdl(text, prev);
+    expect(snapshot(incremental)).toEqual(snapshot(loadAdl(text)));
+    prev = incremental;
+  }
+}
+
+describe('loadAdl(text, previous) after same-length edits of frame values', () => {
+  const steps = fc.array(fc.oneof({ weight: 4, arbitrary: overwrite }, { weight: 1, arbitrary: edit }), { minLength: 1, maxLength: 6 });
+
+  it('is loadAdl(text): valid generated files, the game\'s samples, damaged files', () => {
+    const starts = [...sampleNames().map(sample), VALID, bigAdl(3, 4, 5)];
+    fc.assert(fc.property(fc.oneof(valid, fc.constantFrom(...starts), damaged), steps, checkOverwrites), options);
+  });
+
+  it('reads only that frame again when a digit changes (the model shares everything else)', () => {
+    const text = bigAdl(40, 24, 20);
+    const doc = loadAdl(text);
+    const at = text.indexOf('ANIM_T_5=');
+    const digit = text.slice(at).search(/[0-9],/) + at;
+    const edited = text.slice(0, digit) + (text[digit] === '3' ? '4' : '3') + text.slice(digit + 1);
+    const next = loadAdl(edited, doc);
+    expect(next.model.skeletons).toBe(doc.model.skeletons);
+    expect(next.model.parts).toBe(doc.model.parts);
+    expect(next.model.animations.get('ANIM_S')).toBe(doc.model.animations.get('ANIM_S'));
+    expect(next.model.animations.get('ANIM_T')).not.toBe(doc.model.animations.get('ANIM_T'));
+    expect(snapshot(next)).toEqual(snapshot(loadAdl(edited)));
+    // A change of length, an edit of a key or of a skeleton takes the whole model again.
+    const longer = text.slice(0, digit) + '12' + text.slice(digit + 1);
+    expect(loadAdl(longer, doc).model.skeletons).not.toBe(doc.model.skeletons);
+  });
+});
+
 describe('incremental reading', () => {
   it('finds the common prefix and suffix of long texts', () => {
     const base = bigAdl(2, 24, 20);

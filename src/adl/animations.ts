@@ -13,7 +13,7 @@ const ANIM_NAME = /^ANIM_[A-Z]+$/;
  * Whether some piece of a value is named SKELETON in any case, read on the text: a name starting
  * with an ASCII character other than s/S cannot upper-case to SKELETON.
  */
-function hasSkeletonPiece(v: string): boolean {
+export function hasSkeletonPiece(v: string): boolean {
   for (let start = 0; ;) {
     let end = v.indexOf(';', start);
     if (end < 0) end = v.length;

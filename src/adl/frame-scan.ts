@@ -126,7 +126,7 @@ class LoadedFrame implements Frame {
 const NONE: readonly number[] = [];
 
 /** A skeleton's joint names, and a text naming it and them: frames checked against the same text check the same. */
-interface JointSet {
+export interface JointSet {
   names: ReadonlyMap<string, string> | null;
   context: string;
 }
@@ -166,28 +166,36 @@ function frameOrder(found: readonly KeyedEntry[] | null, count: number): KeyedEn
   return ascending ? list : list.sort((a, b) => numberOf(a) - numberOf(b));
 }
 
+/** The joint set an animation's frames are checked against. */
+export function jointsOf(model: AdlModel, anim: Animation): JointSet {
+  return anim.skeleton ? jointSet(model.skeletons.get(anim.skeleton)!) : NO_SKELETON;
+}
+
+/** Checks one frame of `anim` (its report replayed into sink) and returns it; the checks are kept on its core. */
+export function readFrame(anim: Animation, k: KeyedEntry, joints: JointSet, sink: DiagnosticSink): Frame {
+  const keyed = k as Keyed;
+  const n = numberOf(keyed);
+  const core = coreOf(keyed.entry);
+  const shift = shiftOf(keyed.entry);
+  let memo = core.frame;
+  if (!memo || memo.context !== joints.context) {
+    const rec = new Recorder(shift);
+    memo = core.frame = { context: joints.context, accepted: checkFrame(core, keyed, anim, joints.names, rec), reports: rec.reports };
+  }
+  sink.replay(memo.reports, shift);
+  let frame = keyed.frame;
+  if (!(frame instanceof LoadedFrame && frame.number === n && frame.accepted === memo.accepted && frame.jointNames === joints.names)) {
+    keyed.frame = frame = new LoadedFrame(keyed.key, n, keyed, memo.accepted, joints.names);
+  }
+  return frame;
+}
+
 /** Reads an animation's frames 1..frameCount, checking each move against its skeleton. */
 export function readFrames(model: AdlModel, anim: Animation, found: readonly KeyedEntry[] | null, sink: DiagnosticSink) {
-  const joints = anim.skeleton ? jointSet(model.skeletons.get(anim.skeleton)!) : NO_SKELETON;
+  const joints = jointsOf(model, anim);
   // Walk the frames that exist, not 1..count: a stray `_2147483647` makes the count huge.
   const frames = frameOrder(found, anim.frameCount);
-  for (const k of frames) {
-    const keyed = k as Keyed;
-    const n = numberOf(keyed);
-    const core = coreOf(keyed.entry);
-    const shift = shiftOf(keyed.entry);
-    let memo = core.frame;
-    if (!memo || memo.context !== joints.context) {
-      const rec = new Recorder(shift);
-      memo = core.frame = { context: joints.context, accepted: checkFrame(core, keyed, anim, joints.names, rec), reports: rec.reports };
-    }
-    sink.replay(memo.reports, shift);
-    let frame = keyed.frame;
-    if (!(frame instanceof LoadedFrame && frame.number === n && frame.accepted === memo.accepted && frame.jointNames === joints.names)) {
-      keyed.frame = frame = new LoadedFrame(keyed.key, n, keyed, memo.accepted, joints.names);
-    }
-    anim.frames.set(n, frame);
-  }
+  for (const k of frames) anim.frames.set(numberOf(k), readFrame(anim, k, joints, sink));
   const missingCount = anim.frameCount - frames.length;
   if (missingCount > 0) {
     const first: number[] = [];
