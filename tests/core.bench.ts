@@ -40,31 +40,29 @@ const TYPED = [
   ['1 MB', sized(1_000_000)],
 ] as const;
 
-for (const [label, text] of TYPED) {
-  // A digit typed into the last number of a frame near the middle, then deleted, and so on.
-  const at = text.indexOf('\n', text.length >> 1) - 1;
-  const texts = [text, text.slice(0, at) + '1' + text.slice(at)];
-  describe(`typing in the middle of ${label} (${(text.length / 1e6).toFixed(2)} MB, ${text.split('\n').length} lines)`, () => {
-    let doc: AdlDocument = loadAdl(text);
+/** Benches loadAdl going back and forth between two texts, with the previous document (and, if asked, without). */
+function alternating(title: string, texts: readonly [string, string], fresh: boolean) {
+  describe(title, () => {
+    let doc: AdlDocument = loadAdl(texts[0]);
     let i = 0;
     bench('loadAdl(text, previous)', () => {
       doc = loadAdl(texts[++i % 2]!, doc);
       if (doc.refused) throw new Error('the edited file should load');
     }, { time: 2000, warmupIterations: 20 });
-    bench('loadAdl(text) (no previous)', () => {
-      loadAdl(texts[++i % 2]!);
-    }, { time: 1000, warmupIterations: 3 });
+    if (fresh) {
+      bench('loadAdl(text) (no previous)', () => {
+        loadAdl(texts[++i % 2]!);
+      }, { time: 1000, warmupIterations: 3 });
+    }
   });
+}
 
+for (const [label, text] of TYPED) {
+  // A digit typed into the last number of a frame near the middle, then deleted, and so on.
+  const at = text.indexOf('\n', text.length >> 1) - 1;
+  alternating(`typing in the middle of ${label} (${(text.length / 1e6).toFixed(2)} MB, ${text.split('\n').length} lines)`,
+    [text, text.slice(0, at) + '1' + text.slice(at)], true);
   // A drag step: one digit of a frame near the middle changes, the length stays (the frame-only path).
   const digit = text.slice(text.length >> 1).search(/[0-9],/) + (text.length >> 1);
-  const steps = [text, text.slice(0, digit) + (text[digit] === '3' ? '4' : '3') + text.slice(digit + 1)];
-  describe(`a drag step in the middle of ${label}`, () => {
-    let doc: AdlDocument = loadAdl(text);
-    let i = 0;
-    bench('loadAdl(text, previous)', () => {
-      doc = loadAdl(steps[++i % 2]!, doc);
-      if (doc.refused) throw new Error('the edited file should load');
-    }, { time: 2000, warmupIterations: 20 });
-  });
+  alternating(`a drag step in the middle of ${label}`, [text, text.slice(0, digit) + (text[digit] === '3' ? '4' : '3') + text.slice(digit + 1)], false);
 }
