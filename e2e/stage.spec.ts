@@ -4,7 +4,7 @@ import { blendOnto } from '../src/adl/compose.ts';
 import { makeBackdrop } from '../src/stage/composite.ts';
 import { demoText, expectedFrame } from './support/core.ts';
 import {
-  frameCounter, hook, openStudio, pause, pickAnimation, pixel, plainStage, screenshot, setZoom, type Shot,
+  frameCounter, hook, openStudio, pause, pickAnimation, pixel, plainStage, screenshot, setZoom, stage, type Shot,
 } from './support/studio.ts';
 
 /** Mismatches between the screen and the display image if the canvas sits at (x0, y0) in the shot. */
@@ -151,5 +151,12 @@ test('typing that leaves the frame on stage as it was renders nothing; a change 
   await expect.poll(() => hook(page, 'renders')).toBeGreaterThan(renders);
   const shown = await hook(page, 'frame');
   expect(shown!.data).toEqual(Array.from(expectedFrame(moved, { kind: 'skeleton', skeleton: 'SKELETON_STAND' }).data));
+  // The cursor in the line may have selected HEAD (its handle is an overlay, not in the frame):
+  // Escape on the stage clears it; the pointer leaves the text, so no hover tooltip covers the stage.
+  await page.mouse.move(1, 1);
+  await stage(page).focus();
+  await page.keyboard.press('Escape');
+  await expect.poll(() => hook(page, 'ui').then((u) => u.selectedPart)).toBe(null);
+  await expect(page.locator('.cm-tooltip')).toHaveCount(0);
   await expectStageMatches(page, await screenshot(page));
 });
