@@ -112,6 +112,7 @@ if (editor) {
 if (drag) {
   const f = (v) => (v === undefined ? '–' : String(v));
   lines.push('## Drag (Playwright)', '',
+    'Each row is the median of three runs by frame rate (every run\'s rate in brackets).',
     'Observed frames include drops while the page\'s main thread had nothing to do: the software GPU',
     'process, the display compositor and the test runner share the two cores. `after an overrun`',
     'counts drops that followed a frame whose own main-thread work took longer than a frame. The',
@@ -119,8 +120,8 @@ if (drag) {
     'nothing: what it drops is the ceiling of this machine and of scripted input.', '',
     '| run | fps | dropped | after an overrun | while idle | move handled p50 / p95 | frame work p95 / max |',
     '| --- | --- | --- | --- | --- | --- | --- |',
-    ...dragRuns.map(([label, r]) => `| ${label} | ${f(r.fps)} | ${f(r.droppedFrames)} | ${f(r.droppedAfterBusyFrame)} | ${f(r.droppedWhileIdle)} | ${f(r.moveHandledMs?.p50)} / ${f(r.moveHandledMs?.p95)} ms | ${f(r.frameWorkMs?.p95)} / ${f(r.frameWorkMs?.max)} ms |`),
-    ...(drag.control ? [`| control: same path, app idle | ${f(drag.control.fps)} | ${f(drag.control.droppedFrames)} | – | ${f(drag.control.droppedFrames)} | no moves handled | ${f(drag.control.frameWorkMs?.p95)} / ${f(drag.control.frameWorkMs?.max)} ms |`] : []),
+    ...dragRuns.map(([label, r]) => `| ${label} | ${f(r.fps)}${r.runsFps ? ` (runs ${r.runsFps.join(', ')})` : ''} | ${f(r.droppedFrames)} | ${f(r.droppedAfterBusyFrame)} | ${f(r.droppedWhileIdle)} | ${f(r.moveHandledMs?.p50)} / ${f(r.moveHandledMs?.p95)} ms | ${f(r.frameWorkMs?.p95)} / ${f(r.frameWorkMs?.max)} ms |`),
+    ...(drag.control ? [`| control: same path, app idle | ${f(drag.control.fps)}${drag.control.runsFps ? ` (runs ${drag.control.runsFps.join(', ')})` : ''} | ${f(drag.control.droppedFrames)} | – | ${f(drag.control.droppedFrames)} | no moves handled | ${f(drag.control.frameWorkMs?.p95)} / ${f(drag.control.frameWorkMs?.max)} ms |`] : []),
     '', '```json', JSON.stringify(drag, null, 2), '```', '');
 }
 writeFileSync('bench/results.md', lines.join('\n'));

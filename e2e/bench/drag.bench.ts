@@ -1,9 +1,10 @@
 // Drag frame rate: a scripted mouse drag of 120 moves (one frame pixel each, so every move
 // rewrites the text), on the demo and on a 5,000-line file, in the rest pose (the SKELETON entry)
 // and in a frame (its own piece). In the page, a requestAnimationFrame loop records frame times
-// during the drag and listeners on the window around the app's record how long each move took to handle (text
-// edit, re-parse, compose, draw). Writes bench/drag.json. Figures, not pass/fail: the goal is
-// 60 fps with no dropped frames. Run: npx vite build && npx playwright test -c e2e/bench/playwright.config.ts drag
+// during the drag, and listeners on the window around the app's record how long each move took
+// to handle (text edit, re-parse, compose, draw). Each drag runs three times on a fresh page and
+// the median run is kept. Writes bench/drag.json. Figures, not pass/fail: the goal is 60 fps with
+// no dropped frames. Run: npx vite build && npx playwright test -c e2e/bench/playwright.config.ts drag
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';
 import { test, type Page } from '@playwright/test';
@@ -69,7 +70,7 @@ interface Measured {
 }
 
 /** Drags with the real mouse along the path while the page records frames and move handling. */
-async function measureDrag(page: Page, from: readonly [number, number]): Promise<Record<string, unknown>> {
+async function measureDrag(page: Page, from: readonly [number, number]): Promise<Record<string, unknown> & { fps: number }> {
   const points = await Promise.all(path(from).map(([c, r]) => framePixelOnPage(page, c, r)));
   const start = await framePixelOnPage(page, from[0], from[1]);
   await page.evaluate(() => {
@@ -157,26 +158,46 @@ const RUN2: View = { kind: 'animation', animation: 'ANIM_RUN', frame: 2 };
 
 test.use({ permissions: ['clipboard-read', 'clipboard-write'] });
 
+/**
+ * Runs are repeated and the median one (by frame rate) is kept, with every run's rate beside it:
+ * on a shared two-core machine one run can lose a dozen frames to other processes.
+ */
+const REPEATS = 3;
+
+type Run = Record<string, unknown> & { fps: number };
+
+function median(runs: Run[]): Run {
+  const sorted = [...runs].sort((a, b) => a.fps - b.fps);
+  return { ...sorted[Math.floor(sorted.length / 2)]!, runsFps: runs.map((r) => r.fps) };
+}
+
+/** A fresh page on `view`, a short drag undone (warm-up), then the measured drag. */
+async function oneDrag(page: Page, text: string, big: boolean, view: View): Promise<Run> {
+  await setUp(page, big ? text : null, view);
+  const from = pixelOf(text, view, 'HEAD');
+  await page.mouse.move(0, 0);
+  const a = await framePixelOnPage(page, from[0], from[1]);
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 8; i++) {
+    const p = await framePixelOnPage(page, from[0] + i, from[1]);
+    await page.mouse.move(p.x, p.y);
+  }
+  await page.keyboard.press('Escape');
+  await page.mouse.up();
+  const loadBefore = load();
+  const r = await measureDrag(page, from);
+  return { ...r, fps: r.fps as number, loadBefore, loadAfter: load() };
+}
+
 for (const [name, big] of [['demo', false], ['lines5000', true]] as const) {
   test(`drag frame rate on ${big ? 'a 5,000-line file' : 'the demo'}`, async ({ page }) => {
     const text = big ? bigAdl(5000) : demoText();
     const out: Record<string, unknown> = { lines: text.split('\n').length - 1 };
     for (const [label, view] of [['restPose', REST], ['frame', RUN2]] as const) {
-      await setUp(page, big ? text : null, view);
-      const from = pixelOf(text, view, 'HEAD');
-      // Warm-up: a short drag, undone.
-      await page.mouse.move(0, 0);
-      const a = await framePixelOnPage(page, from[0], from[1]);
-      await page.mouse.move(a.x, a.y);
-      await page.mouse.down();
-      for (let i = 1; i <= 8; i++) {
-        const p = await framePixelOnPage(page, from[0] + i, from[1]);
-        await page.mouse.move(p.x, p.y);
-      }
-      await page.keyboard.press('Escape');
-      await page.mouse.up();
-      const loadBefore = load();
-      out[label] = { ...(await measureDrag(page, from)), loadBefore, loadAfter: load() };
+      const runs: Run[] = [];
+      for (let k = 0; k < REPEATS; k++) runs.push(await oneDrag(page, text, big, view));
+      out[label] = median(runs);
     }
     results[name] = out;
     if (big) {
@@ -189,12 +210,16 @@ for (const [name, big] of [['demo', false], ['lines5000', true]] as const) {
 // The control: the same scripted drag over the stage with its canvas hidden, so no move reaches
 // the app. What it drops, this machine and the scripted input drop with nothing to do.
 test('frame rate of the same mouse path when the app does nothing (control)', async ({ page }) => {
-  await setUp(page, null, RUN2);
-  const from = pixelOf(demoText(), RUN2, 'HEAD');
-  await page.locator('.stage-canvas canvas').evaluate((c) => { (c as HTMLElement).style.visibility = 'hidden'; });
-  const loadBefore = load();
-  const r = await measureDrag(page, from);
-  results.control = { fps: r.fps, droppedFrames: r.droppedFrames, longestFrameMs: r.longestFrameMs, frameWorkMs: r.frameWorkMs, movesHandled: r.movesHandled, redraws: r.redraws, loadBefore, loadAfter: load() };
+  const runs: Run[] = [];
+  for (let k = 0; k < REPEATS; k++) {
+    await setUp(page, null, RUN2);
+    const from = pixelOf(demoText(), RUN2, 'HEAD');
+    await page.locator('.stage-canvas canvas').evaluate((c) => { (c as HTMLElement).style.visibility = 'hidden'; });
+    const loadBefore = load();
+    const r = await measureDrag(page, from);
+    runs.push({ fps: r.fps as number, droppedFrames: r.droppedFrames, longestFrameMs: r.longestFrameMs, frameWorkMs: r.frameWorkMs, movesHandled: r.movesHandled, redraws: r.redraws, loadBefore, loadAfter: load() });
+  }
+  results.control = median(runs);
 });
 
 test.afterAll(() => {
