@@ -9,6 +9,13 @@ import type { PropertiesResult } from './properties.ts';
 
 const idOf = (code: string, from: number, to: number) => `${code}@${from}:${to}`;
 
+/** A copy in the same order; forEach allocates nothing per entry, where `new Map(map)` makes a pair for each. */
+function copyMap<K, V>(map: ReadonlyMap<K, V>): Map<K, V> {
+  const out = new Map<K, V>();
+  map.forEach((v, k) => out.set(k, v));
+  return out;
+}
+
 /**
  * The document for `text` when it differs from `previous.text` only inside one frame's value,
  * with the same length; null when the edit may reach anything else (loadAdl then reads the
@@ -49,8 +56,8 @@ export function frameValueEdit(text: string, previous: AdlDocument, props: Prope
   const gone = new Set(oldMemo.reports.map((r) => idOf(r.code, r.from + o.shift, r.to + o.shift)));
   const kept = gone.size ? previous.diagnostics.filter((d) => !gone.has(idOf(d.code, d.from, d.to))) : previous.diagnostics;
   const diagnostics: Diagnostic[] = sink.list.length || gone.size ? sortDiagnostics([...kept, ...sink.list]) : previous.diagnostics;
-  const table = new Map(m.table).set(key, next);
-  const animations = new Map(m.animations).set(anim.name, { ...anim, frames: new Map(anim.frames).set(info.n, frame) });
+  const table = copyMap(m.table).set(key, next);
+  const animations = copyMap(m.animations).set(anim.name, { ...anim, frames: copyMap(anim.frames).set(info.n, frame) });
   return {
     text, props, model: { ...m, table, animations }, diagnostics,
     refused: diagnostics.some((d) => d.severity === 'error'),
