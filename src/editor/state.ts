@@ -47,7 +47,8 @@ export function docText(doc: Text): string {
     // A transaction extender (the lint marks) rebuilds the transaction, and with it an equal
     // document: comparing shared lines is cheaper than joining them, and the same string object
     // lets parseAdl's cache answer by identity.
-    s = last && last.doc.length === doc.length && last.doc.eq(doc) ? last.text : doc.toString();
+    // join() makes one flat string, where toString() builds a rope that the first read flattens.
+    s = last && last.doc.length === doc.length && last.doc.eq(doc) ? last.text : doc.toJSON().join('\n');
     texts.set(doc, s);
   }
   last = { doc, text: s };
