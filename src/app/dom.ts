@@ -57,6 +57,11 @@ export function setProp<T extends object, K extends keyof T>(el: T, key: K, valu
   if (el[key] !== value) el[key] = value;
 }
 
+/** Paints an RGBA image into a canvas of its own size (the canvas is sized by the caller). */
+export function putPixels(canvas: HTMLCanvasElement, image: { width: number; height: number; data: Uint8Array }): void {
+  canvas.getContext('2d')?.putImageData(new ImageData(new Uint8ClampedArray(image.data), image.width, image.height), 0, 0);
+}
+
 /** setAttribute, only when the value changes (see setProp). */
 export function setAttr(el: Element, name: string, value: string): void {
   if (el.getAttribute(name) !== value) el.setAttribute(name, value);

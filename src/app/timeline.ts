@@ -5,7 +5,7 @@ import { frameSeconds } from '../adl/layout.ts';
 import type { Studio } from '../editor/state.ts';
 import { SPEEDS } from '../stage/playback.ts';
 import type { Commands } from './commands.ts';
-import { h, icon, ICONS, setAttr, setProp } from './dom.ts';
+import { h, icon, ICONS, putPixels, setAttr, setProp } from './dom.ts';
 import { composeForDisplay } from './frames.ts';
 import { viewOptions, viewValue, withFrame, type Resolved } from './selection.ts';
 import { mountOnion } from './toolbar.ts';
@@ -108,7 +108,7 @@ export function mountTimeline(el: HTMLElement, ui: Ui, commands: Commands, onPic
       const canvases = thumbs.map((b) => b.querySelector('canvas')!);
       const pictures = canvases.map((_, i) => compose(i + 1));
       if (pictures.every((c, i) => c && c.display.width === canvases[i]!.width && c.display.height === canvases[i]!.height)) {
-        pictures.forEach((c, i) => canvases[i]!.getContext('2d')?.putImageData(new ImageData(new Uint8ClampedArray(c!.display.data), c!.display.width, c!.display.height), 0, 0));
+        pictures.forEach((c, i) => putPixels(canvases[i]!, c!.display));
         return;
       }
     }
@@ -124,8 +124,7 @@ export function mountTimeline(el: HTMLElement, ui: Ui, commands: Commands, onPic
         const scale = c.display.height <= THUMB_HEIGHT ? Math.max(1, Math.floor(THUMB_HEIGHT / c.display.height)) : THUMB_HEIGHT / c.display.height;
         canvas.style.width = `${c.display.width * scale}px`;
         canvas.style.height = `${c.display.height * scale}px`;
-        const ctx = canvas.getContext('2d');
-        ctx?.putImageData(new ImageData(new Uint8ClampedArray(c.display.data), c.display.width, c.display.height), 0, 0);
+        putPixels(canvas, c.display);
       }
       const current = view.kind === 'animation' ? view.frame === n : true;
       // Named by its number only, so "Frame" labels exactly one element (the counter).

@@ -5,7 +5,7 @@ import type { Studio } from '../../editor/state.ts';
 import { baseName } from '../../io/files.ts';
 import { partRows, type PartRow } from '../../io/parts.ts';
 import { EQUIPMENT_SLOTS, slotsInModel, type EquipmentSlot } from '../../io/preview.ts';
-import { h, setProp } from '../dom.ts';
+import { h, putPixels, setProp } from '../dom.ts';
 import { partStates } from './assets.ts';
 import type { FilesContext } from './context.ts';
 import { PART_DROP_ATTR, SLOT_DROP_ATTR } from './drop.ts';
@@ -23,8 +23,7 @@ function drawThumb(canvas: HTMLCanvasElement, image: RgbaImage | undefined): voi
   canvas.classList.remove('empty');
   canvas.width = image.width;
   canvas.height = image.height;
-  const ctx = canvas.getContext('2d');
-  if (ctx) ctx.putImageData(new ImageData(new Uint8ClampedArray(image.data), image.width, image.height), 0, 0);
+  putPixels(canvas, image);
   const fit = Math.min(THUMB / image.width, THUMB / image.height);
   const scale = fit >= 1 ? Math.floor(fit) : fit;
   // CSSOM, not a style attribute: allowed under the strict style-src policy.
