@@ -65,7 +65,7 @@ export class StageRenderer {
     fewBatchTextures(renderer);
     const stage = new StageRenderer(renderer);
     // A restored context starts blank: the next draw must render.
-    (renderer as unknown as { runners?: { contextChange?: { add(item: object): void } } }).runners?.contextChange?.add({ contextChange: () => { stage.shown = null; } });
+    onContextChange(renderer, () => { stage.shown = null; });
     stage.dpr = dpr;
     stage.root.scale.set(1 / dpr);
     return stage;
@@ -218,12 +218,17 @@ function sameImage(a: RgbaImage, b: RgbaImage): boolean {
  * Set before the first render, which builds the batcher; again after a lost context is restored.
  */
 function fewBatchTextures(renderer: Renderer): void {
-  const r = renderer as unknown as { limits?: { maxBatchableTextures?: number }; runners?: { contextChange?: { add(item: object): void } } };
+  const r = renderer as unknown as { limits?: { maxBatchableTextures?: number } };
   const apply = () => {
     if (r.limits && typeof r.limits.maxBatchableTextures === 'number') r.limits.maxBatchableTextures = Math.min(2, r.limits.maxBatchableTextures);
   };
   apply();
-  r.runners?.contextChange?.add({ contextChange: apply });
+  onContextChange(renderer, apply);
+}
+
+/** Calls `fn` after each (re)created GL context, once the renderer's own systems have seen it. */
+function onContextChange(renderer: Renderer, fn: () => void): void {
+  (renderer as unknown as { runners?: { contextChange?: { add(item: object): void } } }).runners?.contextChange?.add({ contextChange: fn });
 }
 
 /**
