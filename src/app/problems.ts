@@ -27,19 +27,21 @@ export function mountProblems(el: HTMLElement, editor: () => EditorView) {
   return (diagnostics: readonly Diagnostic[], lineOf: (pos: number) => number) => {
     if (diagnostics === shown) return;
     shown = diagnostics;
-    // A drag or a keystroke elsewhere keeps the same problems at the same lines: keep the list.
-    const key = diagnostics.slice(0, LIMIT + 1).map((d) => `${d.severity}|${lineOf(d.from)}|${d.code}|${d.message}`).join('\n');
-    if (key === shownKey) return;
-    shownKey = key;
     const errors = diagnostics.filter((d) => d.severity === 'error').length;
     const warnings = diagnostics.filter((d) => d.severity === 'warning').length;
     const infos = diagnostics.length - errors - warnings;
+    const listed = diagnostics.slice(0, LIMIT);
+    const lines = listed.map((d) => lineOf(d.from));
+    // A drag or a keystroke elsewhere keeps the same counts and problems at the same lines: keep the list.
+    const key = `${errors}|${warnings}|${infos}\n` + listed.map((d, i) => `${d.severity}|${lines[i]}|${d.code}|${d.message}`).join('\n');
+    if (key === shownKey) return;
+    shownKey = key;
     setProp(count, 'textContent', diagnostics.length === 0 ? 'none'
       : [errors && `${errors} error${errors > 1 ? 's' : ''}`, warnings && `${warnings} warning${warnings > 1 ? 's' : ''}`, infos && `${infos} info`]
         .filter(Boolean).join(' · '));
     setProp(count, 'className', `count ${errors ? 'has-error' : warnings ? 'has-warning' : ''}`);
-    const items = diagnostics.slice(0, LIMIT).map((d, i) => {
-      const line = lineOf(d.from);
+    const items = listed.map((d, i) => {
+      const line = lines[i]!;
       const id = `problem-${i}`;
       // A short name (where and how bad); the message is its description.
       const b = h('button', {
