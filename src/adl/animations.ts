@@ -1,5 +1,5 @@
 // Animations and the skeletons they name (ADL-ENGINE.md §3). What an animation's own value says
-// is kept on its entry's core; the references between keys are resolved for each document.
+// is kept on its entry's core; the references between keys are resolved for each loaded text.
 import { Recorder, type DiagnosticSink } from './diagnostics.ts';
 import { coreOf, shiftOf, type AnimMemo, type EntryCore } from './entry.ts';
 import { firstWithPrefix, readFrames, type FrameScan } from './frame-scan.ts';

@@ -44,10 +44,9 @@ let last: { doc: Text; text: string } | null = null;
 export function docText(doc: Text): string {
   let s = texts.get(doc);
   if (s === undefined) {
-    // A transaction extender (the lint marks) rebuilds the transaction, and with it an equal
-    // document: comparing shared lines is cheaper than joining them, and the same string object
-    // lets parseAdl's cache answer by identity.
-    // join() makes one flat string, where toString() builds a rope that the first read flattens.
+    // The lint extender rebuilds the transaction, and with it an equal document: comparing shared
+    // lines is cheaper than joining them, and the same string lets parseAdl's cache answer by
+    // identity. join() makes one flat string, where toString() builds a rope read later.
     s = last && last.doc.length === doc.length && last.doc.eq(doc) ? last.text : doc.toJSON().join('\n');
     texts.set(doc, s);
   }
