@@ -164,4 +164,25 @@ describe('docText', () => {
     expect(docText(c)).toBe('C=1\nB=2');
     expect(docText(a)).toBe('A=1\nB=2');
   });
+
+  it('builds a changed text from the old text and the changes, as a join would', async () => {
+    const { EditorState } = await import('@codemirror/state');
+    const { docText } = await import('../src/editor/state.ts');
+    const fc = (await import('fast-check')).default;
+    const piece = fc.stringMatching(/^[A-Z_=;,0-9 \n×é]{0,12}$/);
+    fc.assert(fc.property(fc.array(piece, { minLength: 1, maxLength: 6 }), fc.array(fc.tuple(fc.nat(), fc.nat(), piece), { minLength: 1, maxLength: 4 }), (lines, edits) => {
+      const start = EditorState.create({ doc: lines.join('\n') });
+      const before = docText(start.doc);
+      const len = start.doc.length;
+      // Non-overlapping changes in document order, as one transaction.
+      const spots = edits.map(([a, b, insert]) => ({ from: a % (len + 1), to: Math.min(len, (a % (len + 1)) + (b % 4)), insert }))
+        .sort((x, y) => x.from - y.from)
+        .filter((c, i, all) => i === 0 || c.from >= all[i - 1]!.to);
+      const tr = start.update({ changes: spots });
+      const text = docText(tr.newDoc, tr);
+      expect(text).toBe(tr.newDoc.toString());
+      expect(before).toBe(start.doc.toString());
+    }), { numRuns: 300 });
+  });
 });
+

@@ -66,7 +66,7 @@ const diagnosticsInTransaction = EditorState.transactionExtender.of((tr) => {
   if (!tr.docChanged && !assetsChanged) return null;
   let assets = tr.startState.field(assetsField);
   for (const e of tr.effects) if (e.is(setAssets)) assets = e.value;
-  const doc = parseAdl(docText(tr.newDoc));
+  const doc = parseAdl(docText(tr.newDoc, tr));
   const studio = deriveStudio(doc, assets);
   return { effects: setDiagnosticsEffect.of(toLintDiagnostics(tr.newDoc.length, doc, studio.diagnostics, assets)) };
 });

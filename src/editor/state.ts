@@ -1,6 +1,6 @@
 // The ADL model lives in the editor state: derived from the text on every change, so the text
 // stays the single source of truth and undo covers everything that edits it.
-import { StateEffect, StateField, type EditorState, type Text } from '@codemirror/state';
+import { StateEffect, StateField, type ChangeSet, type EditorState, type Text } from '@codemirror/state';
 import {
   loadAdl, partImageDiagnostics, sortDiagnostics, type AdlDocument, type Diagnostic, type PartImageStatus, type RgbaImage,
 } from '../adl/index.ts';
@@ -37,21 +37,42 @@ export const assetsField = StateField.define<AssetSet>({
 const texts = new WeakMap<Text, string>();
 let last: { doc: Text; text: string } | null = null;
 
+/** What a transaction changed, for building its new text from the old one. */
+export interface TextChange {
+  startState: { doc: Text };
+  changes: ChangeSet;
+}
+
 /**
- * The document as one string, joined once per document version: the lint extender, the model
- * field, the unsaved mark and autosave all ask for it on every keystroke.
+ * The document as one string, built once per document version: the lint extender, the model
+ * field, the unsaved mark and autosave all ask for it on every keystroke. Given the transaction,
+ * the old text with the changes spliced in (a copy, where joining 5,000 lines walks them all).
  */
-export function docText(doc: Text): string {
+export function docText(doc: Text, from?: TextChange): string {
   let s = texts.get(doc);
   if (s === undefined) {
+    const before = from && texts.get(from.startState.doc);
     // The lint extender rebuilds the transaction, and with it an equal document: comparing shared
-    // lines is cheaper than joining them, and the same string lets parseAdl's cache answer by
-    // identity. join() makes one flat string, where toString() builds a rope read later.
-    s = last && last.doc.length === doc.length && last.doc.eq(doc) ? last.text : doc.toJSON().join('\n');
+    // lines is cheap, and the same string lets parseAdl's cache answer by identity.
+    if (last && last.doc.length === doc.length && last.doc.eq(doc)) s = last.text;
+    else if (before !== undefined && from!.changes.length === before.length) s = spliced(before, from!.changes);
+    else s = doc.toJSON().join('\n');
     texts.set(doc, s);
   }
   last = { doc, text: s };
   return s;
+}
+
+/** `text` with the changes applied (positions count a line break as one character, as here). */
+function spliced(text: string, changes: ChangeSet): string {
+  const parts: string[] = [];
+  let at = 0;
+  changes.iterChanges((fromA, toA, _fromB, _toB, inserted) => {
+    parts.push(text.slice(at, fromA), inserted.toJSON().join('\n'));
+    at = toA;
+  });
+  parts.push(text.slice(at));
+  return parts.join('');
 }
 
 let cachedText: string | null = null;
@@ -68,7 +89,7 @@ export function parseAdl(text: string): AdlDocument {
 /** The core's reading of the current text. */
 export const adlField = StateField.define<AdlDocument>({
   create: (state) => parseAdl(docText(state.doc)),
-  update: (value, tr) => (tr.docChanged ? parseAdl(docText(tr.newDoc)) : value),
+  update: (value, tr) => (tr.docChanged ? parseAdl(docText(tr.newDoc, tr)) : value),
 });
 
 /** Everything the editor, stage and panels need, derived from the text and the images. */
