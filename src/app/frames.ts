@@ -69,6 +69,27 @@ function ghosts(model: AdlModel, view: View, images: PartImages, count: number, 
   return out;
 }
 
+const imageIds = new WeakMap<RgbaImage, number>();
+let nextImageId = 0;
+
+/**
+ * What composeFrame's picture of a view depends on: the frame's size and each part's image and
+ * place in paint order. Equal keys give equal pictures, so a drag in one frame repaints one thumbnail.
+ */
+export function pictureKey(model: AdlModel, view: View, images: PartImages): string {
+  const layout = layoutFrame(model, view);
+  if (!layout) return 'none';
+  let key = `${layout.frameWidth}x${layout.frameHeight}`;
+  for (const j of layout.joints) {
+    const image = j.part ? images.get(j.part.name) : undefined;
+    if (!image) continue;
+    let id = imageIds.get(image);
+    if (id === undefined) imageIds.set(image, (id = nextImageId++));
+    key += `;${id}@${j.left},${j.top}`;
+  }
+  return key;
+}
+
 /** Composes a view for display; null when the model cannot build it. */
 export function composeForDisplay(
   model: AdlModel, view: View, images: PartImages, backdrop: BackdropOptions,

@@ -6,7 +6,7 @@ import type { Studio } from '../editor/state.ts';
 import { SPEEDS } from '../stage/playback.ts';
 import type { Commands } from './commands.ts';
 import { h, icon, ICONS, putPixels, setAttr, setProp } from './dom.ts';
-import { composeForDisplay } from './frames.ts';
+import { composeForDisplay, pictureKey } from './frames.ts';
 import { viewOptions, viewValue, withFrame, type Resolved } from './selection.ts';
 import { mountOnion } from './toolbar.ts';
 import type { Ui, UiState } from './ui.ts';
@@ -89,6 +89,8 @@ export function mountTimeline(el: HTMLElement, ui: Ui, commands: Commands, onPic
 
   /** What the strip's elements depend on: while it stays the same, only the pictures are repainted. */
   let stripShape = '';
+  /** Per thumbnail, what its picture was drawn from (pictureKey and the display options). */
+  let pictureKeys: string[] = [];
 
   function drawStrip(studio: Studio, s: UiState, res: Resolved) {
     const view = res.view;
@@ -102,16 +104,20 @@ export function mountTimeline(el: HTMLElement, ui: Ui, commands: Commands, onPic
     const count = Math.min(res.count, MAX_THUMBS);
     const compose = (n: number) => composeForDisplay(model, withFrame(view, n), studio.partImages, { checker: s.checker, headroom: false, cell: 4 }, { flip: s.flip, onion: null, count: res.count });
     const shape = `${viewValue(view)}|${res.count}|${model.frameWidth}x${model.frameHeight}`;
+    const keys = Array.from({ length: count }, (_, i) => `${s.checker}|${s.flip}|${pictureKey(model, withFrame(view, i + 1), studio.partImages)}`);
     if (shape === stripShape && thumbs.length === count) {
       // Repainted in place (a drag changes the pictures on every move): no new elements, so the
-      // page needs no new style or layout for them. A picture of another size rebuilds the strip.
+      // page needs no new style or layout for them; only pictures whose key changed are composed.
+      // A picture of another size rebuilds the strip.
       const canvases = thumbs.map((b) => b.querySelector('canvas')!);
-      const pictures = canvases.map((_, i) => compose(i + 1));
-      if (pictures.every((c, i) => c && c.display.width === canvases[i]!.width && c.display.height === canvases[i]!.height)) {
-        pictures.forEach((c, i) => putPixels(canvases[i]!, c!.display));
+      const stale = keys.flatMap((k, i) => (k === pictureKeys[i] ? [] : [{ canvas: canvases[i]!, c: compose(i + 1) }]));
+      if (stale.every(({ canvas, c }) => c && c.display.width === canvas.width && c.display.height === canvas.height)) {
+        for (const { canvas, c } of stale) putPixels(canvas, c!.display);
+        pictureKeys = keys;
         return;
       }
     }
+    pictureKeys = keys;
     stripShape = shape;
     thumbs.length = 0;
     const items: HTMLElement[] = [];
