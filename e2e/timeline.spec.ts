@@ -45,7 +45,7 @@ test('thumbnails show every frame as composed, after a drag in one frame, a rest
   await showFrame(page, 'ANIM_RUN', 2);
   const text = demoText();
   const ui = await hook(page, 'ui');
-  let o = { checker: ui.checker, flip: ui.flip };
+  let o = { checker: ui.checker === true, flip: ui.flip === true };
   await expectThumbnails(page, text, o);
 
   // A drag in frame 2 changes frame 2's picture only; the strip shows it (and the others as before).
