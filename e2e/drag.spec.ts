@@ -284,3 +284,36 @@ test('a joint without a part (HELD_ITEM) is grabbed by its handle when the Joint
   await clickPixel(page, at);
   await expect(selectedPart(page)).not.toHaveText('HELD_ITEM');
 });
+
+test('while a drag is held the editor\'s root skips the selection read; after it, clicking the text places the cursor as before', async ({ page }) => {
+  await start(page);
+  const text = demoText();
+  // The text had focus first: the browser's selection is inside the editor when the drag begins.
+  await editorContent(page).locator('.cm-line', { hasText: 'EXTENSION=' }).locator('span').first().click();
+  const domSelection = () => page.evaluate(() => {
+    const root = document.querySelector('.editor-host')!.shadowRoot as ShadowRoot & { getSelection(): Selection };
+    const s = root.getSelection();
+    return { type: s.type, inEditor: !!s.anchorNode && !!root.querySelector('.cm-content')!.contains(s.anchorNode) };
+  });
+  expect(await domSelection()).toEqual({ type: 'Caret', inEditor: true });
+  await pickAnimation(page, 'Rest pose: SKELETON_STAND');
+  const from = pixelOf(text, REST, 'HEAD');
+  await dragPixels(page, from, by(from, 1, 0), { release: false });
+  await expectText(page, swap(text, 'HEAD 0,17', 'HEAD 1,17'));
+  expect(await domSelection()).toEqual({ type: 'None', inEditor: false });
+  await page.mouse.up();
+  const moved = swap(text, 'HEAD 0,17', 'HEAD 1,17');
+  await expectText(page, moved);
+  // Released: the real selection again, and a click in the text puts the cursor where clicked.
+  expect((await domSelection()).type).not.toBe('None');
+  // On the first letters of the key of the line shown (the selected joint's): a line is as wide as
+  // the longest, so its middle may be off the pane, and lines scrolled away are still in the DOM.
+  const line = editorContent(page).locator('.cm-line', { hasText: 'SKELETON_STAND=' });
+  await line.locator('span').first().click({ position: { x: 3, y: 5 } });
+  const lineStart = moved.indexOf('SKELETON_STAND=');
+  await expect.poll(async () => {
+    const { anchor, head } = await hook(page, 'selection');
+    return anchor === head && head >= lineStart && head <= lineStart + 2;
+  }).toBe(true);
+  expect(await domSelection()).toEqual({ type: 'Caret', inEditor: true });
+});

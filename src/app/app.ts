@@ -1,7 +1,7 @@
 // Wiring: the editor (text → model), the stage, the panels and the commands. Text changes and UI
 // changes both end in refresh(), which redraws the stage synchronously and updates the panels.
 import { EditorView, type ViewUpdate } from '@codemirror/view';
-import { editorExtensions, setAssets, studioField, studioOf, type AssetSet } from '../editor/index.ts';
+import { dragActive, editorExtensions, editorShadowRoot, setAssets, studioField, studioOf, type AssetSet } from '../editor/index.ts';
 import { entryAt, entryKind, frameAnimation } from '../editor/context.ts';
 import { loadDemo, type Demo } from '../io/demo.ts';
 import { NEW_TEMPLATE } from '../io/templates.ts';
@@ -171,7 +171,8 @@ export async function startApp(parent: HTMLElement): Promise<void> {
     assets = { images: loaded.images, unreadable: loaded.unreadable, ready: true };
     setProp(shell.fileName, 'textContent', loaded.path.split('/').pop()!);
   }
-  const shadow = shell.editorHost.attachShadow({ mode: 'open' });
+  // A drag on the stage is under way: the text has no focus and the pointer is the stage's.
+  const shadow = editorShadowRoot(shell.editorHost, () => editor?.state.field(dragActive, false) === true && !editor.hasFocus);
   const mount = document.createElement('div');
   mount.className = 'cm-mount';
   mount.style.height = '100%';

@@ -17,6 +17,8 @@ import { adlLint } from './lint.ts';
 import { studioState } from './state.ts';
 import { adlTheme } from './theme.ts';
 
+export { dragActive } from './drag-history.ts';
+export { editorShadowRoot } from './root.ts';
 export { adlField, assetsField, setAssets, studioField, studioOf, EMPTY_ASSETS, type AssetSet, type Studio } from './state.ts';
 
 export interface EditorOptions {
