@@ -6,7 +6,7 @@ import { composeFrame, decodeImage, loadAdl, type RgbaImage } from '../src/adl/i
 import { registerActions } from '../src/app/actions.ts';
 import { Commands } from '../src/app/commands.ts';
 import { composeForDisplay, geometryOf } from '../src/app/frames.ts';
-import { defaultView, resolveView, viewOptions } from '../src/app/selection.ts';
+import { defaultView, resolveView, sameViews, viewOptions } from '../src/app/selection.ts';
 import { createStore } from '../src/app/store.ts';
 import { createUi } from '../src/app/ui.ts';
 import { isSafeAssetPath } from '../src/io/demo.ts';
@@ -38,6 +38,16 @@ describe('the demo and the template', () => {
 describe('view selection', () => {
   it('lists each animation, then each skeleton\'s rest pose', () => {
     expect(viewOptions(doc.model).map((o) => o.label)).toEqual(['ANIM_IDLE', 'ANIM_WALK', 'ANIM_RUN', 'Rest pose: SKELETON_STAND']);
+  });
+  it('tells when a text keeps the same list of views, without building it', () => {
+    const opts = viewOptions(doc.model);
+    expect(sameViews(loadAdl(DEMO.replace('HEAD 0,17', 'HEAD 1,17')).model, opts)).toBe(true);
+    expect(sameViews(loadAdl(DEMO.replace(/ANIM_RUN/g, 'ANIM_DASH')).model, opts)).toBe(false);
+    expect(sameViews(loadAdl(DEMO.replace(/SKELETON_STAND/g, 'SKELETON_REST')).model, opts)).toBe(false);
+    expect(sameViews(loadAdl(DEMO + '\nSKELETON_B=HEAD 0,1\n').model, opts)).toBe(false);
+    expect(sameViews(loadAdl(DEMO + '\nANIM_X=DELAY 1;ROW 9;SKELETON SKELETON_STAND\nANIM_X_1=\n').model, opts)).toBe(false);
+    expect(sameViews(doc.model, [])).toBe(false);
+    expect(sameViews(loadAdl('').model, [])).toBe(true);
   });
   it('opens on the running character', () => {
     expect(defaultView(doc.model)).toEqual({ kind: 'animation', animation: 'ANIM_RUN', frame: 1 });

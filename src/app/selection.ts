@@ -32,6 +32,21 @@ export function viewOptions(model: AdlModel): ViewOption[] {
   return out;
 }
 
+/** Whether viewOptions(model) would give these options again (compared without building them). */
+export function sameViews(model: AdlModel, options: readonly ViewOption[]): boolean {
+  if (options.length !== model.animations.size + model.skeletons.size) return false;
+  let i = 0;
+  for (const a of model.animations.values()) {
+    const v = options[i++]!.view;
+    if (v.kind !== 'animation' || v.animation !== a.name) return false;
+  }
+  for (const name of model.skeletons.keys()) {
+    const v = options[i++]!.view;
+    if (v.kind !== 'skeleton' || v.skeleton !== name) return false;
+  }
+  return true;
+}
+
 /** Where the editor opens: a running character if there is one, else the first animation. */
 export function defaultView(model: AdlModel, prefer = ['ANIM_RUN', 'ANIM_WALK', 'ANIM_IDLE']): View | null {
   const names = [...model.animations.values()].filter((a) => a.frameCount > 0).map((a) => a.name);

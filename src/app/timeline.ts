@@ -7,7 +7,7 @@ import { SPEEDS } from '../stage/playback.ts';
 import type { Commands } from './commands.ts';
 import { h, icon, ICONS, putPixels, setAttr, setProp } from './dom.ts';
 import { composeForDisplay, pictureKey } from './frames.ts';
-import { viewOptions, viewValue, withFrame, type Resolved } from './selection.ts';
+import { sameViews, viewOptions, viewValue, withFrame, type Resolved, type ViewOption } from './selection.ts';
 import { mountOnion } from './toolbar.ts';
 import type { Ui, UiState } from './ui.ts';
 
@@ -61,12 +61,17 @@ export function mountTimeline(el: HTMLElement, ui: Ui, commands: Commands, onPic
   let stripJob = 0;
   const thumbs: HTMLButtonElement[] = [];
 
+  let opts: ViewOption[] = [];
+  let shown: ViewOption[] | null = null;
+
   function fillOptions(model: AdlModel, s: UiState, res: Resolved) {
-    const opts = viewOptions(model);
+    // Built again only when the names changed: most keystrokes and every drag move keep them.
+    if (!sameViews(model, opts)) opts = viewOptions(model);
     const picked = s.picked ? viewValue(s.picked) : '';
     const missing = picked !== '' && !opts.some((o) => o.value === picked);
-    const key = opts.map((o) => o.value).join('|') + (missing ? `|!${picked}` : '');
-    if (key !== optionsKey) {
+    const key = missing ? `!${picked}` : '';
+    if (opts !== shown || key !== optionsKey) {
+      shown = opts;
       optionsKey = key;
       select.replaceChildren(...opts.map((o) => h('option', { value: o.value, text: o.label })));
       if (missing) select.append(h('option', { value: picked, disabled: true, text: `${res.title} (not in the file)` }));
