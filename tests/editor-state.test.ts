@@ -184,5 +184,28 @@ describe('docText', () => {
       expect(before).toBe(start.doc.toString());
     }), { numRuns: 300 });
   });
+
+  it('keeps a long text exactly (lone surrogates included) and stores a two-byte ASCII paste one byte per character', async () => {
+    const { EditorState } = await import('@codemirror/state');
+    const { serialize } = await import('node:v8');
+    const { docText } = await import('../src/editor/state.ts');
+    // v8.serialize tags a one-byte string '"' and a two-byte one 'c'.
+    const width = (s: string) => (String.fromCharCode(serialize(s)[2]!) === '"' ? 1 : 2);
+    const ascii = 'ANIM_RUN_1=HEAD 1,-1;ALL 0,1\n'.repeat(400);
+    const wide = (ascii + '\u0100').slice(0, -1).split('\n').join('\n');
+    expect(width(wide)).toBe(2);
+    const start = EditorState.create({ doc: 'A=1' });
+    docText(start.doc);
+    const pasted = start.update({ changes: { from: 0, to: 3, insert: wide } });
+    const text = docText(pasted.newDoc, pasted);
+    expect(text).toBe(ascii);
+    expect(width(text)).toBe(1);
+    const odd = ascii + 'X=\ud800 \udfff ж 😀\n';
+    const fresh = EditorState.create({ doc: odd }).doc;
+    expect(docText(fresh)).toBe(odd);
+    const tr = EditorState.create({ doc: 'B=2' }).update({ changes: { from: 0, insert: odd } });
+    docText(tr.startState.doc);
+    expect(docText(tr.newDoc, tr)).toBe(odd + 'B=2');
+  });
 });
 

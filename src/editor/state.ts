@@ -56,11 +56,21 @@ export function docText(doc: Text, from?: TextChange): string {
     // lines is cheap, and the same string lets parseAdl's cache answer by identity.
     if (last && last.doc.length === doc.length && last.doc.eq(doc)) s = last.text;
     else if (before !== undefined && from!.changes.length === before.length) s = spliced(before, from!.changes);
-    else s = doc.toJSON().join('\n');
+    else s = narrow(doc.toJSON().join('\n'));
     texts.set(doc, s);
   }
   last = { doc, text: s };
   return s;
+}
+
+/**
+ * The same text, one byte per character where it can be. V8 keeps the width a string was made
+ * with, and a pasted text comes two bytes wide even when it is plain ASCII: every text spliced
+ * from it (one per drag move) would be twice the size. JSON gives back exactly the string it was
+ * given (lone surrogates included), and V8's parser makes it narrow when it can.
+ */
+function narrow(text: string): string {
+  return text.length < 4096 ? text : (JSON.parse(JSON.stringify(text)) as string);
 }
 
 /** `text` with the changes applied (positions count a line break as one character, as here). */
@@ -68,7 +78,7 @@ function spliced(text: string, changes: ChangeSet): string {
   const parts: string[] = [];
   let at = 0;
   changes.iterChanges((fromA, toA, _fromB, _toB, inserted) => {
-    parts.push(text.slice(at, fromA), inserted.toJSON().join('\n'));
+    parts.push(text.slice(at, fromA), narrow(inserted.toJSON().join('\n')));
     at = toA;
   });
   parts.push(text.slice(at));
