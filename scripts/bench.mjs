@@ -18,10 +18,21 @@ function run(cmd, cmdArgs, env = {}) {
   }
 }
 
+/**
+ * Waits (at most 90 s) for the 1-minute load average to fall below 1.5: the Vitest benches and
+ * the build just kept both cores busy, and frame rates measured right after them read that load.
+ */
+async function settle() {
+  const until = Date.now() + 90000;
+  while (os.loadavg()[0] >= 1.5 && Date.now() < until) await new Promise((r) => setTimeout(r, 5000));
+  console.log(`bench: load average ${os.loadavg().map((l) => l.toFixed(2)).join(', ')} before the browser runs`);
+}
+
 if (!args.has('--report-only')) {
   run('npx', ['vitest', 'bench', '--run', '--outputJson', 'bench/vitest.json']);
   if (!args.has('--skip-browser')) {
     run('npx', ['vite', 'build', '--outDir', 'dist-bench', '--emptyOutDir']);
+    await settle();
     run('npx', ['playwright', 'test', '-c', 'e2e/bench/playwright.config.ts'], { E2E_DIST: 'dist-bench', E2E_PORT: '4190' });
   }
 }

@@ -11,7 +11,7 @@ import { test, type Page } from '@playwright/test';
 import type { View } from '../../src/adl/index.ts';
 import { demoText } from '../support/core.ts';
 import { pasteText, pixelOf, showFrame } from '../support/drag.ts';
-import { framePixelOnPage, hook, openStudio, pause, pickAnimation, setZoom } from '../support/studio.ts';
+import { framePixelOnPage, hook, openStudio, pause, pickAnimation, setZoom, swReady } from '../support/studio.ts';
 
 const MOVES = 120;
 /** A frame at 60 Hz; a gap longer than 1.5 of these is a dropped frame. */
@@ -146,6 +146,7 @@ async function measureDrag(page: Page, from: readonly [number, number]): Promise
 
 async function setUp(page: Page, text: string | null, view: View) {
   await openStudio(page);
+  await swReady(page);
   await pause(page);
   if (text) await pasteText(page, text);
   await setZoom(page, 4);

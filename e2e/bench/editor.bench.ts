@@ -5,7 +5,7 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { test, type Page } from '@playwright/test';
 import { demoText } from '../support/core.ts';
-import { editorContent, hook, openStudio, pause } from '../support/studio.ts';
+import { editorContent, hook, openStudio, pause, swReady } from '../support/studio.ts';
 
 const results: Record<string, unknown> = { date: new Date().toISOString(), machine: `${process.platform} ${process.arch}, Chromium (software GL)` };
 
@@ -82,6 +82,7 @@ test('startup: first drawn frame and JavaScript loaded at start', async ({ brows
 
 test('keystroke to stage on the demo', async ({ page }) => {
   await openStudio(page);
+  await swReady(page);
   await pause(page);
   await editorContent(page).locator('.cm-line', { hasText: 'ANIM_IDLE_2=WISP 0,1;TAIL 0,1' }).click();
   await page.keyboard.press('End');
@@ -95,6 +96,7 @@ test('keystroke to stage on a 5,000-line file', async ({ page, context }) => {
   const text = bigAdl(5000);
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   await openStudio(page);
+  await swReady(page);
   await pause(page);
   await editorContent(page).click();
   // Pasted, as a user would bring a big file in (typing 200 KB would take minutes).

@@ -28,6 +28,15 @@ export async function openStudio(page: Page): Promise<Opened> {
   return { problems };
 }
 
+/**
+ * Waits for the service worker to be active: on a first visit it precaches the whole app, which
+ * a figure measured meanwhile would count (benchmarks measure the app, not its installation).
+ */
+export async function swReady(page: Page): Promise<void> {
+  // It claims the page once its precache is written (build/offline.ts).
+  await page.waitForFunction(() => !('serviceWorker' in navigator) || navigator.serviceWorker.controller !== null, undefined, { timeout: 30000 });
+}
+
 /** Calls one read-only function of the app's test hook (window.__adlStudio). */
 export function hook<K extends keyof StudioHook>(page: Page, name: K): Promise<ReturnType<StudioHook[K]>> {
   return page.evaluate((n) => (window.__adlStudio as unknown as Record<string, () => unknown>)[n]!(), name) as Promise<ReturnType<StudioHook[K]>>;
