@@ -59,7 +59,18 @@ function path(from: readonly [number, number]): [number, number][] {
   return out;
 }
 
+/** A long animation frame (Chrome's LoAF entry, 50 ms or more), with what ran in it. */
+interface LongFrame {
+  ms: number;
+  blockingMs: number;
+  /** From the frame's start to its rendering, and to its style and layout. */
+  renderAtMs: number;
+  layoutAtMs: number;
+  scripts: string[];
+}
+
 interface Measured {
+  long: LongFrame[];
   frames: number[];
   /** Per frame, the main thread's work for it: the move's handling, callbacks and rendering. */
   busy: number[];
@@ -75,7 +86,21 @@ async function measureDrag(page: Page, from: readonly [number, number]): Promise
   const start = await framePixelOnPage(page, from[0], from[1]);
   await page.evaluate(() => {
     const w = window as unknown as { __drag: Measured & { on: boolean; last: number } };
-    w.__drag = { frames: [], busy: [], handled: [], latency: [], texts: 0, on: true, last: window.__adlStudio!.draws() };
+    w.__drag = { long: [], frames: [], busy: [], handled: [], latency: [], texts: 0, on: true, last: window.__adlStudio!.draws() };
+    // What the browser saw in a frame of 50 ms or more: scripts (by function) and when it rendered.
+    type Loaf = PerformanceEntry & { blockingDuration: number; renderStart: number; styleAndLayoutStart: number; scripts: (PerformanceEntry & { invoker: string; sourceFunctionName: string })[] };
+    if (PerformanceObserver.supportedEntryTypes.includes('long-animation-frame')) {
+      new PerformanceObserver((list) => {
+        if (!w.__drag.on) return;
+        for (const e of list.getEntries() as Loaf[]) {
+          const at = (t: number) => Math.round((t > 0 ? t - e.startTime : 0) * 10) / 10;
+          w.__drag.long.push({
+            ms: Math.round(e.duration), blockingMs: Math.round(e.blockingDuration), renderAtMs: at(e.renderStart), layoutAtMs: at(e.styleAndLayoutStart),
+            scripts: e.scripts.map((x) => `${x.invoker} ${x.sourceFunctionName || ''} ${Math.round(x.duration)} ms`.trim()),
+          });
+        }
+      }).observe({ type: 'long-animation-frame', buffered: false });
+    }
     // A message posted from a frame's callback arrives once the frame is rendered (style, layout,
     // paint, commit): from the move's handler (or the callback) to then is the frame's main-thread work.
     const channel = new MessageChannel();
@@ -116,7 +141,7 @@ async function measureDrag(page: Page, from: readonly [number, number]): Promise
   const m = await page.evaluate(() => {
     const w = window as unknown as { __drag: Measured & { on: boolean } };
     w.__drag.on = false;
-    return { frames: w.__drag.frames, busy: w.__drag.busy, handled: w.__drag.handled, latency: w.__drag.latency, texts: w.__drag.texts };
+    return { long: w.__drag.long, frames: w.__drag.frames, busy: w.__drag.busy, handled: w.__drag.handled, latency: w.__drag.latency, texts: w.__drag.texts };
   });
   const after = await hook(page, 'history');
   const gaps = m.frames.slice(1).map((t, i) => t - m.frames[i]!);
@@ -136,6 +161,7 @@ async function measureDrag(page: Page, from: readonly [number, number]): Promise
     longestFrameMs: Math.round(Math.max(...gaps) * 10) / 10,
     frameMs: stats(gaps),
     moveHandledMs: stats(m.handled),
+    longFrames: [...m.long].sort((a, b) => b.ms - a.ms).slice(0, 3),
     slowestMoves: m.handled.map((ms, i) => ({ move: i, ms: Math.round(ms * 10) / 10 })).sort((a, b) => b.ms - a.ms).slice(0, 3),
     moveLatencyMs: stats(m.latency),
     movesHandled: m.handled.length,
