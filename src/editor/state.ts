@@ -38,7 +38,7 @@ const texts = new WeakMap<Text, string>();
 let last: { doc: Text; text: string } | null = null;
 
 /** What a transaction changed, for building its new text from the old one. */
-export interface TextChange {
+export interface DocUpdate {
   startState: { doc: Text };
   changes: ChangeSet;
 }
@@ -48,7 +48,7 @@ export interface TextChange {
  * field, the unsaved mark and autosave all ask for it on every keystroke. Given the transaction,
  * the old text with the changes spliced in (a copy, where joining 5,000 lines walks them all).
  */
-export function docText(doc: Text, from?: TextChange): string {
+export function docText(doc: Text, from?: DocUpdate): string {
   let s = texts.get(doc);
   if (s === undefined) {
     const before = from && texts.get(from.startState.doc);
