@@ -1,7 +1,8 @@
 // Lex + model + diagnostics (loadAdl) on generated valid files of 10 KB, 1 MB and 10 MB
 // (animations × 24 frames × 20 joints). Goal: 1 MB well under 50 ms, cost linear in size.
 // Then typing: loadAdl given the previous document after a one-character edit in the middle of a
-// 5,000-line file (500 animations × 8 frames × 3 joints) and of the 1 MB file. Goal: a few ms.
+// 5,000-line file (500 animations × 8 frames × 3 joints) and of the 1 MB file, and drag steps (a
+// digit of a frame, of the skeleton) there. Goal: a few ms.
 //   npx vitest bench --run tests/core.bench.ts
 import { bench, describe } from 'vitest';
 import { loadAdl, parseProperties, type AdlDocument } from '../src/adl/index.ts';
@@ -65,4 +66,8 @@ for (const [label, text] of TYPED) {
   // A drag step: one digit of a frame near the middle changes, the length stays (the frame-only path).
   const digit = text.slice(text.length >> 1).search(/[0-9],/) + (text.length >> 1);
   alternating(`a drag step in the middle of ${label}`, [text, text.slice(0, digit) + (text[digit] === '3' ? '4' : '3') + text.slice(digit + 1)], false);
+  // A rest-pose drag step: one digit of the skeleton changes (the skeleton-only path).
+  const line = text.search(/^SKELETON[A-Z_]*=/m);
+  const joint = text.slice(line).search(/[0-9],/) + line;
+  alternating(`a rest-pose drag step in ${label}`, [text, text.slice(0, joint) + (text[joint] === '3' ? '4' : '3') + text.slice(joint + 1)], false);
 }

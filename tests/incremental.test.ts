@@ -186,9 +186,9 @@ const overwrite: fc.Arbitrary<Overwrite> = fc.record({
   chars: fc.array(fc.constantFrom(...OVERWRITE_CHARS), { minLength: 1, maxLength: 3 }).map((cs) => cs.join('')),
 });
 
-/** Overwrites characters inside the value of one frame line (ANIM_X_N=…), keeping the length. */
-function overwriteFrame(t: string, w: Overwrite): string {
-  const lines = [...t.matchAll(/^ANIM_[A-Z]+_[0-9]+=([^\r\n]+)$/gm)];
+/** Overwrites characters inside the value of one frame line (ANIM_X_N=…), or of a skeleton's, keeping the length. */
+function overwriteFrame(t: string, w: Overwrite, lineRe = /^ANIM_[A-Z]+_[0-9]+=([^\r\n]+)$/gm): string {
+  const lines = [...t.matchAll(lineRe)];
   if (lines.length === 0) return t;
   const line = lines[w.frame % lines.length]!;
   const valueFrom = line.index! + line[0].length - line[1]!.length;
@@ -197,19 +197,38 @@ function overwriteFrame(t: string, w: Overwrite): string {
   return t.slice(0, i) + w.chars.slice(0, len) + t.slice(i + len);
 }
 
-function checkOverwrites(start: string, steps: (Overwrite | Edit)[]) {
+const SKELETON_LINE = /^SKELETON[A-Z_]*=([^\r\n]+)$/gim;
+
+/** A rest-pose drag step: one digit of a skeleton's numbers becomes another. */
+type Digit = { line: number; at: number; to: number };
+const digit: fc.Arbitrary<Digit> = fc.record({ line: fc.nat(), at: fc.nat(), to: fc.integer({ min: 0, max: 9 }) });
+
+function overwriteDigit(t: string, d: Digit): string {
+  const lines = [...t.matchAll(SKELETON_LINE)];
+  if (lines.length === 0) return t;
+  const line = lines[d.line % lines.length]!;
+  const valueFrom = line.index! + line[0].length - line[1]!.length;
+  const digits = [...line[1]!.matchAll(/[0-9]/g)].map((m) => valueFrom + m.index!);
+  if (digits.length === 0) return t;
+  const i = digits[d.at % digits.length]!;
+  return t.slice(0, i) + String(d.to) + t.slice(i + 1);
+}
+
+function checkOverwrites(start: string, steps: (Overwrite | Digit | Edit)[]) {
   let prev = loadAdl(start);
   let text = start;
   for (const step of steps) {
-    text = 'chars' in step ? overwriteFrame(text, step) : apply(text, step);
+    // Overwrites land in a frame, or (one in three) in a skeleton: the rest pose's drag.
+    text = 'chars' in step ? overwriteFrame(text, step, step.frame % 3 === 2 ? SKELETON_LINE : undefined)
+      : 'to' in step ? overwriteDigit(text, step) : apply(text, step);
     const incremental = loadAdl(text, prev);
     expect(snapshot(incremental)).toEqual(snapshot(loadAdl(text)));
     prev = incremental;
   }
 }
 
-describe('loadAdl(text, previous) after same-length edits of frame values', () => {
-  const steps = fc.array(fc.oneof({ weight: 4, arbitrary: overwrite }, { weight: 1, arbitrary: edit }), { minLength: 1, maxLength: 6 });
+describe('loadAdl(text, previous) after same-length edits of frame and skeleton values', () => {
+  const steps = fc.array(fc.oneof({ weight: 4, arbitrary: overwrite }, { weight: 2, arbitrary: digit }, { weight: 1, arbitrary: edit }), { minLength: 1, maxLength: 6 });
 
   it('is loadAdl(text): valid generated files, the game\'s samples, damaged files', () => {
     const starts = [...sampleNames().map(sample), VALID, bigAdl(3, 4, 5)];
@@ -228,9 +247,26 @@ describe('loadAdl(text, previous) after same-length edits of frame values', () =
     expect(next.model.animations.get('ANIM_S')).toBe(doc.model.animations.get('ANIM_S'));
     expect(next.model.animations.get('ANIM_T')).not.toBe(doc.model.animations.get('ANIM_T'));
     expect(snapshot(next)).toEqual(snapshot(loadAdl(edited)));
-    // A change of length, an edit of a key or of a skeleton takes the whole model again.
+    // A change of length takes the whole model again.
     const longer = text.slice(0, digit) + '12' + text.slice(digit + 1);
     expect(loadAdl(longer, doc).model.skeletons).not.toBe(doc.model.skeletons);
+  });
+
+  it('reads only that skeleton again when one of its numbers changes (a rest-pose drag step)', () => {
+    const text = bigAdl(40, 24, 20);
+    const doc = loadAdl(text);
+    const line = text.search(/^SKELETON[A-Z_]*=/m);
+    const digit = text.slice(line).search(/[0-9],/) + line;
+    const edited = text.slice(0, digit) + (text[digit] === '3' ? '4' : '3') + text.slice(digit + 1);
+    const next = loadAdl(edited, doc);
+    expect(next.model.animations).toBe(doc.model.animations);
+    expect(next.model.parts).toBe(doc.model.parts);
+    expect(next.diagnostics).toBe(doc.diagnostics);
+    expect(next.model.skeletons).not.toBe(doc.model.skeletons);
+    expect(snapshot(next)).toEqual(snapshot(loadAdl(edited)));
+    // A joint renamed is read in full.
+    const renamed = text.slice(0, line) + text.slice(line).replace(/=([A-Z])/, (_, c: string) => `=${c === 'Q' ? 'R' : 'Q'}`);
+    expect(loadAdl(renamed, doc).model.animations).not.toBe(doc.model.animations);
   });
 });
 

@@ -1,10 +1,12 @@
-// The common edit of a drag, a nudge or a digit typed over: one frame's value changes and no
-// offset moves. Its frame alone is read again; everything else in the model is the previous one's.
+// The common edits of a drag, a nudge or a digit typed over: one frame's value, or one used
+// skeleton's joint positions, changes and no offset moves. Only that entry is read again;
+// everything else in the model is the previous one's.
 import { hasSkeletonPiece } from './animations.ts';
 import { DiagnosticSink, sortDiagnostics, type Diagnostic } from './diagnostics.ts';
-import { keyedOf, type Entry } from './entry.ts';
+import { keyedOf, type Entry, type Keyed } from './entry.ts';
 import { jointsOf, readFrame } from './frame-scan.ts';
-import type { AdlDocument } from './model.ts';
+import { RESERVED_KEYS, type AdlDocument, type KeyedEntry, type Skeleton } from './model.ts';
+import type { Piece } from './pieces.ts';
 import type { PropertiesResult } from './properties.ts';
 
 const idOf = (code: string, from: number, to: number) => `${code}@${from}:${to}`;
@@ -16,12 +18,8 @@ function copyMap<K, V>(map: ReadonlyMap<K, V>): Map<K, V> {
   return out;
 }
 
-/**
- * The document for `text` when it differs from `previous.text` only inside one frame's value,
- * with the same length; null when the edit may reach anything else (loadAdl then reads the
- * whole model). Observably the same as a fresh load (tests/incremental.test.ts).
- */
-export function frameValueEdit(text: string, previous: AdlDocument, props: PropertiesResult): AdlDocument | null {
+/** The one entry an edit of the same length changed (new and old), when it kept its key and has no lexer error. */
+function changedEntry(text: string, previous: AdlDocument, props: PropertiesResult): { e: Entry; o: Entry; keyed: KeyedEntry } | null {
   if (text.length !== previous.text.length) return null;
   const olds = previous.props.entries as Entry[], news = props.entries as Entry[];
   const m = previous.model;
@@ -36,14 +34,33 @@ export function frameValueEdit(text: string, previous: AdlDocument, props: Prope
   if (at < 0) return null;
   const e = news[at]!, o = olds[at]!;
   if (e.core.key !== o.core.key || e.core.errors || o.core.errors) return null;
+  const keyed = m.table.get(o.core.upperKey);
+  return keyed && keyed.entry === o ? { e, o, keyed } : null;
+}
+
+/**
+ * The document for `text` when it differs from `previous.text` only inside one frame's value or
+ * one used skeleton's numbers, with the same length; null when the edit may reach anything else
+ * (loadAdl then reads the whole model). Observably the same as a fresh load (tests/incremental.test.ts).
+ */
+export function valueEdit(text: string, previous: AdlDocument, props: PropertiesResult): AdlDocument | null {
+  const changed = changedEntry(text, previous, props);
+  if (!changed) return null;
+  const key = changed.o.core.upperKey;
+  // A key read as more than one thing (an animation, a skeleton, a reserved key, a frame) is left to the full load.
+  if (hasSkeletonPiece(changed.e.core.value) || hasSkeletonPiece(changed.o.core.value) || previous.model.animations.has(key)) return null;
+  return frameValueEdit(text, previous, props, changed) ?? skeletonValueEdit(text, previous, props, changed);
+}
+
+/** A frame's value: that frame is checked again against its skeleton. */
+function frameValueEdit(text: string, previous: AdlDocument, props: PropertiesResult, { e, o }: { e: Entry; o: Entry }): AdlDocument | null {
+  const m = previous.model;
   const key = o.core.upperKey;
-  const keyed = m.table.get(key);
   const info = o.core.scan;
-  if (!keyed || keyed.entry !== o || !info || info.kind !== 'number' || !info.frame) return null;
+  if (!info || info.kind !== 'number' || !info.frame) return null;
   const anim = m.animations.get(info.anim);
   if (!anim || anim.frames.get(info.n)?.entry !== o) return null;
-  // A frame key that is also read as something else (an animation, a skeleton) is left to the full load.
-  if (m.animations.has(key) || m.skeletons.has(key) || key.startsWith('SKELETON') || hasSkeletonPiece(e.core.value)) return null;
+  if (m.skeletons.has(key) || key.startsWith('SKELETON')) return null;
   const joints = jointsOf(m, anim);
   const oldMemo = o.core.frame;
   if (!oldMemo || oldMemo.context !== joints.context) return null;
@@ -62,4 +79,35 @@ export function frameValueEdit(text: string, previous: AdlDocument, props: Prope
     text, props, model: { ...m, table, animations }, diagnostics,
     refused: diagnostics.some((d) => d.severity === 'error'),
   };
+}
+
+/** Every piece a joint the loader accepts without a word: NAME x,y, numbers in range, nothing after. */
+const plainJoint = (p: Piece) => p.kind === 'ivec2' && !Number.isNaN(p.x) && !Number.isNaN(p.y) && !/\s/.test(p.name) && !p.restSpan;
+
+/**
+ * A used skeleton's numbers: the same joints, by name and place, at other positions. Every check
+ * of a skeleton looks at its names only (or at pieces that are not plain joints, excluded here), so
+ * the diagnostics stay as they are, and so do the frames (checked against the joint names).
+ */
+function skeletonValueEdit(text: string, previous: AdlDocument, props: PropertiesResult, { e, o, keyed }: { e: Entry; o: Entry; keyed: KeyedEntry }): AdlDocument | null {
+  const m = previous.model;
+  const key = o.core.upperKey;
+  const skeleton = m.skeletons.get(key);
+  if (!skeleton || !skeleton.used || skeleton.entry !== o || o.core.scan?.kind !== 'none' || (RESERVED_KEYS as readonly string[]).includes(key)) return null;
+  // Only the value's text changed: the key, the separator and the line stay where they were.
+  if (e.keySpan.from !== o.keySpan.from || e.valueSpan.from !== o.valueSpan.from || e.valueSpan.to !== o.valueSpan.to) return null;
+  const before = keyed.pieces;
+  const next: Keyed = keyedOf(e);
+  const after = next.pieces;
+  if (after.length !== before.length || !before.every(plainJoint) || !after.every(plainJoint)) return null;
+  for (let i = 0; i < after.length; i++) {
+    const a = after[i]!, b = before[i]!;
+    if (a.name !== b.name || a.nameSpan.from !== b.nameSpan.from) return null;
+  }
+  e.core.scan = o.core.scan;
+  e.core.anim = false;
+  const moved: Skeleton = { ...skeleton, entry: e, joints: after.map((p) => ({ name: p.name.toUpperCase(), x: p.x, y: p.y, piece: p })) };
+  const table = copyMap(m.table).set(key, next);
+  const skeletons = copyMap(m.skeletons).set(key, moved);
+  return { text, props, model: { ...m, table, skeletons }, diagnostics: previous.diagnostics, refused: previous.refused };
 }

@@ -8,7 +8,7 @@ import { parseProperties, type PropEntry, type PropertiesResult } from './proper
 import type { Span } from './span.ts';
 import { checkVectorPiece, printable } from './vectors.ts';
 import { crossChecks } from './crosschecks.ts';
-import { frameValueEdit } from './frame-edit.ts';
+import { valueEdit } from './frame-edit.ts';
 import { scanFrameKeys } from './frame-scan.ts';
 
 /**
@@ -20,7 +20,7 @@ import { scanFrameKeys } from './frame-scan.ts';
 export function loadAdl(text: string, previous?: AdlDocument): AdlDocument {
   if (previous && previous.text === text) return previous;
   const props = previous ? reparseProperties(text, previous.text, previous.props) : parseProperties(text);
-  const fast = previous ? frameValueEdit(text, previous, props) : null;
+  const fast = previous ? valueEdit(text, previous, props) : null;
   if (fast) return fast;
   const sink = new DiagnosticSink();
   for (const e of props.errors) sink.add(e.code, e.span, e.message);
