@@ -57,6 +57,8 @@ function snapshot(doc: AdlDocument) {
     properties: inspectProperties(doc),
     model: [m.spritesheet, m.extension, m.sizeW, m.sizeH, m.originX, m.frameWidth, m.frameHeight, m.rows, m.cols],
     table: [...m.table].map(([k, t]) => [k, t.key, indexOf(t.entry), t.pieces.map(piece)]),
+    // Lookups agree with iteration (the table may be layered over the previous one's).
+    tableLookups: [...m.table].every(([k, t]) => m.table.get(k) === t && m.table.has(k)) && m.table.size === [...m.table.keys()].length,
     parts: m.parts.map((p) => [p.name, p.anchorX, p.anchorY, p.file, piece(p.piece)]),
     partByName: [...m.partByName].map(([k, p]) => [k, m.parts.indexOf(p)]),
     skeletons: [...m.skeletons].map(([k, s]) => [k, s.name, indexOf(s.entry), s.used,

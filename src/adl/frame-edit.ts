@@ -6,6 +6,7 @@ import { DiagnosticSink, sortDiagnostics, type Diagnostic } from './diagnostics.
 import { keyedOf, type Entry, type Keyed } from './entry.ts';
 import { jointsOf, readFrame } from './frame-scan.ts';
 import { RESERVED_KEYS, type AdlDocument, type KeyedEntry, type Skeleton } from './model.ts';
+import { withEntry } from './overlay-map.ts';
 import type { Piece } from './pieces.ts';
 import type { PropertiesResult } from './properties.ts';
 
@@ -73,7 +74,7 @@ function frameValueEdit(text: string, previous: AdlDocument, props: PropertiesRe
   const gone = new Set(oldMemo.reports.map((r) => idOf(r.code, r.from + o.shift, r.to + o.shift)));
   const kept = gone.size ? previous.diagnostics.filter((d) => !gone.has(idOf(d.code, d.from, d.to))) : previous.diagnostics;
   const diagnostics: Diagnostic[] = sink.list.length || gone.size ? sortDiagnostics([...kept, ...sink.list]) : previous.diagnostics;
-  const table = copyMap(m.table).set(key, next);
+  const table = withEntry(m.table, key, next);
   const animations = copyMap(m.animations).set(anim.name, { ...anim, frames: copyMap(anim.frames).set(info.n, frame) });
   return {
     text, props, model: { ...m, table, animations }, diagnostics,
@@ -107,7 +108,7 @@ function skeletonValueEdit(text: string, previous: AdlDocument, props: Propertie
   e.core.scan = o.core.scan;
   e.core.anim = false;
   const moved: Skeleton = { ...skeleton, entry: e, joints: after.map((p) => ({ name: p.name.toUpperCase(), x: p.x, y: p.y, piece: p })) };
-  const table = copyMap(m.table).set(key, next);
+  const table = withEntry(m.table, key, next);
   const skeletons = copyMap(m.skeletons).set(key, moved);
   return { text, props, model: { ...m, table, skeletons }, diagnostics: previous.diagnostics, refused: previous.refused };
 }

@@ -1,0 +1,41 @@
+// withEntry: a map with one value replaced reads exactly like a copy with set(), layer on layer.
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { withEntry } from '../src/adl/overlay-map.ts';
+
+/** Everything a reader can see of a map. */
+function seen(m: ReadonlyMap<string, number>, probes: string[]) {
+  const each: [string, number][] = [];
+  m.forEach((v, k) => each.push([k, v]));
+  return {
+    size: m.size, entries: [...m], spread: [...m.entries()], keys: [...m.keys()], values: [...m.values()], each,
+    gets: probes.map((k) => [m.get(k), m.has(k)]), copy: [...new Map(m)],
+  };
+}
+
+describe('withEntry', () => {
+  it('matches a copy with set() after any sequence of replacements, in order and by lookup', () => {
+    const key = fc.constantFrom('A', 'B', 'C', 'D', 'E', 'F', 'G', 'H');
+    fc.assert(fc.property(fc.uniqueArray(key, { minLength: 1 }), fc.array(fc.tuple(key, fc.integer()), { maxLength: 30 }), (keys, writes) => {
+      let real = new Map(keys.map((k, i) => [k, i]));
+      let layered: Map<string, number> = new Map(real);
+      for (const [k, v] of writes) {
+        real = new Map(real).set(k, v);
+        layered = withEntry(layered, k, v);
+        expect(seen(layered, ['A', 'E', 'H', 'Z'])).toEqual(seen(real, ['A', 'E', 'H', 'Z']));
+        expect(new Map(layered)).toEqual(real);
+      }
+    }), { numRuns: 300 });
+  });
+
+  it('leaves the map it was made from as it was, and refuses writes', () => {
+    const base = new Map([['A', 1], ['B', 2]]);
+    const next = withEntry(base, 'B', 3);
+    expect([...base]).toEqual([['A', 1], ['B', 2]]);
+    expect([...next]).toEqual([['A', 1], ['B', 3]]);
+    expect(() => next.set('C', 4)).toThrow(TypeError);
+    expect(() => next.delete('A')).toThrow(TypeError);
+    expect(() => next.clear()).toThrow(TypeError);
+    expect(next).toBeInstanceOf(Map);
+  });
+});
