@@ -4,7 +4,7 @@ import { Recorder, type DiagnosticSink } from './diagnostics.ts';
 import { coreOf, shiftOf, type AnimMemo, type EntryCore } from './entry.ts';
 import { firstWithPrefix, readFrames, type FrameScan } from './frame-scan.ts';
 import type { AdlModel, Animation, Joint, KeyedEntry, Skeleton } from './model.ts';
-import { floatToInt } from './pieces.ts';
+import { floatToInt, type Piece } from './pieces.ts';
 import { checkVectorPiece, printable } from './vectors.ts';
 
 const ANIM_NAME = /^ANIM_[A-Z]+$/;
@@ -93,6 +93,9 @@ export function readAnimations(model: AdlModel, scan: FrameScan, sink: Diagnosti
   }
 }
 
+/** A skeleton's joint read from its piece (NAME x,y). */
+export const jointOf = (p: Piece): Joint => ({ name: p.name.toUpperCase(), x: p.x, y: p.y, piece: p });
+
 function readSkeletonRef(model: AdlModel, anim: Animation, animKeyed: KeyedEntry, memo: AnimMemo, sink: DiagnosticSink) {
   const name = memo.ref;
   if (name === null) {
@@ -111,7 +114,7 @@ function readSkeletonRef(model: AdlModel, anim: Animation, animKeyed: KeyedEntry
   const skeleton: Skeleton = { name, entry: keyed.entry, joints: [], used: true };
   keyed.pieces.forEach((p, i) => {
     if (!checkVectorPiece(p, i === keyed.pieces.length - 1, () => `skeleton ${printable(keyed.entry.key)}`, sink)) return;
-    skeleton.joints.push({ name: p.name.toUpperCase(), x: p.x, y: p.y, piece: p });
+    skeleton.joints.push(jointOf(p));
   });
   model.skeletons.set(name, skeleton);
 }
@@ -122,7 +125,7 @@ export function readUnusedSkeletons(model: AdlModel) {
     if (!keyed.key.startsWith('SKELETON') || model.skeletons.has(keyed.key) || model.animations.has(keyed.key)) continue;
     const joints: Joint[] = [];
     for (const p of keyed.pieces) {
-      if (p.kind === 'ivec2' && !Number.isNaN(p.x) && !Number.isNaN(p.y)) joints.push({ name: p.name.toUpperCase(), x: p.x, y: p.y, piece: p });
+      if (p.kind === 'ivec2' && !Number.isNaN(p.x) && !Number.isNaN(p.y)) joints.push(jointOf(p));
     }
     if (joints.length > 0) model.skeletons.set(keyed.key, { name: keyed.key, entry: keyed.entry, joints, used: false });
   }

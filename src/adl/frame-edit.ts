@@ -1,7 +1,7 @@
 // The common edits of a drag, a nudge or a digit typed over: one frame's value, or one used
 // skeleton's joint positions, changes and no offset moves. Only that entry is read again;
 // everything else in the model is the previous one's.
-import { hasSkeletonPiece } from './animations.ts';
+import { hasSkeletonPiece, jointOf } from './animations.ts';
 import { DiagnosticSink, sortDiagnostics, type Diagnostic } from './diagnostics.ts';
 import { keyedOf, type Entry, type Keyed } from './entry.ts';
 import { jointsOf, readFrame } from './frame-scan.ts';
@@ -11,13 +11,6 @@ import type { Piece } from './pieces.ts';
 import type { PropertiesResult } from './properties.ts';
 
 const idOf = (code: string, from: number, to: number) => `${code}@${from}:${to}`;
-
-/** A copy in the same order; forEach allocates nothing per entry, where `new Map(map)` makes a pair for each. */
-function copyMap<K, V>(map: ReadonlyMap<K, V>): Map<K, V> {
-  const out = new Map<K, V>();
-  map.forEach((v, k) => out.set(k, v));
-  return out;
-}
 
 /** The one entry an edit of the same length changed (new and old), when it kept its key and has no lexer error. */
 function changedEntry(text: string, previous: AdlDocument, props: PropertiesResult): { e: Entry; o: Entry; keyed: KeyedEntry } | null {
@@ -75,7 +68,7 @@ function frameValueEdit(text: string, previous: AdlDocument, props: PropertiesRe
   const kept = gone.size ? previous.diagnostics.filter((d) => !gone.has(idOf(d.code, d.from, d.to))) : previous.diagnostics;
   const diagnostics: Diagnostic[] = sink.list.length || gone.size ? sortDiagnostics([...kept, ...sink.list]) : previous.diagnostics;
   const table = withEntry(m.table, key, next);
-  const animations = copyMap(m.animations).set(anim.name, { ...anim, frames: copyMap(anim.frames).set(info.n, frame) });
+  const animations = withEntry(m.animations, anim.name, { ...anim, frames: withEntry(anim.frames, info.n, frame) });
   return {
     text, props, model: { ...m, table, animations }, diagnostics,
     refused: diagnostics.some((d) => d.severity === 'error'),
@@ -107,8 +100,8 @@ function skeletonValueEdit(text: string, previous: AdlDocument, props: Propertie
   }
   e.core.scan = o.core.scan;
   e.core.anim = false;
-  const moved: Skeleton = { ...skeleton, entry: e, joints: after.map((p) => ({ name: p.name.toUpperCase(), x: p.x, y: p.y, piece: p })) };
+  const moved: Skeleton = { ...skeleton, entry: e, joints: after.map(jointOf) };
   const table = withEntry(m.table, key, next);
-  const skeletons = copyMap(m.skeletons).set(key, moved);
+  const skeletons = withEntry(m.skeletons, key, moved);
   return { text, props, model: { ...m, table, skeletons }, diagnostics: previous.diagnostics, refused: previous.refused };
 }
