@@ -9,6 +9,7 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';
 import { test, type Page } from '@playwright/test';
 import type { View } from '../../src/adl/index.ts';
+import { bigAdl, stats } from '../support/bench.ts';
 import { demoText } from '../support/core.ts';
 import { pasteText, pixelOf, showFrame } from '../support/drag.ts';
 import { framePixelOnPage, hook, openStudio, pause, pickAnimation, setZoom, swReady } from '../support/studio.ts';
@@ -22,26 +23,6 @@ const results: Record<string, unknown> = {
 };
 /** The 1-minute load average: on a shared machine the figures only mean something next to it. */
 const load = () => Math.round(loadavg()[0]! * 100) / 100;
-
-function stats(ms: number[]) {
-  const s = [...ms].sort((a, b) => a - b);
-  const q = (p: number) => s[Math.min(s.length - 1, Math.floor(p * s.length))]!;
-  const r = (v: number) => Math.round(v * 100) / 100;
-  return { n: s.length, p50: r(q(0.5)), p95: r(q(0.95)), max: r(s[s.length - 1]!), mean: r(s.reduce((a, b) => a + b, 0) / s.length) };
-}
-
-/** A valid ADL of about `lines` lines: the demo plus generated animations of 8 frames each (as editor.bench.ts). */
-function bigAdl(lines: number): string {
-  const out = [demoText().trimEnd()];
-  let n = out[0]!.split('\n').length;
-  for (let a = 0; n < lines; a++) {
-    const name = 'ANIM_' + [a % 26, Math.floor(a / 26) % 26, Math.floor(a / 676) % 26].map((k) => String.fromCharCode(65 + k)).join('');
-    out.push(`${name}=DELAY 0.1;ROW ${a + 4};SKELETON SKELETON_STAND`);
-    for (let f = 1; f <= 8; f++) out.push(`${name}_${f}=LEG_FRONT ${f % 3},0;LEG_BACK -${f % 2},0;ALL 0,${f % 2}`);
-    n += 9;
-  }
-  return out.join('\n') + '\n';
-}
 
 /** Frames missed in a list of gaps between frames. */
 function dropped(gaps: number[]): number {
