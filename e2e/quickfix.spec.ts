@@ -4,7 +4,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { View } from '../src/adl/index.ts';
 import { demoText } from './support/core.ts';
-import { expectStageShows, expectText, pasteText, showFrame, swap } from './support/drag.ts';
+import { dragPixels, expectStageShows, expectText, pasteText, pixelOf, showFrame, swap } from './support/drag.ts';
 import { editorContent, openStudio, pause } from './support/studio.ts';
 
 const demo = demoText();
@@ -95,3 +95,27 @@ for (const c of CASES) {
     expect(problems).toEqual([]);
   });
 }
+
+test('a drag leaves the marks and their gutter markers as they were, and a fix offered before it still applies after it', async ({ page }) => {
+  const { problems } = await openStudio(page);
+  await pause(page);
+  const c = CASES.find((x) => x.name === 'remove the space after ";"')!;
+  await pasteText(page, c.broken);
+  await showFrame(page, 'ANIM_RUN', 2);
+  const marker = page.locator('.cm-gutter-lint .cm-lint-marker-error');
+  await expect(marker).toHaveCount(1);
+  // Marked, so the very element can be found again after the drag.
+  await marker.evaluate((el) => { el.setAttribute('data-before-drag', ''); });
+  const run2: View = { kind: 'animation', animation: 'ANIM_RUN', frame: 2 };
+  const from = pixelOf(c.broken, run2, 'HEAD');
+  await dragPixels(page, from, [from[0] + 2, from[1] - 1]);
+  const dragged = swap(c.broken, 'ANIM_RUN_2=ALL 0,1;HEAD 1,-1;', 'ANIM_RUN_2=ALL 0,1;HEAD 3,0;');
+  await expectText(page, dragged);
+  await expect(page.locator('.cm-gutter-lint .cm-lint-marker-error[data-before-drag]')).toHaveCount(1);
+  await fixByMouse(page, c);
+  const fixed = swap(dragged, 'WISP 0,1; TAIL', 'WISP 0,1;TAIL');
+  await expectText(page, fixed);
+  await showFrame(page, 'ANIM_RUN', 2);
+  await expectStageShows(page, fixed, run2);
+  expect(problems).toEqual([]);
+});

@@ -2,8 +2,9 @@
 // colouring ranges and joint hover, all on a plain EditorState.
 import { readFileSync } from 'node:fs';
 import { CompletionContext, type CompletionResult } from '@codemirror/autocomplete';
-import { forEachDiagnostic } from '@codemirror/lint';
-import { EditorState } from '@codemirror/state';
+import { forEachDiagnostic, type Diagnostic as LintDiagnostic } from '@codemirror/lint';
+import { EditorState, type TransactionSpec } from '@codemirror/state';
+import type { EditorView } from '@codemirror/view';
 import { describe, expect, it } from 'vitest';
 import { adlCompletions } from '../src/editor/complete.ts';
 import { adlDecorations } from '../src/editor/highlight.ts';
@@ -22,6 +23,29 @@ function lintOf(state: EditorState) {
   const out: { from: number; to: number; severity: string; source?: string }[] = [];
   forEachDiagnostic(state, (d, from, to) => out.push({ from, to, severity: d.severity, source: d.source }));
   return out;
+}
+
+const noImages: AssetSet = { images: new Map(), unreadable: new Map(), ready: false };
+
+/** A state whose marks were just made for its text (images known, none loaded). */
+function freshState(doc: string) {
+  return stateOf(doc).update({ effects: setAssets.of(noImages) }).state;
+}
+
+function lintObjects(state: EditorState) {
+  const out: LintDiagnostic[] = [];
+  forEachDiagnostic(state, (d) => out.push(d));
+  return out;
+}
+
+/** A small deterministic generator (mulberry32). */
+function seeded(seed: number) {
+  return () => {
+    seed = (seed + 0x6d2b79f5) | 0;
+    let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
+    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
 }
 
 function complete(doc: string, explicit = false): CompletionResult | null {
@@ -67,6 +91,48 @@ describe('lint marks', () => {
     expect(errors).toEqual([{ from: at, to: at + 1, severity: 'error', source: 'empty-piece' }]);
     state = state.update({ changes: { from: at, to: at + 1 } }).state;
     expect(lintOf(state).filter((d) => d.severity === 'error')).toEqual([]);
+  });
+  it('are kept, not remade, through edits that leave them as they were (a drag move)', () => {
+    const text = DEMO.replace('ANIM_IDLE_2=WISP 0,1;TAIL 0,1', 'ANIM_IDLE_2=WISP 0,1; TAIL 0,1');
+    let state = stateOf(text).update({ effects: setAssets.of(noImages) }).state;
+    const marks = lintObjects(state);
+    expect(marks.map((d) => d.source)).toEqual(['joint-no-bodypart', 'space-after-semicolon']);
+    // Digit overwrites in frames and the rest pose, as drag moves make: the marks stay the very
+    // same objects, where a fresh reading puts them.
+    const rng = seeded(7);
+    for (let i = 0; i < 60; i++) {
+      const doc = state.doc.toString();
+      const digits = [...doc.matchAll(/^(?:ANIM_RUN_\d|SKELETON_STAND)=.*$/gm)].flatMap((line) =>
+        [...line[0].matchAll(/\d/g)].map((m) => line.index + m.index).filter((x) => x > line.index + line[0].indexOf('=')));
+      const at = digits[Math.floor(rng() * digits.length)]!;
+      state = state.update({ changes: { from: at, to: at + 1, insert: String(Math.floor(rng() * 10)) } }).state;
+      expect(lintOf(state)).toEqual(lintOf(freshState(state.doc.toString())));
+    }
+    expect(lintObjects(state)).toEqual(marks);
+    expect(lintObjects(state).every((d, i) => d === marks[i])).toBe(true);
+    // A line added above every mark moves them all: the mapping puts them where a fresh reading does.
+    const shifted = state.update({ changes: { from: 0, insert: '# a new first line\n' } }).state;
+    expect(lintOf(shifted)).toEqual(lintOf(freshState(shifted.doc.toString())));
+    expect(lintObjects(shifted).every((d, i) => d === marks[i])).toBe(true);
+    // An edit reaching a mark (its text, and so its message) makes the marks again.
+    const at = shifted.doc.toString().indexOf('HELD_ITEM');
+    const renamed = shifted.update({ changes: { from: at + 8, to: at + 9, insert: 'X' } }).state;
+    expect(lintOf(renamed)).toEqual(lintOf(freshState(renamed.doc.toString())));
+    expect(lintObjects(renamed).some((d) => marks.includes(d))).toBe(false);
+  });
+  it('offer fixes that still apply after such edits, to the text as it is then', () => {
+    const text = DEMO.replace('ANIM_IDLE_2=WISP 0,1;TAIL 0,1', 'ANIM_IDLE_2=WISP 0,1; TAIL 0,1');
+    let state = stateOf(text).update({ effects: setAssets.of(noImages) }).state;
+    const head = text.indexOf('HEAD', text.indexOf('ANIM_RUN_2=')) + 'HEAD '.length;
+    state = state.update({ changes: { from: head, to: head + 1, insert: '7' } }).state;
+    let fix: { d: LintDiagnostic; from: number; to: number } | null = null;
+    forEachDiagnostic(state, (d, from, to) => { if (d.source === 'space-after-semicolon') fix = { d, from, to }; });
+    const found = fix as { d: LintDiagnostic; from: number; to: number } | null;
+    expect(found?.d.actions?.length).toBeGreaterThan(0);
+    const view = { get state() { return state; }, dispatch: (spec: TransactionSpec) => { state = state.update(spec).state; } };
+    found!.d.actions![0]!.apply(view as unknown as EditorView, found!.from, found!.to);
+    const expected = text.slice(0, head) + '7' + text.slice(head + 1);
+    expect(state.doc.toString()).toBe(expected.replace('WISP 0,1; TAIL', 'WISP 0,1;TAIL'));
   });
   it('show the part-image warnings as soon as the images are known', () => {
     let state = stateOf(DEMO);

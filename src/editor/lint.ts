@@ -2,10 +2,10 @@
 // the very transaction that changed the text (no lint timer, no second dispatch), so they are
 // drawn in the same update as the keystroke.
 import { linter, setDiagnosticsEffect, type Action, type Diagnostic as LintDiagnostic } from '@codemirror/lint';
-import { EditorState, type Extension } from '@codemirror/state';
+import { EditorState, StateEffect, StateField, type ChangeSet, type Extension } from '@codemirror/state';
 import type { AdlDocument, Diagnostic } from '../adl/index.ts';
 import { quickFixes, type ImageSizes } from '../adl/edit/index.ts';
-import { assetsField, deriveStudio, docText, parseAdl, setAssets, type AssetSet } from './state.ts';
+import { assetsField, deriveStudio, docText, parseAdl, setAssets, studioOf, type AssetSet } from './state.ts';
 
 const FIXABLE = new Set<string>([
   'frame-missing', 'reserved-key-case', 'missing-reserved-key', 'empty-piece', 'space-after-semicolon',
@@ -17,17 +17,28 @@ const FIX_LIMIT = 200;
 /** The core's quick fixes as lint actions; each applies as one undoable transaction. */
 function actionsFor(doc: AdlDocument, d: Diagnostic, assets?: AssetSet): Action[] | undefined {
   if (!FIXABLE.has(d.code)) return undefined;
-  const imageSizes = d.code === 'missing-reserved-key' && assets ? jointImageSizes(doc, assets) : undefined;
-  const fixes = quickFixes(doc, d, imageSizes ? { imageSizes } : {});
+  const fixes = fixesFor(doc, d, assets);
   if (fixes.length === 0) return undefined;
   return fixes.map((f) => ({
     name: f.title,
-    apply: (view) => {
-      // Only apply to the text the fix was computed for.
-      if (docText(view.state.doc) !== doc.text) return;
-      view.dispatch({ changes: f.changes, userEvent: 'input.fix', scrollIntoView: true });
+    apply: (view, from, to) => {
+      if (docText(view.state.doc) === doc.text) {
+        view.dispatch({ changes: f.changes, userEvent: 'input.fix', scrollIntoView: true });
+        return;
+      }
+      // The marks outlive edits that leave them as they were (a drag elsewhere): the fix is
+      // worked out again on the text as it is now, for the same problem at the same place.
+      const now = studioOf(view.state);
+      const same = now.diagnostics.find((x) => x.code === d.code && x.from === from && x.to === to);
+      const fix = same && fixesFor(now.doc, same, now.assets).find((g) => g.title === f.title);
+      if (fix) view.dispatch({ changes: fix.changes, userEvent: 'input.fix', scrollIntoView: true });
     },
   }));
+}
+
+function fixesFor(doc: AdlDocument, d: Diagnostic, assets?: AssetSet) {
+  const imageSizes = d.code === 'missing-reserved-key' && assets ? jointImageSizes(doc, assets) : undefined;
+  return quickFixes(doc, d, imageSizes ? { imageSizes } : {});
 }
 
 /**
@@ -57,9 +68,42 @@ export function toLintDiagnostics(len: number, doc: AdlDocument, list: readonly 
   });
 }
 
+/** The core's diagnostics the lint marks were last made from (null before the first). */
+const shownField = StateField.define<readonly Diagnostic[] | null>({
+  create: () => null,
+  update(value, tr) {
+    for (const e of tr.effects) if (e.is(shown)) value = e.value;
+    return value;
+  },
+});
+const shown = StateEffect.define<readonly Diagnostic[]>();
+
+/**
+ * Whether marks made from `before`, mapped through `changes`, are the marks `after` would make:
+ * the same problems, where the mapping puts them, no change reaching a mark's ends (a drag move
+ * rewrites a number and most often changes no diagnostic).
+ */
+function sameMarks(before: readonly Diagnostic[], after: readonly Diagnostic[], changes: ChangeSet): boolean {
+  if (before.length !== after.length) return false;
+  const ranges: number[] = [];
+  changes.iterChangedRanges((fromA, toA) => ranges.push(fromA, toA));
+  const touched = (pos: number) => {
+    for (let i = 0; i < ranges.length; i += 2) if (pos >= ranges[i]! && pos <= ranges[i + 1]!) return true;
+    return false;
+  };
+  for (let i = 0; i < after.length; i++) {
+    const a = after[i]!, b = before[i]!;
+    if (a.code !== b.code || a.severity !== b.severity || a.message !== b.message || touched(b.from) || touched(b.to)) return false;
+    if (changes.mapPos(b.from) !== a.from || changes.mapPos(b.to) !== a.to) return false;
+  }
+  return true;
+}
+
 /**
  * Adds the new text's diagnostics to every transaction that changes the text or the images. The
  * parse is cached by text, so the model field reuses this very reading instead of parsing again.
+ * When they would make the marks already shown, none are sent: remaking them redraws the
+ * gutter's markers, on every move of a drag.
  */
 const diagnosticsInTransaction = EditorState.transactionExtender.of((tr) => {
   const assetsChanged = tr.effects.some((e) => e.is(setAssets));
@@ -68,8 +112,10 @@ const diagnosticsInTransaction = EditorState.transactionExtender.of((tr) => {
   for (const e of tr.effects) if (e.is(setAssets)) assets = e.value;
   const doc = parseAdl(docText(tr.newDoc, tr));
   const studio = deriveStudio(doc, assets);
-  return { effects: setDiagnosticsEffect.of(toLintDiagnostics(tr.newDoc.length, doc, studio.diagnostics, assets)) };
+  const before = tr.startState.field(shownField, false);
+  if (!assetsChanged && before && sameMarks(before, studio.diagnostics, tr.changes)) return null;
+  return { effects: [setDiagnosticsEffect.of(toLintDiagnostics(tr.newDoc.length, doc, studio.diagnostics, assets)), shown.of(studio.diagnostics)] };
 });
 
 /** The lint state (marks, hover, gutter data) without a lint source, fed by the extender. */
-export const adlLint: Extension = [linter(null), diagnosticsInTransaction];
+export const adlLint: Extension = [linter(null), shownField, diagnosticsInTransaction];
