@@ -28,6 +28,30 @@ describe('withEntry', () => {
     }), { numRuns: 300 });
   });
 
+  it('matches a copy with set() when more keys are replaced than a layer holds (the plain copy)', () => {
+    const key = fc.integer({ min: 0, max: 39 }).map((i) => `K${i}`);
+    fc.assert(fc.property(fc.array(fc.tuple(key, fc.integer()), { minLength: 1, maxLength: 80 }), (writes) => {
+      let real = new Map(Array.from({ length: 40 }, (_, i) => [`K${i}`, -i]));
+      let layered: Map<string, number> = new Map(real);
+      for (const [k, v] of writes) {
+        real = new Map(real).set(k, v);
+        layered = withEntry(layered, k, v);
+      }
+      expect(seen(layered, ['K0', 'K7', 'K39', 'Z'])).toEqual(seen(real, ['K0', 'K7', 'K39', 'Z']));
+    }), { numRuns: 200 });
+  });
+
+  it('replaces one key again and again without copying the map (a drag move after move)', () => {
+    const base = new Map(Array.from({ length: 5000 }, (_, i) => [`K${i}`, i]));
+    let m: Map<string, number> = base;
+    for (let i = 0; i < 1000; i++) m = withEntry(m, 'K2500', i);
+    expect(Object.getPrototypeOf(m)).not.toBe(Map.prototype);
+    expect(m.get('K2500')).toBe(999);
+    expect(m.get('K2501')).toBe(2501);
+    expect([...m.values()][2500]).toBe(999);
+    expect(m.size).toBe(5000);
+  });
+
   it('leaves the map it was made from as it was, and refuses writes', () => {
     const base = new Map([['A', 1], ['B', 2]]);
     const next = withEntry(base, 'B', 3);

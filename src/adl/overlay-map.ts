@@ -1,47 +1,49 @@
-// A map that is another map with one key's value replaced, without copying it. A drag step
+// A map that is another map with a few keys' values replaced, without copying it. A drag step
 // changes one entry of a 5,000-entry table on every move, and the copy was a large object that
-// lived until the next full garbage collection. Reads see through to the base; every DEPTH layers
-// the next one is a plain copy, so a read never walks far. Read-only, like every map of a loaded
-// model: set, delete and clear throw.
+// lived until the next full garbage collection. Every layer reads one plain map (the root) and
+// its own few replaced values: a lookup is two, iteration walks the root once, and a layer keeps
+// no older layer alive. Past LIMIT distinct replaced keys the next map is a plain copy. Read-only,
+// like every map of a loaded model: set, delete and clear throw.
 
-const DEPTH = 8;
+const LIMIT = 16;
 
 class OverlayMap<K, V> extends Map<K, V> {
   constructor(
-    private readonly base: ReadonlyMap<K, V>,
-    private readonly key: K,
-    private readonly value: V,
-    readonly depth: number,
+    readonly root: ReadonlyMap<K, V>,
+    readonly replaced: ReadonlyMap<K, V>,
   ) {
     super();
   }
 
   override get size(): number {
-    return this.base.size;
+    return this.root.size;
   }
 
   override get(k: K): V | undefined {
-    return k === this.key ? this.value : this.base.get(k);
+    return this.replaced.has(k) ? this.replaced.get(k) : this.root.get(k);
   }
 
   override has(k: K): boolean {
-    return this.base.has(k);
+    return this.root.has(k);
   }
 
   override forEach(fn: (value: V, key: K, map: Map<K, V>) => void, thisArg?: unknown): void {
-    this.base.forEach((v, k) => fn.call(thisArg, k === this.key ? this.value : v, k, this));
+    const r = this.replaced;
+    this.root.forEach((v, k) => fn.call(thisArg, r.has(k) ? r.get(k)! : v, k, this));
   }
 
   override *entries(): MapIterator<[K, V]> {
-    for (const [k, v] of this.base) yield [k, k === this.key ? this.value : v];
+    const r = this.replaced;
+    for (const [k, v] of this.root) yield [k, r.has(k) ? r.get(k)! : v];
   }
 
-  override *keys(): MapIterator<K> {
-    yield* this.base.keys();
+  override keys(): MapIterator<K> {
+    return this.root.keys();
   }
 
   override *values(): MapIterator<V> {
-    for (const [, v] of this.entries()) yield v;
+    const r = this.replaced;
+    for (const [k, v] of this.root) yield r.has(k) ? r.get(k)! : v;
   }
 
   override [Symbol.iterator](): MapIterator<[K, V]> {
@@ -66,8 +68,11 @@ class OverlayMap<K, V> extends Map<K, V> {
  * have. A key `base` lacks gives a plain copy (it would go last).
  */
 export function withEntry<K, V>(base: ReadonlyMap<K, V>, key: K, value: V): Map<K, V> {
-  const depth = base instanceof OverlayMap ? base.depth + 1 : 1;
-  if (depth < DEPTH && base.has(key) && typeof key === 'string') return new OverlayMap(base, key, value, depth);
+  if (base.has(key) && typeof key === 'string') {
+    if (!(base instanceof OverlayMap)) return new OverlayMap(base, new Map([[key, value]]));
+    const o = base as OverlayMap<K, V>;
+    if (o.replaced.size < LIMIT || o.replaced.has(key)) return new OverlayMap(o.root, new Map(o.replaced).set(key, value));
+  }
   const out = new Map<K, V>();
   base.forEach((v, k) => out.set(k, v));
   return out.set(key, value);
