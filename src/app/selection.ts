@@ -32,19 +32,22 @@ export function viewOptions(model: AdlModel): ViewOption[] {
   return out;
 }
 
-/** Whether viewOptions(model) would give these options again (compared without building them). */
+/**
+ * Whether viewOptions(model) would give these options again (compared without building them, and
+ * with forEach, which walks a layered map without an object per entry: this runs on every drag move).
+ */
 export function sameViews(model: AdlModel, options: readonly ViewOption[]): boolean {
   if (options.length !== model.animations.size + model.skeletons.size) return false;
-  let i = 0;
-  for (const a of model.animations.values()) {
+  let i = 0, same = true;
+  model.animations.forEach((a) => {
     const v = options[i++]!.view;
-    if (v.kind !== 'animation' || v.animation !== a.name) return false;
-  }
-  for (const name of model.skeletons.keys()) {
+    if (v.kind !== 'animation' || v.animation !== a.name) same = false;
+  });
+  model.skeletons.forEach((_, name) => {
     const v = options[i++]!.view;
-    if (v.kind !== 'skeleton' || v.skeleton !== name) return false;
-  }
-  return true;
+    if (v.kind !== 'skeleton' || v.skeleton !== name) same = false;
+  });
+  return same;
 }
 
 /** Where the editor opens: a running character if there is one, else the first animation. */
