@@ -63,7 +63,6 @@ export function reparseProperties(text: string, prevText: string, prev: Properti
   }
   const kept = lo;
   const restart = kept > 0 ? olds[kept - 1]!.readTo : 0;
-  const entries = olds.slice(0, kept);
   const comments = prev.comments.filter((c) => c.from < restart);
   // Old line starts, the reader's last start (after the last entry) included, are where it may resume.
   const tail = olds.length > 0 ? olds[olds.length - 1]!.readTo : 0;
@@ -80,12 +79,25 @@ export function reparseProperties(text: string, prevText: string, prev: Properti
     }
     return false;
   };
-  lex(text, restart, entries, comments, stop, true);
-  if (resumeAt >= 0) {
-    for (let k = j; k < olds.length; k++) {
-      const e = olds[k]!;
-      entries.push(delta === 0 && e.index === entries.length ? e : new Entry(e.core, e.shift + delta, entries.length));
+  const fresh: Entry[] = [];
+  lex(text, restart, fresh, comments, stop, true, kept);
+  let entries: Entry[];
+  if (resumeAt >= 0 && delta === 0 && kept + fresh.length === j) {
+    // As many entries as before and none moved (a drag step): one copy, the re-read ones in place.
+    // Growing an array of 5,000 by pushes allocated it two or three times over.
+    entries = olds.slice();
+    for (let i = 0; i < fresh.length; i++) entries[kept + i] = fresh[i]!;
+  } else {
+    entries = olds.slice(0, kept);
+    for (const e of fresh) entries.push(e);
+    if (resumeAt >= 0) {
+      for (let k = j; k < olds.length; k++) {
+        const e = olds[k]!;
+        entries.push(delta === 0 && e.index === entries.length ? e : new Entry(e.core, e.shift + delta, entries.length));
+      }
     }
+  }
+  if (resumeAt >= 0) {
     for (const c of prev.comments) {
       if (c.from >= resumeAt) comments.push(delta === 0 ? c : { from: c.from + delta, to: c.to + delta });
     }
