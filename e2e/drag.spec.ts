@@ -4,7 +4,8 @@
 // nudge, and an edit an error makes unsafe is refused with a message. After each: the whole text
 // is exactly as expected and the stage shows what the core composes from it.
 import { expect, test, type Page } from '@playwright/test';
-import type { View } from '../src/adl/index.ts';
+import { loadAdl, type View } from '../src/adl/index.ts';
+import { adlDecorations } from '../src/editor/highlight.ts';
 import { demoText } from './support/core.ts';
 import {
   clickPixel, dragPixels, expectStageShows, expectText, pixelOf, selectedPart, showFrame, swap, swapLine, undoSteps, type Pixel,
@@ -316,4 +317,27 @@ test('while a drag is held the editor\'s root skips the selection read; after it
     return anchor === head && head >= lineStart && head <= lineStart + 2;
   }).toBe(true);
   expect(await domSelection()).toEqual({ type: 'Caret', inEditor: true });
+});
+
+test('the editor colours the moved numbers as numbers on every step of a drag, and the lines around as before', async ({ page }) => {
+  const { problems } = await start(page);
+  await showFrame(page, 'ANIM_RUN', 2);
+  const text = demoText();
+  const from = pixelOf(text, frame('ANIM_RUN', 2), 'HEAD');
+  // Held: the colours are checked while the drag is still going.
+  await dragPixels(page, from, by(from, 2, -1), { release: false });
+  const want = swap(text, 'ANIM_RUN_2=ALL 0,1;HEAD 1,-1;', 'ANIM_RUN_2=ALL 0,1;HEAD 3,0;');
+  await expectText(page, want);
+  // Each line's coloured tokens, as the core's reading of the whole new text colours them.
+  const doc = loadAdl(want);
+  for (const start of ['ANIM_RUN=DELAY', 'ANIM_RUN_1=', 'ANIM_RUN_2=', 'ANIM_RUN_3=', 'ANIM_RUN_4=']) {
+    const at = want.indexOf(start), end = want.indexOf('\n', at);
+    const tokens = adlDecorations(doc, at, end).sort((a, b) => a.from - b.from)
+      .map((r) => [String(r.value.spec.class), want.slice(r.from, r.to)]);
+    expect(tokens.length).toBeGreaterThan(5);
+    const line = editorContent(page).locator('.cm-line', { hasText: want.slice(at, end) });
+    await expect.poll(() => line.locator('[class*="cm-adl-"]').evaluateAll((els) => els.map((e) => [e.className, e.textContent]))).toEqual(tokens);
+  }
+  await page.mouse.up();
+  expect(problems).toEqual([]);
 });

@@ -1,8 +1,9 @@
 // Syntax colouring from the core's own reading of the text (not a separate grammar), so a `#`
 // line reached through a continuation is coloured as value, exactly as the game reads it.
-import { RangeSetBuilder, type Range } from '@codemirror/state';
+import { RangeSetBuilder, type ChangeSet, type Range } from '@codemirror/state';
 import { Decoration, ViewPlugin, type DecorationSet, type EditorView, type ViewUpdate } from '@codemirror/view';
 import type { AdlDocument, Piece, Span } from '../adl/index.ts';
+import { Entry } from '../adl/entry.ts';
 import { entryKind, firstEntryFrom, piecesOf, type EntryKind } from './context.ts';
 import { adlField } from './state.ts';
 
@@ -80,10 +81,10 @@ export function adlDecorations(doc: AdlDocument, from: number, to: number): Rang
   return out;
 }
 
-function build(view: EditorView): DecorationSet {
-  const doc = view.state.field(adlField);
+/** The decorations of the given ranges of the text, in order. */
+export function decorationsFor(doc: AdlDocument, visible: readonly { from: number; to: number }[]): DecorationSet {
   const ranges: Range<Decoration>[] = [];
-  for (const { from, to } of view.visibleRanges) ranges.push(...adlDecorations(doc, from, to));
+  for (const { from, to } of visible) ranges.push(...adlDecorations(doc, from, to));
   ranges.sort((a, b) => a.from - b.from || a.to - b.to);
   const builder = new RangeSetBuilder<Decoration>();
   let last = -1, lastTo = -1;
@@ -96,17 +97,63 @@ function build(view: EditorView): DecorationSet {
   return builder.finish();
 }
 
+const sameKeys = (a: ReadonlyMap<string, unknown>, b: ReadonlyMap<string, unknown>) => {
+  if (a === b) return true;
+  if (a.size !== b.size) return false;
+  const ib = b.keys();
+  for (const k of a.keys()) if (ib.next().value !== k) return false;
+  return true;
+};
+
+/** Where a line of `text` begins and ends around [from, to] (any of the reader's line breaks). */
+function linesAround(text: string, from: number, to: number): { from: number; to: number } {
+  const start = Math.max(text.lastIndexOf('\n', from - 1), text.lastIndexOf('\r', from - 1)) + 1;
+  const lf = text.indexOf('\n', to), cr = text.indexOf('\r', to);
+  const end = lf < 0 ? (cr < 0 ? text.length : cr) : cr < 0 ? lf : Math.min(lf, cr);
+  return { from: start, to: end };
+}
+
+/**
+ * The decorations after an edit from those before it: moved through the changes, and made again
+ * only over the lines the edit touched and the entries it re-read (the text elsewhere is the same,
+ * and so is its reading). Null when the edit may colour anything else: entries or comments came or
+ * went, or an animation or skeleton name changed (it decides how keys elsewhere are coloured). A drag move rewrites one number, and
+ * colouring the whole screen again cost as much as the rest of the editor's update.
+ */
+export function patchDecorations(decorations: DecorationSet, before: AdlDocument, after: AdlDocument, changes: ChangeSet): DecorationSet | null {
+  const a = before.props.entries, b = after.props.entries;
+  if (a.length !== b.length || before.props.comments.length !== after.props.comments.length) return null;
+  if (!sameKeys(before.model.animations, after.model.animations) || !sameKeys(before.model.skeletons, after.model.skeletons)) return null;
+  let from = Infinity, to = -1;
+  changes.iterChangedRanges((_fa, _ta, fromB, toB) => {
+    const r = linesAround(after.text, fromB, toB);
+    from = Math.min(from, r.from);
+    to = Math.max(to, r.to);
+  });
+  for (let i = 0; i < b.length; i++) {
+    const x = a[i]!, y = b[i]!;
+    if (x === y || (x instanceof Entry && y instanceof Entry && x.core === y.core)) continue;
+    from = Math.min(from, y.span.from);
+    to = Math.max(to, y.span.to);
+  }
+  if (to < 0) return decorations.map(changes);
+  const inside = (f: number, t: number) => f >= from && t <= to;
+  const add = adlDecorations(after, from, to).filter((r) => inside(r.from, r.to));
+  return decorations.map(changes).update({ filter: (f, t) => !inside(f, t), filterFrom: from, filterTo: to, add, sort: true });
+}
+
 /** Colours only what is on screen, so a 5,000-line file costs no more than a short one. */
 export const adlHighlight = ViewPlugin.fromClass(
   class {
     decorations: DecorationSet;
     constructor(view: EditorView) {
-      this.decorations = build(view);
+      this.decorations = decorationsFor(view.state.field(adlField), view.visibleRanges);
     }
     update(u: ViewUpdate) {
-      if (u.docChanged || u.viewportChanged || u.state.field(adlField) !== u.startState.field(adlField)) {
-        this.decorations = build(u.view);
-      }
+      const doc = u.state.field(adlField), before = u.startState.field(adlField);
+      if (!u.docChanged && !u.viewportChanged && doc === before) return;
+      const patched = u.docChanged && !u.viewportChanged ? patchDecorations(this.decorations, before, doc, u.changes) : null;
+      this.decorations = patched ?? decorationsFor(doc, u.view.visibleRanges);
     }
   },
   { decorations: (v) => v.decorations },
