@@ -2,7 +2,7 @@
 // rewrites the text), on the demo and on a 5,000-line file, in the rest pose (the SKELETON entry)
 // and in a frame (its own piece). In the page, a requestAnimationFrame loop records frame times
 // during the drag, and listeners on the window around the app's record how long each move took
-// to handle (text edit, re-parse, compose, draw). Each drag runs three times on a fresh page and
+// to handle (text edit, re-parse, compose, draw). Each drag runs five times on a fresh page and
 // the median run is kept. Writes bench/drag.json. Figures, not pass/fail: the goal is 60 fps with
 // no dropped frames. Run: npx vite build && npx playwright test -c e2e/bench/playwright.config.ts drag
 import { mkdirSync, writeFileSync } from 'node:fs';
@@ -170,7 +170,7 @@ test.use({ permissions: ['clipboard-read', 'clipboard-write'] });
  * Runs are repeated and the median one (by frame rate) is kept, with every run's rate beside it:
  * on a shared two-core machine one run can lose a dozen frames to other processes.
  */
-const REPEATS = 3;
+const REPEATS = 5;
 
 type Run = Record<string, unknown> & { fps: number };
 
