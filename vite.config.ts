@@ -36,6 +36,8 @@ export default defineConfig({
   base: './',
   plugins: [cspMeta(), offline()],
   build: { target: 'es2022', sourcemap: true },
+  // The stage worker loads PixiJS's renderers on demand, as the page does.
+  worker: { format: 'es' },
   preview: { headers: { 'Content-Security-Policy': CSP } },
   test: {
     include: ['tests/**/*.test.ts'],

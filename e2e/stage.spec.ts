@@ -1,47 +1,11 @@
 // The stage draws exactly what the game composes, crisp at every zoom, for every view picked.
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test } from '@playwright/test';
 import { blendOnto } from '../src/adl/compose.ts';
 import { makeBackdrop } from '../src/stage/composite.ts';
 import { demoText, expectedFrame } from './support/core.ts';
 import {
-  frameCounter, hook, openStudio, pause, pickAnimation, pixel, plainStage, screenshot, setZoom, stage, type Shot,
+  expectStageMatches, frameCounter, hook, openStudio, pause, pickAnimation, plainStage, screenshot, setZoom, stage,
 } from './support/studio.ts';
-
-/** Mismatches between the screen and the display image if the canvas sits at (x0, y0) in the shot. */
-function mismatches(shot: Shot, t: Transform, display: Image, x0: number, y0: number, limit: number): string[] {
-  const bad: string[] = [];
-  // The display image is already mirrored when flipped, so its columns run left to right.
-  const left = t.flip ? t.offsetX + (2 * t.originX - (display.width - 1)) * t.zoom : t.offsetX;
-  for (let row = 0; row < display.height; row++) {
-    for (let col = 0; col < display.width; col++) {
-      const i = (row * display.width + col) * 4;
-      const want = [display.data[i]!, display.data[i + 1]!, display.data[i + 2]!];
-      for (let dy = 0; dy < t.zoom; dy++) {
-        for (let dx = 0; dx < t.zoom; dx++) {
-          const got = pixel(shot, x0 + left + col * t.zoom + dx, y0 + t.offsetY + row * t.zoom + dy);
-          if (got.some((v, k) => v !== want[k])) {
-            bad.push(`pixel ${col},${row} (+${dx},${dy}): ${got} != ${want}`);
-            if (bad.length >= limit) return bad;
-          }
-        }
-      }
-    }
-  }
-  return bad;
-}
-
-type Transform = NonNullable<Awaited<ReturnType<typeof hook<'transform'>>>>;
-type Image = NonNullable<Awaited<ReturnType<typeof hook<'display'>>>>;
-
-/**
- * Every frame pixel on screen covers zoom × zoom device pixels of exactly its display colour: no
- * blur, no half pixels, at the place the view transform says.
- */
-async function expectStageMatches(page: Page, shot: Shot) {
-  const t = (await hook(page, 'transform'))!;
-  const display = (await hook(page, 'display'))!;
-  expect(mismatches(shot, t, display, shot.canvasX, shot.canvasY, 5)).toEqual([]);
-}
 
 test('the stage shows the core\'s composed frame pixel for pixel at zoom 1 and 3', async ({ page }) => {
   await openStudio(page);

@@ -88,8 +88,20 @@ export interface Shot {
   canvasY: number;
 }
 
-/** A screenshot of the whole page in device pixels (no clipping, so no resampling). */
+/**
+ * A screenshot of the whole page in device pixels (no clipping, so no resampling), once the
+ * stage's worker has drawn every scene posted to it and the page has shown frames since.
+ */
 export async function screenshot(page: Page): Promise<Shot> {
+  // A change reaches the stage within a frame or two (a click, a key); then the worker draws it,
+  // and the page shows its picture in the next frame.
+  const frames = (n: number) => page.evaluate((k) => new Promise((resolve) => {
+    const step = (left: number) => (left === 0 ? resolve(null) : requestAnimationFrame(() => step(left - 1)));
+    step(k);
+  }), n);
+  await frames(2);
+  await page.waitForFunction(() => window.__adlStudio?.stageThread().pending === 0);
+  await frames(2);
   const dpr = await page.evaluate(() => devicePixelRatio);
   const box = await page.locator('.stage-canvas canvas').boundingBox();
   if (!box) throw new Error('no stage canvas');
@@ -109,6 +121,42 @@ export async function screenshot(page: Page): Promise<Shot> {
 export function pixel(s: Shot, x: number, y: number): [number, number, number] {
   const i = (y * s.width + x) * 4;
   return [s.data[i]!, s.data[i + 1]!, s.data[i + 2]!];
+}
+
+/** Mismatches between the screen and the display image if the canvas sits at (x0, y0) in the shot. */
+function mismatches(shot: Shot, t: Transform, display: Image, x0: number, y0: number, limit: number): string[] {
+  const bad: string[] = [];
+  // The display image is already mirrored when flipped, so its columns run left to right.
+  const left = t.flip ? t.offsetX + (2 * t.originX - (display.width - 1)) * t.zoom : t.offsetX;
+  for (let row = 0; row < display.height; row++) {
+    for (let col = 0; col < display.width; col++) {
+      const i = (row * display.width + col) * 4;
+      const want = [display.data[i]!, display.data[i + 1]!, display.data[i + 2]!];
+      for (let dy = 0; dy < t.zoom; dy++) {
+        for (let dx = 0; dx < t.zoom; dx++) {
+          const got = pixel(shot, x0 + left + col * t.zoom + dx, y0 + t.offsetY + row * t.zoom + dy);
+          if (got.some((v, k) => v !== want[k])) {
+            bad.push(`pixel ${col},${row} (+${dx},${dy}): ${got} != ${want}`);
+            if (bad.length >= limit) return bad;
+          }
+        }
+      }
+    }
+  }
+  return bad;
+}
+
+type Transform = NonNullable<Awaited<ReturnType<typeof hook<'transform'>>>>;
+type Image = NonNullable<Awaited<ReturnType<typeof hook<'display'>>>>;
+
+/**
+ * Every frame pixel on screen covers zoom × zoom device pixels of exactly its display colour: no
+ * blur, no half pixels, at the place the view transform says.
+ */
+export async function expectStageMatches(page: Page, shot: Shot) {
+  const t = (await hook(page, 'transform'))!;
+  const display = (await hook(page, 'display'))!;
+  expect(mismatches(shot, t, display, shot.canvasX, shot.canvasY, 5)).toEqual([]);
 }
 
 /** CSS page position of the centre of a frame pixel, from the app's view transform. */

@@ -7,7 +7,8 @@ import { deviceBox, devicePixelStart, fitCamera, panBy, viewTransform, zoomAt, t
 import { cssPoint, cssToDevice, devicePoint, deviceToFrame, type DevicePoint, type ViewTransform } from '../stage/coords.ts';
 import { IDLE, panStep, type PanEvent, type PanState } from '../stage/gestures.ts';
 import { partAt } from '../stage/hit.ts';
-import { StageRenderer, type StageScene } from '../stage/renderer.ts';
+import type { StageRenderer, StageScene } from '../stage/renderer.ts';
+import { WorkerStageRenderer } from '../stage/worker-renderer.ts';
 import { composeForDisplay, geometryOf, type FrameGeometryFull } from './frames.ts';
 import { resolveView, type Resolved } from './selection.ts';
 import type { Ui, UiState } from './ui.ts';
@@ -37,11 +38,19 @@ export interface StageInteraction {
   key(e: KeyboardEvent): boolean;
 }
 
+/** The renderer on the page's own thread, loaded only where the worker cannot draw. */
+async function pageRenderer(vp: Viewport): Promise<StageRenderer> {
+  const { StageRenderer } = await import('../stage/renderer.ts');
+  return StageRenderer.create(vp.width / vp.dpr, vp.height / vp.dpr, vp.dpr);
+}
+
 /** Frames above this many pixels (2048 × 2048) are not recomposed live. */
 export const MAX_LIVE_PIXELS = 2048 * 2048;
 
 export class StageView {
-  private renderer: StageRenderer | null = null;
+  private renderer: StageRenderer | WorkerStageRenderer | null = null;
+  /** Draws and renders of a renderer given up (the worker, when it stopped). */
+  private counted = { draws: 0, renders: 0 };
   private viewport: Viewport = { width: 1, height: 1, dpr: 1 };
   private pan: PanState = IDLE;
   private panStart: UiState['camera'] | null = null;
@@ -66,22 +75,66 @@ export class StageView {
   async start(): Promise<void> {
     this.measure();
     const vp = this.viewport;
-    this.renderer = await StageRenderer.create(vp.width / vp.dpr, vp.height / vp.dpr, vp.dpr);
-    const canvas = this.renderer.canvas;
-    canvas.setAttribute('aria-hidden', 'true');
-    this.canvasHost.append(canvas);
+    this.renderer = (await WorkerStageRenderer.create(vp.width / vp.dpr, vp.height / vp.dpr, vp.dpr, {
+      drawn: (at) => this.drawnAt(at),
+      failed: (reason) => void this.workerFailed(reason),
+    })) ?? await pageRenderer(vp);
+    this.mount(this.renderer.canvas);
     this.measure();
     new ResizeObserver(() => this.onResize()).observe(this.canvasHost);
     addEventListener('resize', () => this.onResize());
-    this.listen(canvas);
+    this.listenHost();
+  }
+
+  /** Where the stage is drawn: by a worker, or on the page's thread (where a worker cannot). */
+  get drawnBy(): 'worker' | 'page' | null {
+    return this.renderer ? (this.renderer instanceof WorkerStageRenderer ? 'worker' : 'page') : null;
+  }
+
+  /** Scenes posted to the worker whose picture is not on the canvas yet (0 on the page). */
+  get pending(): number {
+    return this.renderer instanceof WorkerStageRenderer ? this.renderer.pending : 0;
+  }
+
+  /** From a scene posted to the worker to its picture on the canvas, in ms (the last 256). */
+  get lags(): readonly number[] {
+    return this.renderer instanceof WorkerStageRenderer ? this.renderer.lags : [];
+  }
+
+  private mount(canvas: HTMLCanvasElement) {
+    canvas.setAttribute('aria-hidden', 'true');
+    this.canvasHost.append(canvas);
+    this.listenCanvas(canvas);
+  }
+
+  private drawnAt(at: number) {
+    this.lastDrawAt = at;
+    if (!this.firstDrawAt) this.firstDrawAt = at;
+  }
+
+  /** The worker stopped: the stage goes on drawing on the page, on a new canvas. */
+  private async workerFailed(reason: string) {
+    const old = this.renderer;
+    if (!(old instanceof WorkerStageRenderer)) return;
+    this.renderer = null;
+    this.counted = { draws: this.counted.draws + old.draws, renders: this.counted.renders + old.renders };
+    old.destroy();
+    console.warn(`The stage's worker stopped (${reason}); the stage now draws on the page.`);
+    this.measure();
+    const next = await pageRenderer(this.viewport);
+    old.canvas.remove();
+    this.renderer = next;
+    this.mount(next.canvas);
+    this.measure();
+    this.render();
   }
 
   get renders(): number {
-    return this.renderer?.renders ?? 0;
+    return this.counted.renders + (this.renderer?.renders ?? 0);
   }
 
   get draws(): number {
-    return this.renderer?.draws ?? 0;
+    return this.counted.draws + (this.renderer?.draws ?? 0);
   }
 
   private measure(): boolean {
@@ -157,13 +210,13 @@ export class StageView {
       this.drawn = { ...this.drawn, transform: viewTransform(s.camera, this.viewport, g, this.drawn.transform.flip), stale: true, textVersion: studio.version };
     } else {
       r.clear();
-      this.lastDrawAt = performance.now();
+      if (!(r instanceof WorkerStageRenderer)) this.lastDrawAt = performance.now();
       return;
     }
     const d = this.drawn;
     r.draw(this.sceneOf(d, s, studio.refused));
-    this.lastDrawAt = performance.now();
-    if (!this.firstDrawAt) this.firstDrawAt = this.lastDrawAt;
+    // A worker's picture is on the canvas later: it reports it (drawnAt).
+    if (!(r instanceof WorkerStageRenderer)) this.drawnAt(performance.now());
   }
 
   private sceneOf(d: Drawn, s: UiState, refused: boolean): StageScene {
@@ -195,7 +248,7 @@ export class StageView {
     return out;
   }
 
-  private listen(canvas: HTMLCanvasElement) {
+  private listenCanvas(canvas: HTMLCanvasElement) {
     canvas.addEventListener('pointerdown', (e) => {
       this.host.focus({ preventScroll: true });
       const at = this.devicePos(e, canvas);
@@ -235,6 +288,9 @@ export class StageView {
       const steps = Math.sign(e.deltaY);
       if (steps !== 0) this.zoomTo(this.ui.get().camera.level - steps, this.devicePos(e, canvas));
     }, { passive: false });
+  }
+
+  private listenHost() {
     this.host.addEventListener('keydown', (e) => {
       if (this.interaction?.key(e)) {
         e.preventDefault();

@@ -51,10 +51,12 @@ export class StageRenderer {
     this.root.addChild(this.sprite, this.lines.container);
   }
 
-  static async create(width: number, height: number, dpr: number): Promise<StageRenderer> {
+  /** With `canvas` (a worker's OffscreenCanvas), draws there; its page canvas is sized by the page. */
+  static async create(width: number, height: number, dpr: number, canvas?: OffscreenCanvas): Promise<StageRenderer> {
     const renderer = await autoDetectRenderer({
       preference: 'webgl',
-      width, height, resolution: dpr, autoDensity: true,
+      ...(canvas ? { canvas } : {}),
+      width, height, resolution: dpr, autoDensity: !canvas,
       antialias: false, roundPixels: true, background: STAGE_BACKGROUND,
       // No preserved buffer: the compositor swaps instead of copying the canvas every frame.
       preserveDrawingBuffer: false,

@@ -1,0 +1,85 @@
+// The stage is drawn by a worker on the page's canvas. Where no worker can (no OffscreenCanvas),
+// the page draws it, pixel for pixel the same; if the worker stops, the page takes over.
+import { expect, test, type Page } from '@playwright/test';
+import { demoText } from './support/core.ts';
+import { dragPixels, expectStageShows, expectText, pixelOf, showFrame, swap } from './support/drag.ts';
+import { expectStageMatches, hook, openStudio, pause, plainStage, screenshot, setToggle, setZoom, stage, type Shot } from './support/studio.ts';
+
+/** The stage canvas's device pixels in a screenshot. */
+function canvasPixels(s: Shot, width: number, height: number): number[] {
+  const out: number[] = [];
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      const i = ((s.canvasY + y) * s.width + s.canvasX + x) * 4;
+      out.push(s.data[i]!, s.data[i + 1]!, s.data[i + 2]!);
+    }
+  }
+  return out;
+}
+
+/** The demo's run, frame 2, at zoom 3 with the joints shown: the stage's whole canvas. */
+async function stagePicture(page: Page): Promise<number[]> {
+  await pause(page);
+  await showFrame(page, 'ANIM_RUN', 2);
+  await setZoom(page, 3);
+  await setToggle(page, 'Joints', true);
+  const t = (await hook(page, 'transform'))!;
+  return canvasPixels(await screenshot(page), t.width, t.height);
+}
+
+test('the stage is drawn by a worker, and where a worker cannot draw the page draws it the same, pixel for pixel', async ({ browser }) => {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const byWorker = await context.newPage();
+  const a = await openStudio(byWorker);
+  expect((await hook(byWorker, 'stageThread')).by).toBe('worker');
+  const fromWorker = await stagePicture(byWorker);
+
+  const byPage = await context.newPage();
+  // A browser without OffscreenCanvas control of a page canvas.
+  await byPage.addInitScript(() => {
+    delete (HTMLCanvasElement.prototype as { transferControlToOffscreen?: unknown }).transferControlToOffscreen;
+  });
+  const b = await openStudio(byPage);
+  expect((await hook(byPage, 'stageThread')).by).toBe('page');
+  const fromPage = await stagePicture(byPage);
+  expect(fromPage.length).toBe(fromWorker.length);
+  // Not a blank canvas: the backdrop, the frame and the joint handles are all there.
+  expect(new Set(fromWorker).size).toBeGreaterThan(10);
+  expect(fromPage.findIndex((v, i) => v !== fromWorker[i])).toBe(-1);
+  expect([...a.problems, ...b.problems]).toEqual([]);
+  await context.close();
+});
+
+test('when the worker stops, the stage goes on drawing on the page, and a drag still writes the text', async ({ page }) => {
+  const workers: import('@playwright/test').Worker[] = [];
+  page.on('worker', (w) => workers.push(w));
+  const { problems } = await openStudio(page);
+  await pause(page);
+  await showFrame(page, 'ANIM_RUN', 2);
+  await setZoom(page, 6);
+  await plainStage(page);
+  expect((await hook(page, 'stageThread')).by).toBe('worker');
+  const stageWorker = workers.find((w) => w.url().includes('stage-worker'));
+  expect(stageWorker, 'the stage worker').toBeTruthy();
+  const draws = await hook(page, 'draws');
+  // An error nothing in the worker catches stops it for the page.
+  await stageWorker!.evaluate(() => { setTimeout(() => { throw new Error('the stage worker fell over'); }); });
+  await expect.poll(async () => (await hook(page, 'stageThread')).by).toBe('page');
+  await expect.poll(() => hook(page, 'draws')).toBeGreaterThan(draws);
+  await expectStageMatches(page, await screenshot(page));
+  // Editing on the stage goes on as before, on the new canvas.
+  const text = demoText();
+  const view = { kind: 'animation', animation: 'ANIM_RUN', frame: 2 } as const;
+  const from = pixelOf(text, view, 'HEAD');
+  await dragPixels(page, from, [from[0] + 2, from[1] - 1]);
+  const want = swap(text, 'ANIM_RUN_2=ALL 0,1;HEAD 1,-1;', 'ANIM_RUN_2=ALL 0,1;HEAD 3,0;');
+  await expectText(page, want);
+  await expectStageShows(page, want, view);
+  // The drag selected HEAD (its box is drawn over the frame): Escape clears it for the pixel check.
+  await stage(page).focus();
+  await page.keyboard.press('Escape');
+  await expect.poll(() => hook(page, 'ui').then((u) => u.selectedPart)).toBe(null);
+  await expectStageMatches(page, await screenshot(page));
+  expect(problems).toHaveLength(1);
+  expect(problems[0]).toContain("The stage's worker stopped");
+});

@@ -1,0 +1,59 @@
+// The stage's renderer in a worker. The page hands over its canvas (an OffscreenCanvas) and posts
+// every scene; the worker renders and says when the picture is on the canvas. Without a GPU the
+// browser reads each rendered picture back into memory on the thread that rendered it: here, not
+// the page's, where it took a fifth of every frame of a drag.
+import { DOMAdapter, WebWorkerAdapter } from 'pixi.js';
+import { StageRenderer, type StageScene } from './renderer.ts';
+
+export type ToWorker =
+  | { type: 'init'; canvas: OffscreenCanvas; width: number; height: number; dpr: number }
+  | { type: 'resize'; width: number; height: number; dpr: number }
+  | { type: 'draw'; scene: StageScene; seq: number }
+  | { type: 'clear'; seq: number };
+
+export type FromWorker =
+  | { type: 'ready' }
+  /** `at`: when the picture went to the canvas, in ms since the epoch (the page's clock is not the worker's). */
+  | { type: 'done'; seq: number; draws: number; renders: number; at: number }
+  | { type: 'failed'; message: string };
+
+DOMAdapter.set(WebWorkerAdapter);
+
+const scope = self as unknown as {
+  postMessage(m: FromWorker): void;
+  onmessage: ((e: MessageEvent<ToWorker>) => void) | null;
+  requestAnimationFrame?: (fn: () => void) => number;
+};
+let renderer: StageRenderer | null = null;
+const waiting: ToWorker[] = [];
+
+function run(m: ToWorker, r: StageRenderer) {
+  if (m.type === 'resize') {
+    r.resize(m.width, m.height, m.dpr);
+    return;
+  }
+  if (m.type === 'draw') r.draw(m.scene);
+  else if (m.type === 'clear') r.clear();
+  else return;
+  const { draws, renders } = r;
+  // The canvas takes the picture as this task ends: `at` is then. "done" is said once a frame has
+  // begun since, so the picture is on screen when the page hears it (tests look at the screen).
+  const at = performance.timeOrigin + performance.now();
+  const say = () => scope.postMessage({ type: 'done', seq: m.seq, draws, renders, at });
+  if (typeof scope.requestAnimationFrame === 'function') scope.requestAnimationFrame(say);
+  else setTimeout(say, 0);
+}
+
+scope.onmessage = (e) => {
+  const m = e.data;
+  if (m.type !== 'init') {
+    if (renderer) run(m, renderer);
+    else waiting.push(m);
+    return;
+  }
+  StageRenderer.create(m.width, m.height, m.dpr, m.canvas).then((r) => {
+    renderer = r;
+    scope.postMessage({ type: 'ready' });
+    for (const w of waiting.splice(0)) run(w, r);
+  }, (err: unknown) => scope.postMessage({ type: 'failed', message: err instanceof Error ? err.message : String(err) }));
+};
