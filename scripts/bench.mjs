@@ -70,6 +70,10 @@ const dragRuns = ['demo', 'lines5000'].flatMap((k) => ['restPose', 'frame'].map(
 const overBudget = dragRuns.length ? dragRuns.reduce((n, [, r]) => n + (r.framesOverBudget ?? 0), 0) : undefined;
 const dragFrames = dragRuns.reduce((n, [, r]) => n + (r.frameWorkMs?.n ?? 0), 0);
 const dragHandled = drag?.lines5000?.frame?.moveHandledMs?.p95;
+/** The stage's worker, from a move's scene posted to its picture on the canvas: the worst p95 of the runs. */
+const stageLags = dragRuns.map(([, r]) => r.stageLagMs?.p95).filter((v) => typeof v === 'number');
+const stageLag = stageLags.length ? Math.max(...stageLags) : undefined;
+const stageBy = dragRuns.map(([, r]) => r.stageDrawnBy).find((b) => b);
 const appDrops = dragRuns.length ? dragRuns.reduce((n, [, r]) => n + (r.droppedAfterBusyFrame ?? 0), 0) : undefined;
 
 const goals = [
@@ -83,6 +87,7 @@ const goals = [
     dragFps === undefined ? '–' : dragFps >= 59.5 || (appDrops === 0 && overBudget === 0) ? 'met' + (dragFps < 59.5 ? ': every drop came with the main thread idle' : '') : '**missed**'],
   ['Drag: one move handled, 5,000-line file (p95)', ms(dragHandled), '< 16 ms', verdict(dragHandled, 16)],
   ['Drag: frames whose own work overran 16.7 ms', overBudget === undefined ? 'not measured' : `${overBudget} of ${dragFrames}`, '0', overBudget === undefined ? '–' : overBudget === 0 ? 'met' : '**missed**'],
+  [`Drag: a move's picture on the stage canvas after its scene is posted (p95, worst run; drawn by ${stageBy ?? 'unknown'})`, ms(stageLag), '< 16.7 ms (keeps up with every frame)', verdict(stageLag, 1000 / 60)],
   ['Navigation to first drawn frame (p50)', ms(firstFrame), '< 1 s', verdict(firstFrame, 1000)],
   ['JavaScript loaded at start (gzip)', gzipKb === undefined ? 'not measured' : `${gzipKb.toFixed(0)} KB`, '< 350 KB', verdict(gzipKb, 350)],
 ];
@@ -123,7 +128,7 @@ if (editor) {
 if (drag) {
   const f = (v) => (v === undefined ? '–' : String(v));
   lines.push('## Drag (Playwright)', '',
-    'Each row is the median of three runs by frame rate (every run\'s rate in brackets).',
+    'Each row is the median of five runs by frame rate (every run\'s rate in brackets).',
     'Observed frames include drops while the page\'s main thread had nothing to do: the software GPU',
     'process, the display compositor and the test runner share the two cores. `after an overrun`',
     'counts drops that followed a frame whose own main-thread work took longer than a frame. The',
@@ -131,11 +136,13 @@ if (drag) {
     'nothing: what it drops is the ceiling of this machine and of scripted input. `longFrames` in the',
     'JSON lists the run\'s frames of 50 ms or more as Chrome reports them (long animation frames):',
     'the scripts in each, and when it began rendering; a long frame with little script in it waited',
-    'on something other than the page.', '',
-    '| run | fps | dropped | after an overrun | while idle | move handled p50 / p95 | frame work p95 / max |',
-    '| --- | --- | --- | --- | --- | --- | --- |',
-    ...dragRuns.map(([label, r]) => `| ${label} | ${f(r.fps)}${r.runsFps ? ` (runs ${r.runsFps.join(', ')})` : ''} | ${f(r.droppedFrames)} | ${f(r.droppedAfterBusyFrame)} | ${f(r.droppedWhileIdle)} | ${f(r.moveHandledMs?.p50)} / ${f(r.moveHandledMs?.p95)} ms | ${f(r.frameWorkMs?.p95)} / ${f(r.frameWorkMs?.max)} ms |`),
-    ...(drag.control ? [`| control: same path, app idle | ${f(drag.control.fps)}${drag.control.runsFps ? ` (runs ${drag.control.runsFps.join(', ')})` : ''} | ${f(drag.control.droppedFrames)} | – | ${f(drag.control.droppedFrames)} | no moves handled | ${f(drag.control.frameWorkMs?.p95)} / ${f(drag.control.frameWorkMs?.max)} ms |`] : []),
+    'on something other than the page.',
+    '`stage drawn after` is the stage worker\'s side: from a move\'s scene posted to its picture on',
+    'the canvas (the page\'s frame work no longer includes rendering it, nor reading it back).', '',
+    '| run | fps | dropped | after an overrun | while idle | move handled p50 / p95 | frame work p95 / max | stage drawn after p50 / p95 |',
+    '| --- | --- | --- | --- | --- | --- | --- | --- |',
+    ...dragRuns.map(([label, r]) => `| ${label} | ${f(r.fps)}${r.runsFps ? ` (runs ${r.runsFps.join(', ')})` : ''} | ${f(r.droppedFrames)} | ${f(r.droppedAfterBusyFrame)} | ${f(r.droppedWhileIdle)} | ${f(r.moveHandledMs?.p50)} / ${f(r.moveHandledMs?.p95)} ms | ${f(r.frameWorkMs?.p95)} / ${f(r.frameWorkMs?.max)} ms | ${f(r.stageLagMs?.p50)} / ${f(r.stageLagMs?.p95)} ms |`),
+    ...(drag.control ? [`| control: same path, app idle | ${f(drag.control.fps)}${drag.control.runsFps ? ` (runs ${drag.control.runsFps.join(', ')})` : ''} | ${f(drag.control.droppedFrames)} | – | ${f(drag.control.droppedFrames)} | no moves handled | ${f(drag.control.frameWorkMs?.p95)} / ${f(drag.control.frameWorkMs?.max)} ms | – |`] : []),
     '', '```json', JSON.stringify(drag, null, 2), '```', '');
 }
 writeFileSync('bench/results.md', lines.join('\n'));

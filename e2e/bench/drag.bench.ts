@@ -125,6 +125,8 @@ async function measureDrag(page: Page, from: readonly [number, number]): Promise
     return { long: w.__drag.long, frames: w.__drag.frames, busy: w.__drag.busy, handled: w.__drag.handled, latency: w.__drag.latency, texts: w.__drag.texts };
   });
   const after = await hook(page, 'history');
+  // The worker's side: from each scene posted to its picture on the canvas.
+  const stageThread = await hook(page, 'stageThread');
   const gaps = m.frames.slice(1).map((t, i) => t - m.frames[i]!);
   const span = m.frames[m.frames.length - 1]! - m.frames[0]!;
   return {
@@ -145,6 +147,8 @@ async function measureDrag(page: Page, from: readonly [number, number]): Promise
     longFrames: [...m.long].sort((a, b) => b.ms - a.ms).slice(0, 3),
     slowestMoves: m.handled.map((ms, i) => ({ move: i, ms: Math.round(ms * 10) / 10 })).sort((a, b) => b.ms - a.ms).slice(0, 3),
     moveLatencyMs: stats(m.latency),
+    stageDrawnBy: stageThread.by,
+    stageLagMs: stats(stageThread.lags.slice(-MOVES)),
     movesHandled: m.handled.length,
     redraws: m.texts,
     undoStepsAdded: after.undo - before.undo,
