@@ -83,25 +83,48 @@ export interface Shot {
   width: number;
   height: number;
   data: Uint8Array;
-  /** Device pixel of the canvas's top-left corner in the screenshot. */
+  /** Device pixel of the canvas's top-left corner in the screenshot, and its size. */
   canvasX: number;
   canvasY: number;
+  canvasWidth: number;
+  canvasHeight: number;
 }
 
 /**
  * A screenshot of the whole page in device pixels (no clipping, so no resampling), once the
- * stage's worker has drawn every scene posted to it and the page has shown frames since.
+ * stage's worker has drawn every scene posted to it, and the stage looks the same in two shots
+ * taken frames apart (the screen may show a worker's picture a frame late).
  */
 export async function screenshot(page: Page): Promise<Shot> {
-  // A change reaches the stage within a frame or two (a click, a key); then the worker draws it,
-  // and the page shows its picture in the next frame.
   const frames = (n: number) => page.evaluate((k) => new Promise((resolve) => {
     const step = (left: number) => (left === 0 ? resolve(null) : requestAnimationFrame(() => step(left - 1)));
     step(k);
   }), n);
+  // A change reaches the stage within a frame or two (a click, a key); then the worker draws it.
   await frames(2);
   await page.waitForFunction(() => window.__adlStudio?.stageThread().pending === 0);
-  await frames(2);
+  let shot = await shootOnce(page);
+  for (let i = 0; i < 8; i++) {
+    await frames(2);
+    const next = await shootOnce(page);
+    const same = sameStage(shot, next);
+    shot = next;
+    if (same) break;
+  }
+  return shot;
+}
+
+/** Whether two shots show the same stage canvas. */
+function sameStage(a: Shot, b: Shot): boolean {
+  if (a.canvasX !== b.canvasX || a.canvasY !== b.canvasY || a.canvasWidth !== b.canvasWidth || a.canvasHeight !== b.canvasHeight) return false;
+  for (let y = a.canvasY; y < a.canvasY + a.canvasHeight && y < a.height; y++) {
+    const from = (y * a.width + a.canvasX) * 4, to = from + Math.min(a.canvasWidth, a.width - a.canvasX) * 4;
+    for (let i = from; i < to; i++) if (a.data[i] !== b.data[i]) return false;
+  }
+  return true;
+}
+
+async function shootOnce(page: Page): Promise<Shot> {
   const dpr = await page.evaluate(() => devicePixelRatio);
   const box = await page.locator('.stage-canvas canvas').boundingBox();
   if (!box) throw new Error('no stage canvas');
@@ -115,7 +138,10 @@ export async function screenshot(page: Page): Promise<Shot> {
     data[i + 2] = src[j + 2]!;
     data[i + 3] = channels === 4 ? src[j + 3]! : 255;
   }
-  return { width: png.width, height: png.height, data, canvasX: Math.round(box.x * dpr), canvasY: Math.round(box.y * dpr) };
+  return {
+    width: png.width, height: png.height, data, canvasX: Math.round(box.x * dpr), canvasY: Math.round(box.y * dpr),
+    canvasWidth: Math.round(box.width * dpr), canvasHeight: Math.round(box.height * dpr),
+  };
 }
 
 export function pixel(s: Shot, x: number, y: number): [number, number, number] {

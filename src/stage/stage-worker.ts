@@ -36,12 +36,13 @@ function run(m: ToWorker, r: StageRenderer) {
   else if (m.type === 'clear') r.clear();
   else return;
   const { draws, renders } = r;
-  // The canvas takes the picture as this task ends: `at` is then. "done" is said once a frame has
-  // begun since, so the picture is on screen when the page hears it (tests look at the screen).
+  // The canvas takes the picture as this task ends: `at` is then. "done" is said two frames later,
+  // when the picture is on screen (the browser may hold a frame back while the one before is shown).
   const at = performance.timeOrigin + performance.now();
   const say = () => scope.postMessage({ type: 'done', seq: m.seq, draws, renders, at });
-  if (typeof scope.requestAnimationFrame === 'function') scope.requestAnimationFrame(say);
-  else setTimeout(say, 0);
+  const raf = scope.requestAnimationFrame;
+  if (typeof raf === 'function') raf(() => raf(say));
+  else setTimeout(say, 34);
 }
 
 scope.onmessage = (e) => {
