@@ -3,19 +3,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { demoText } from './support/core.ts';
 import { dragPixels, expectStageShows, expectText, pixelOf, showFrame, swap } from './support/drag.ts';
-import { expectStageMatches, hook, openStudio, pause, plainStage, screenshot, setToggle, setZoom, stage, type Shot } from './support/studio.ts';
-
-/** The stage canvas's device pixels in a screenshot. */
-function canvasPixels(s: Shot, width: number, height: number): number[] {
-  const out: number[] = [];
-  for (let y = 0; y < height; y++) {
-    for (let x = 0; x < width; x++) {
-      const i = ((s.canvasY + y) * s.width + s.canvasX + x) * 4;
-      out.push(s.data[i]!, s.data[i + 1]!, s.data[i + 2]!);
-    }
-  }
-  return out;
-}
+import { expectStageMatches, hook, openStudio, pause, plainStage, screenshot, setToggle, setZoom, stage, stagePixels } from './support/studio.ts';
 
 /** The demo's run, frame 2, at zoom 3 with the joints shown: the stage's whole canvas. */
 async function stagePicture(page: Page): Promise<number[]> {
@@ -23,8 +11,7 @@ async function stagePicture(page: Page): Promise<number[]> {
   await showFrame(page, 'ANIM_RUN', 2);
   await setZoom(page, 3);
   await setToggle(page, 'Joints', true);
-  const t = (await hook(page, 'transform'))!;
-  return canvasPixels(await screenshot(page), t.width, t.height);
+  return stagePixels(await screenshot(page));
 }
 
 test('the stage is drawn by a worker, and where a worker cannot draw the page draws it the same, pixel for pixel', async ({ browser }) => {

@@ -114,14 +114,23 @@ export async function screenshot(page: Page): Promise<Shot> {
   return shot;
 }
 
+/** The stage canvas's device pixels in a shot, as RGB bytes row by row. */
+export function stagePixels(s: Shot): number[] {
+  const out: number[] = [];
+  for (let y = s.canvasY; y < Math.min(s.canvasY + s.canvasHeight, s.height); y++) {
+    for (let x = s.canvasX; x < Math.min(s.canvasX + s.canvasWidth, s.width); x++) {
+      const i = (y * s.width + x) * 4;
+      out.push(s.data[i]!, s.data[i + 1]!, s.data[i + 2]!);
+    }
+  }
+  return out;
+}
+
 /** Whether two shots show the same stage canvas. */
 function sameStage(a: Shot, b: Shot): boolean {
   if (a.canvasX !== b.canvasX || a.canvasY !== b.canvasY || a.canvasWidth !== b.canvasWidth || a.canvasHeight !== b.canvasHeight) return false;
-  for (let y = a.canvasY; y < a.canvasY + a.canvasHeight && y < a.height; y++) {
-    const from = (y * a.width + a.canvasX) * 4, to = from + Math.min(a.canvasWidth, a.width - a.canvasX) * 4;
-    for (let i = from; i < to; i++) if (a.data[i] !== b.data[i]) return false;
-  }
-  return true;
+  const pa = stagePixels(a), pb = stagePixels(b);
+  return pa.every((v, i) => v === pb[i]);
 }
 
 async function shootOnce(page: Page): Promise<Shot> {
