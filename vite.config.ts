@@ -36,7 +36,7 @@ export default defineConfig({
   base: './',
   plugins: [cspMeta(), offline()],
   build: { target: 'es2022', sourcemap: true },
-  // The stage worker loads PixiJS's renderers on demand, as the page does.
+  // The stage worker is an ES module, as the page's code.
   worker: { format: 'es' },
   preview: { headers: { 'Content-Security-Policy': CSP } },
   test: {

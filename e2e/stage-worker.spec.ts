@@ -37,6 +37,20 @@ test('the stage is drawn by a worker, and where a worker cannot draw the page dr
   await context.close();
 });
 
+test('the first frame needs two scripts: the page\'s and the stage worker\'s, with its renderer in it', async ({ page }) => {
+  // Loaded on demand, PixiJS's renderer and its extensions were fetched one after another, each
+  // holding up the first frame.
+  const scripts: string[] = [];
+  page.on('request', (r) => {
+    const name = new URL(r.url()).pathname.split('/').pop()!;
+    if (name.endsWith('.js') && name !== 'sw.js') scripts.push(name.replace(/-[\w-]{8}\.js$/, '.js'));
+  });
+  const { problems } = await openStudio(page);
+  expect((await hook(page, 'stageThread')).by).toBe('worker');
+  expect(scripts.sort()).toEqual(['index.js', 'stage-worker.js']);
+  expect(problems).toEqual([]);
+});
+
 test('when the worker stops, the stage goes on drawing on the page, and a drag still writes the text', async ({ page }) => {
   const workers: import('@playwright/test').Worker[] = [];
   page.on('worker', (w) => workers.push(w));

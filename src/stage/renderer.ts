@@ -1,7 +1,9 @@
 // The PixiJS stage: one nearest-neighbour sprite showing the CPU-composited frame, and overlays
 // drawn in device pixels. Rendering happens on demand, never on a free-running ticker.
 import 'pixi.js/unsafe-eval';
-import { autoDetectRenderer, BufferImageSource, Container, Sprite, Texture, type Renderer } from 'pixi.js';
+import {
+  autoDetectRenderer, BufferImageSource, Container, isWebGLSupported, Sprite, Texture, WebGLRenderer, type AutoDetectOptions, type Renderer,
+} from 'pixi.js';
 import type { RgbaImage } from '../adl/image.ts';
 import type { FrameLayout } from '../adl/layout.ts';
 import { displayColumn, framePixel, frameToDevice, type FrameGeometry, type ViewTransform } from './coords.ts';
@@ -34,6 +36,18 @@ const BORDER = 0x4a5366, BORDER_REFUSED = 0xe5534b, ACCENT = 0xffcf6e, JOINT = 0
 /** The smallest grid cell (device pixels) at which the pixel grid is drawn. */
 export const GRID_MIN_ZOOM = 6;
 
+/**
+ * A WebGL renderer where WebGL works, else whichever PixiJS finds. WebGL is imported with this
+ * module, not on demand as autoDetectRenderer would: the stage's first frame waited for that
+ * chunk, and in the worker for the chunks it loads in turn.
+ */
+async function webglFirst(options: Partial<AutoDetectOptions>): Promise<Renderer> {
+  if (!isWebGLSupported(options.failIfMajorPerformanceCaveat)) return autoDetectRenderer({ ...options, preference: 'webgl' });
+  const renderer = new WebGLRenderer();
+  await renderer.init(options);
+  return renderer;
+}
+
 export class StageRenderer {
   private readonly root = new Container();
   private readonly sprite = new Sprite();
@@ -53,8 +67,7 @@ export class StageRenderer {
 
   /** With `canvas` (a worker's OffscreenCanvas), draws there; its page canvas is sized by the page. */
   static async create(width: number, height: number, dpr: number, canvas?: OffscreenCanvas): Promise<StageRenderer> {
-    const renderer = await autoDetectRenderer({
-      preference: 'webgl',
+    const renderer = await webglFirst({
       ...(canvas ? { canvas } : {}),
       width, height, resolution: dpr, autoDensity: !canvas,
       antialias: false, roundPixels: true, background: STAGE_BACKGROUND,

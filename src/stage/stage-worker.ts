@@ -2,6 +2,8 @@
 // every scene; the worker renders and says when the picture is on the canvas. Without a GPU the
 // browser reads each rendered picture back into memory on the thread that rendered it: here, not
 // the page's, where it took a fifth of every frame of a drag.
+// PixiJS's worker extensions, bundled here: loaded on demand they held up the first frame.
+import 'pixi.js/webworker';
 import { DOMAdapter, WebWorkerAdapter } from 'pixi.js';
 import { StageRenderer, type StageScene } from './renderer.ts';
 
