@@ -65,28 +65,34 @@ const firstFrame = editor?.firstFrameMs?.p50;
 const gzipKb = editor?.startupJs?.totalGzip !== undefined ? editor.startupJs.totalGzip / 1024 : undefined;
 const dragFps = typeof drag?.fps5000 === 'number' ? drag.fps5000 : drag?.demo?.fps;
 const keystrokeWork = editor?.keystroke5000WorkMs?.p95;
-/** Drag runs (demo and 5,000 lines, rest pose and frame) as [label, figures]. */
+/** Steady drag runs (demo and 5,000 lines, rest pose and frame) as [label, figures]. */
 const dragRuns = ['demo', 'lines5000'].flatMap((k) => ['restPose', 'frame'].map((v) => [`${k} ${v}`, drag?.[k]?.[v]])).filter(([, r]) => r);
-const overBudget = dragRuns.length ? dragRuns.reduce((n, [, r]) => n + (r.framesOverBudget ?? 0), 0) : undefined;
-const dragFrames = dragRuns.reduce((n, [, r]) => n + (r.frameWorkMs?.n ?? 0), 0);
+/** The first drag of each page, while V8 is still compiling the code a drag runs. */
+const firstRuns = ['demo', 'lines5000'].flatMap((k) => ['restPose', 'frame'].map((v) => [`${k} ${v}, first drag`, drag?.[k]?.[`${v}FirstDrag`]])).filter(([, r]) => r);
+const sumOf = (runs, key) => (runs.length ? runs.reduce((n, [, r]) => n + (r[key] ?? 0), 0) : undefined);
+const framesOf = (runs) => runs.reduce((n, [, r]) => n + (r.frameWorkMs?.n ?? 0), 0);
+const overBudget = sumOf(dragRuns, 'framesOverBudget');
+const dragFrames = framesOf(dragRuns);
+const firstOverBudget = sumOf(firstRuns, 'framesOverBudget');
 const dragHandled = drag?.lines5000?.frame?.moveHandledMs?.p95;
 /** The stage's worker, from a move's scene posted to its picture on the canvas: the worst p95 of the runs. */
 const stageLags = dragRuns.map(([, r]) => r.stageLagMs?.p95).filter((v) => typeof v === 'number');
 const stageLag = stageLags.length ? Math.max(...stageLags) : undefined;
 const stageBy = dragRuns.map(([, r]) => r.stageDrawnBy).find((b) => b);
-const appDrops = dragRuns.length ? dragRuns.reduce((n, [, r]) => n + (r.droppedAfterBusyFrame ?? 0), 0) : undefined;
+const appDrops = sumOf(dragRuns, 'droppedAfterBusyFrame');
 
 const goals = [
   ['1 MB ADL: lex + model + diagnostics (mean)', ms(oneMb?.mean), '< 50 ms', verdict(oneMb?.mean, 50)],
   ['Sheet 8 × 16 frames × 20 parts (mean)', ms(sheet?.mean), '< 30 ms', verdict(sheet?.mean, 30)],
   ['Keystroke to stage, 5,000-line file (p95)', ms(keystroke), '< 16 ms', verdict(keystroke, 16)],
   ['Keystroke to stage, 5,000-line file: handling only (p95)', ms(keystrokeWork), '< 16 ms', verdict(keystrokeWork, 16)],
-  ['Drag frame rate, 5,000-line file (observed; control: same path, app idle)',
+  ['Drag frame rate, 5,000-line file, steady drags (observed; control: same path, app idle)',
     dragFps === undefined ? 'not measured' : `${Number(dragFps).toFixed(1)} fps${drag?.control ? ` (control ${Number(drag.control.fps).toFixed(1)})` : ''}`,
     '60 fps, no frame dropped by the app',
     dragFps === undefined ? '–' : dragFps >= 59.5 || (appDrops === 0 && overBudget === 0) ? 'met' + (dragFps < 59.5 ? ': every drop came with the main thread idle' : '') : '**missed**'],
   ['Drag: one move handled, 5,000-line file (p95)', ms(dragHandled), '< 16 ms', verdict(dragHandled, 16)],
-  ['Drag: frames whose own work overran 16.7 ms', overBudget === undefined ? 'not measured' : `${overBudget} of ${dragFrames}`, '0', overBudget === undefined ? '–' : overBudget === 0 ? 'met' : '**missed**'],
+  ['Drag: frames whose own work overran 16.7 ms, steady drags', overBudget === undefined ? 'not measured' : `${overBudget} of ${dragFrames}`, '0', overBudget === undefined ? '–' : overBudget === 0 ? 'met' : '**missed**'],
+  ['Drag: frames whose own work overran 16.7 ms, the first drag after opening', firstOverBudget === undefined ? 'not measured' : `${firstOverBudget} of ${framesOf(firstRuns)}`, '0', firstOverBudget === undefined ? '–' : firstOverBudget === 0 ? 'met' : '**missed**'],
   [`Drag: a move's picture on the stage canvas after its scene is posted (p95, worst run; drawn by ${stageBy ?? 'unknown'})`, ms(stageLag), '< 16.7 ms (keeps up with every frame)', verdict(stageLag, 1000 / 60)],
   ['Navigation to first drawn frame (p50)', ms(firstFrame), '< 1 s', verdict(firstFrame, 1000)],
   ['JavaScript loaded at start (gzip)', gzipKb === undefined ? 'not measured' : `${gzipKb.toFixed(0)} KB`, '< 350 KB', verdict(gzipKb, 350)],
@@ -128,7 +134,9 @@ if (editor) {
 if (drag) {
   const f = (v) => (v === undefined ? '–' : String(v));
   lines.push('## Drag (Playwright)', '',
-    'Each row is the median of five runs by frame rate (every run\'s rate in brackets).',
+    'Each row is the median of five runs by frame rate (every run\'s rate in brackets). A steady',
+    'drag is a page\'s fourth (after a short one, its first, and two more); a first drag runs while',
+    'V8 is still compiling the code it runs.',
     'Observed frames include drops while the page\'s main thread had nothing to do: the software GPU',
     'process, the display compositor and the test runner share the two cores. `after an overrun`',
     'counts drops that followed a frame whose own main-thread work took longer than a frame. The',
@@ -141,7 +149,7 @@ if (drag) {
     'the canvas (the page\'s frame work no longer includes rendering it, nor reading it back).', '',
     '| run | fps | dropped | after an overrun | while idle | move handled p50 / p95 | frame work p95 / max | stage drawn after p50 / p95 |',
     '| --- | --- | --- | --- | --- | --- | --- | --- |',
-    ...dragRuns.map(([label, r]) => `| ${label} | ${f(r.fps)}${r.runsFps ? ` (runs ${r.runsFps.join(', ')})` : ''} | ${f(r.droppedFrames)} | ${f(r.droppedAfterBusyFrame)} | ${f(r.droppedWhileIdle)} | ${f(r.moveHandledMs?.p50)} / ${f(r.moveHandledMs?.p95)} ms | ${f(r.frameWorkMs?.p95)} / ${f(r.frameWorkMs?.max)} ms | ${f(r.stageLagMs?.p50)} / ${f(r.stageLagMs?.p95)} ms |`),
+    ...[...dragRuns, ...firstRuns].map(([label, r]) => `| ${label} | ${f(r.fps)}${r.runsFps ? ` (runs ${r.runsFps.join(', ')})` : ''} | ${f(r.droppedFrames)} | ${f(r.droppedAfterBusyFrame)} | ${f(r.droppedWhileIdle)} | ${f(r.moveHandledMs?.p50)} / ${f(r.moveHandledMs?.p95)} ms | ${f(r.frameWorkMs?.p95)} / ${f(r.frameWorkMs?.max)} ms | ${f(r.stageLagMs?.p50)} / ${f(r.stageLagMs?.p95)} ms |`),
     ...(drag.control ? [`| control: same path, app idle | ${f(drag.control.fps)}${drag.control.runsFps ? ` (runs ${drag.control.runsFps.join(', ')})` : ''} | ${f(drag.control.droppedFrames)} | – | ${f(drag.control.droppedFrames)} | no moves handled | ${f(drag.control.frameWorkMs?.p95)} / ${f(drag.control.frameWorkMs?.max)} ms | – |`] : []),
     '', '```json', JSON.stringify(drag, null, 2), '```', '');
 }

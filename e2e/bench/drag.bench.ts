@@ -2,8 +2,9 @@
 // rewrites the text), on the demo and on a 5,000-line file, in the rest pose (the SKELETON entry)
 // and in a frame (its own piece). In the page, a requestAnimationFrame loop records frame times
 // during the drag, and listeners on the window around the app's record how long each move took
-// to handle (text edit, re-parse, compose, draw). Each drag runs five times on a fresh page and
-// the median run is kept. Writes bench/drag.json. Figures, not pass/fail: the goal is 60 fps with
+// to handle (text edit, re-parse, compose, draw). Each page is measured twice: its first drag, and
+// a steady one after two more. Each runs five times on a fresh page and the median run is kept.
+// Writes bench/drag.json. Figures, not pass/fail: the goal is 60 fps with
 // no dropped frames. Run: npx vite build && npx playwright test -c e2e/bench/playwright.config.ts drag
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';
@@ -66,12 +67,16 @@ async function measureDrag(page: Page, from: readonly [number, number]): Promise
   const points = await Promise.all(path(from).map(([c, r]) => framePixelOnPage(page, c, r)));
   const start = await framePixelOnPage(page, from[0], from[1]);
   await page.evaluate(() => {
-    const w = window as unknown as { __drag: Measured & { on: boolean; last: number } };
-    w.__drag = { long: [], frames: [], busy: [], handled: [], latency: [], texts: 0, on: true, last: window.__adlStudio!.draws() };
+    const w = window as unknown as { __drag: Measured & { on: boolean; last: number; stop: () => void } };
+    // A page is measured more than once: each measurement removes what it installed.
+    const listening = new AbortController();
+    let observer: PerformanceObserver | null = null;
+    const stop = () => { listening.abort(); observer?.disconnect(); };
+    w.__drag = { long: [], frames: [], busy: [], handled: [], latency: [], texts: 0, on: true, last: window.__adlStudio!.draws(), stop };
     // What the browser saw in a frame of 50 ms or more: scripts (by function) and when it rendered.
     type Loaf = PerformanceEntry & { blockingDuration: number; renderStart: number; styleAndLayoutStart: number; scripts: (PerformanceEntry & { invoker: string; sourceFunctionName: string })[] };
     if (PerformanceObserver.supportedEntryTypes.includes('long-animation-frame')) {
-      new PerformanceObserver((list) => {
+      observer = new PerformanceObserver((list) => {
         if (!w.__drag.on) return;
         for (const e of list.getEntries() as Loaf[]) {
           const at = (t: number) => Math.round((t > 0 ? t - e.startTime : 0) * 10) / 10;
@@ -80,7 +85,8 @@ async function measureDrag(page: Page, from: readonly [number, number]): Promise
             scripts: e.scripts.map((x) => `${x.invoker} ${x.sourceFunctionName || ''} ${Math.round(x.duration)} ms`.trim()),
           });
         }
-      }).observe({ type: 'long-animation-frame', buffered: false });
+      });
+      observer.observe({ type: 'long-animation-frame', buffered: false });
     }
     // A message posted from a frame's callback arrives once the frame is rendered (style, layout,
     // paint, commit): from the move's handler (or the callback) to then is the frame's main-thread work.
@@ -88,8 +94,9 @@ async function measureDrag(page: Page, from: readonly [number, number]): Promise
     let frameBegan = 0;
     channel.port1.onmessage = () => { w.__drag.busy.push(performance.now() - frameBegan); };
     let moveBegan = -1;
+    const mine = w.__drag;
     const loop = (t: number) => {
-      if (!w.__drag.on) return;
+      if (!mine.on) return;
       w.__drag.frames.push(t);
       frameBegan = moveBegan >= 0 ? moveBegan : performance.now();
       moveBegan = -1;
@@ -103,7 +110,7 @@ async function measureDrag(page: Page, from: readonly [number, number]): Promise
     window.addEventListener('pointermove', () => {
       began = performance.now();
       if (moveBegan < 0) moveBegan = began;
-    }, { capture: true });
+    }, { capture: true, signal: listening.signal });
     window.addEventListener('pointermove', (e) => {
       if (!w.__drag.on) return;
       const now = performance.now();
@@ -112,7 +119,7 @@ async function measureDrag(page: Page, from: readonly [number, number]): Promise
       const draws = window.__adlStudio!.draws();
       if (draws !== w.__drag.last) w.__drag.texts++;
       w.__drag.last = draws;
-    });
+    }, { signal: listening.signal });
   });
   const before = await hook(page, 'history');
   await page.mouse.move(start.x, start.y);
@@ -120,8 +127,9 @@ async function measureDrag(page: Page, from: readonly [number, number]): Promise
   for (const p of points) await page.mouse.move(p.x, p.y);
   await page.mouse.up();
   const m = await page.evaluate(() => {
-    const w = window as unknown as { __drag: Measured & { on: boolean } };
+    const w = window as unknown as { __drag: Measured & { on: boolean; stop: () => void } };
     w.__drag.on = false;
+    w.__drag.stop();
     return { long: w.__drag.long, frames: w.__drag.frames, busy: w.__drag.busy, handled: w.__drag.handled, latency: w.__drag.latency, texts: w.__drag.texts };
   });
   const after = await hook(page, 'history');
@@ -183,33 +191,54 @@ function median(runs: Run[]): Run {
   return { ...sorted[Math.floor(sorted.length / 2)]!, runsFps: runs.map((r) => r.fps) };
 }
 
-/** A fresh page on `view`, a short drag undone (warm-up), then the measured drag. */
-async function oneDrag(page: Page, text: string, big: boolean, view: View): Promise<Run> {
+/**
+ * Drags done (and cancelled with Escape) between the first measured drag and the steady one. A
+ * fresh page runs the drag's code in V8's interpreter and baseline tiers at first, and compiles it
+ * on the two cores meanwhile (traces of a first drag: 0.35 s of Maglev and TurboFan work); an
+ * artist's later drags run compiled code.
+ */
+const SETTLING_DRAGS = 2;
+
+/** The path dragged and cancelled: its text edits, undo entry and all are discarded. */
+async function cancelledDrag(page: Page, points: { x: number; y: number }[]) {
+  await page.mouse.move(points[0]!.x, points[0]!.y);
+  await page.mouse.down();
+  for (const p of points.slice(1)) await page.mouse.move(p.x, p.y);
+  await page.keyboard.press('Escape');
+  await page.mouse.up();
+}
+
+/**
+ * A fresh page on `view`, a short drag cancelled (warm-up), the measured first drag, then after
+ * SETTLING_DRAGS more the measured steady drag.
+ */
+async function oneDrag(page: Page, text: string, big: boolean, view: View): Promise<{ first: Run; steady: Run }> {
   await setUp(page, big ? text : null, view);
   const from = pixelOf(text, view, 'HEAD');
   await page.mouse.move(0, 0);
-  const a = await framePixelOnPage(page, from[0], from[1]);
-  await page.mouse.move(a.x, a.y);
-  await page.mouse.down();
-  for (let i = 1; i <= 8; i++) {
-    const p = await framePixelOnPage(page, from[0] + i, from[1]);
-    await page.mouse.move(p.x, p.y);
-  }
-  await page.keyboard.press('Escape');
-  await page.mouse.up();
-  const loadBefore = load();
-  const r = await measureDrag(page, from);
-  return { ...r, fps: r.fps as number, loadBefore, loadAfter: load() };
+  const short = await Promise.all([0, 1, 2, 3, 4, 5, 6, 7, 8].map((i) => framePixelOnPage(page, from[0] + i, from[1])));
+  await cancelledDrag(page, short);
+  const measured = async (): Promise<Run> => {
+    const loadBefore = load();
+    const r = await measureDrag(page, from);
+    return { ...r, fps: r.fps as number, loadBefore, loadAfter: load() };
+  };
+  const first = await measured();
+  const loop = await Promise.all([from, ...path(from)].map(([c, r]) => framePixelOnPage(page, c, r)));
+  for (let k = 0; k < SETTLING_DRAGS; k++) await cancelledDrag(page, loop);
+  return { first, steady: await measured() };
 }
 
 for (const [name, big] of [['demo', false], ['lines5000', true]] as const) {
   test(`drag frame rate on ${big ? 'a 5,000-line file' : 'the demo'}`, async ({ page }) => {
+    test.setTimeout(600000);
     const text = big ? bigAdl(5000) : demoText();
     const out: Record<string, unknown> = { lines: text.split('\n').length - 1 };
     for (const [label, view] of [['restPose', REST], ['frame', RUN2]] as const) {
-      const runs: Run[] = [];
+      const runs: { first: Run; steady: Run }[] = [];
       for (let k = 0; k < REPEATS; k++) runs.push(await oneDrag(page, text, big, view));
-      out[label] = median(runs);
+      out[label] = median(runs.map((r) => r.steady));
+      out[`${label}FirstDrag`] = median(runs.map((r) => r.first));
     }
     results[name] = out;
     if (big) {
