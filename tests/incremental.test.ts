@@ -3,7 +3,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
-  inspectModel, inspectProperties, layoutFrame, listViews, loadAdl,
+  editAdl, inspectModel, inspectProperties, layoutFrame, listViews, loadAdl,
   type AdlDocument, type Piece, type PropEntry, type Span, type TextMap,
 } from '../src/adl/index.ts';
 import { Entry } from '../src/adl/entry.ts';
@@ -112,14 +112,35 @@ function apply(t: string, e: Edit): string {
   return t.slice(0, i) + e.token + t.slice(i + (e.kind <= 6 ? 0 : del));
 }
 
+/**
+ * editAdl for the edit that turned `before` into `after`, its range widened by up to `wl` and `wr`
+ * unchanged characters (an editor's change need not be the smallest). `built` counts the times
+ * the whole text was asked for.
+ */
+function viaEdit(prev: AdlDocument, before: string, after: string, wl = 0, wr = 0, built = { n: 0 }): AdlDocument {
+  const p = commonPrefix(before, after);
+  const s = commonSuffix(before, after, Math.min(before.length, after.length) - p);
+  const from = p - Math.min(wl, p);
+  const to = before.length - s + Math.min(wr, s);
+  const source = { length: after.length, slice: (a: number, b: number) => after.slice(a, b) };
+  return editAdl(prev, from, to, after.length - before.length + (to - from), source, () => {
+    built.n++;
+    return after;
+  });
+}
+
 /** Loads each text with and without the previous document and compares what comes out. */
 function checkChain(start: string, edits: Edit[], peek: boolean[]) {
   let prev = loadAdl(start);
+  let prevEdited = prev;
   const first = peek[0] ? snapshot(prev) : null;
   const firstDoc = prev;
   let text = start;
   edits.forEach((e, k) => {
+    const before = text;
     text = apply(text, e);
+    // The same step told as an edit of the text, chained on documents made that way.
+    const edited = viaEdit(prevEdited, before, text, e.at % 4, e.from % 4);
     const incremental = loadAdl(text, prev);
     // Sometimes read the fresh result first, sometimes the incremental one: lazy parts must not care.
     const fresh = loadAdl(text);
@@ -128,7 +149,9 @@ function checkChain(start: string, edits: Edit[], peek: boolean[]) {
       const b = snapshot(fresh);
       expect(snapshot(incremental)).toEqual(b);
     }
+    expect(snapshot(edited)).toEqual(snapshot(fresh));
     prev = incremental;
+    prevEdited = edited;
   });
   // The documents reused along the way are unchanged.
   if (first) expect(snapshot(firstDoc)).toEqual(first);
@@ -218,14 +241,20 @@ function overwriteDigit(t: string, d: Digit): string {
 
 function checkOverwrites(start: string, steps: (Overwrite | Digit | Edit)[]) {
   let prev = loadAdl(start);
+  let prevEdited = prev;
   let text = start;
   for (const step of steps) {
+    const before = text;
     // Overwrites land in a frame, or (one in three) in a skeleton: the rest pose's drag.
     text = 'chars' in step ? overwriteFrame(text, step, step.frame % 3 === 2 ? SKELETON_LINE : undefined)
       : 'to' in step ? overwriteDigit(text, step) : apply(text, step);
     const incremental = loadAdl(text, prev);
-    expect(snapshot(incremental)).toEqual(snapshot(loadAdl(text)));
+    const edited = viaEdit(prevEdited, before, text, 'at' in step ? step.at % 3 : 0, 'line' in step ? step.line % 3 : 1);
+    const fresh = snapshot(loadAdl(text));
+    expect(snapshot(incremental)).toEqual(fresh);
+    expect(snapshot(edited)).toEqual(fresh);
     prev = incremental;
+    prevEdited = edited;
   }
 }
 
@@ -269,6 +298,31 @@ describe('loadAdl(text, previous) after same-length edits of frame and skeleton 
     // A joint renamed is read in full.
     const renamed = text.slice(0, line) + text.slice(line).replace(/=([A-Z])/, (_, c: string) => `=${c === 'Q' ? 'R' : 'Q'}`);
     expect(loadAdl(renamed, doc).model.animations).not.toBe(doc.model.animations);
+  });
+});
+
+describe('editAdl: an edit of a text held elsewhere', () => {
+  it('never builds the whole text for drag steps in a frame and in a rest pose, which then reads as the edited text', () => {
+    let text = bigAdl(40, 24, 20);
+    let doc = loadAdl(text);
+    const built = { n: 0 };
+    const frame = text.indexOf('ANIM_T_5=');
+    const skeleton = text.search(/^SKELETON[A-Z_]*=/m);
+    // Steps on a digit of each, each from the document the last step made.
+    for (const at of [frame, skeleton, frame, frame, skeleton]) {
+      const digit = text.slice(at).search(/[0-9],/) + at;
+      const next = text.slice(0, digit) + (text[digit] === '3' ? '4' : '3') + text.slice(digit + 1);
+      doc = viaEdit(doc, text, next, 0, 0, built);
+      text = next;
+    }
+    expect(built.n).toBe(0);
+    expect(doc.text).toBe(text);
+    expect(built.n).toBe(1);
+    expect(snapshot(doc)).toEqual(snapshot(loadAdl(text)));
+    // A step that changes the length reads the whole model, from the whole text.
+    const longer = text.slice(0, frame + 12) + '12' + text.slice(frame + 13);
+    expect(snapshot(viaEdit(doc, text, longer, 0, 0, built))).toEqual(snapshot(loadAdl(longer)));
+    expect(built.n).toBe(2);
   });
 });
 

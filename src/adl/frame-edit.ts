@@ -5,16 +5,41 @@ import { hasSkeletonPiece, jointOf } from './animations.ts';
 import { DiagnosticSink, sortDiagnostics, type Diagnostic } from './diagnostics.ts';
 import { keyedOf, type Entry, type Keyed } from './entry.ts';
 import { jointsOf, readFrame } from './frame-scan.ts';
-import { RESERVED_KEYS, type AdlDocument, type KeyedEntry, type Skeleton } from './model.ts';
+import { RESERVED_KEYS, type AdlDocument, type AdlModel, type KeyedEntry, type Skeleton } from './model.ts';
 import { withEntry } from './overlay-map.ts';
 import type { Piece } from './pieces.ts';
 import type { PropertiesResult } from './properties.ts';
 
 const idOf = (code: string, from: number, to: number) => `${code}@${from}:${to}`;
 
+/**
+ * A document made by one of these edits. Its text is built when first read: the editor keeps
+ * its own lines, and joining 5,000 of them on every step of a drag made most of what a step
+ * allocated, all of it garbage for the old generation.
+ */
+class EditedDocument implements AdlDocument {
+  private built: string | null = null;
+
+  constructor(
+    /** The text's length, known without building it. */
+    readonly length: number,
+    private readonly whole: () => string,
+    readonly props: PropertiesResult,
+    readonly model: AdlModel,
+    readonly diagnostics: Diagnostic[],
+    readonly refused: boolean,
+  ) {}
+
+  get text(): string {
+    return (this.built ??= this.whole());
+  }
+}
+
+const lengthOf = (doc: AdlDocument) => (doc instanceof EditedDocument ? doc.length : doc.text.length);
+
 /** The one entry an edit of the same length changed (new and old), when it kept its key and has no lexer error. */
-function changedEntry(text: string, previous: AdlDocument, props: PropertiesResult): { e: Entry; o: Entry; keyed: KeyedEntry } | null {
-  if (text.length !== previous.text.length) return null;
+function changedEntry(length: number, previous: AdlDocument, props: PropertiesResult): { e: Entry; o: Entry; keyed: KeyedEntry } | null {
+  if (length !== lengthOf(previous)) return null;
   const olds = previous.props.entries as Entry[], news = props.entries as Entry[];
   const m = previous.model;
   // Repeated keys make the table something other than one entry per key.
@@ -33,21 +58,22 @@ function changedEntry(text: string, previous: AdlDocument, props: PropertiesResu
 }
 
 /**
- * The document for `text` when it differs from `previous.text` only inside one frame's value or
- * one used skeleton's numbers, with the same length; null when the edit may reach anything else
- * (loadAdl then reads the whole model). Observably the same as a fresh load (tests/incremental.test.ts).
+ * The document for a text (`length` long, built by `text` when asked for) that differs from
+ * `previous.text` only inside one frame's value or one used skeleton's numbers, with the same
+ * length; null when the edit may reach anything else (loadAdl then reads the whole model).
+ * Observably the same as a fresh load (tests/incremental.test.ts).
  */
-export function valueEdit(text: string, previous: AdlDocument, props: PropertiesResult): AdlDocument | null {
-  const changed = changedEntry(text, previous, props);
+export function valueEdit(length: number, text: () => string, previous: AdlDocument, props: PropertiesResult): AdlDocument | null {
+  const changed = changedEntry(length, previous, props);
   if (!changed) return null;
   const key = changed.o.core.upperKey;
   // A key read as more than one thing (an animation, a skeleton, a reserved key, a frame) is left to the full load.
   if (hasSkeletonPiece(changed.e.core.value) || hasSkeletonPiece(changed.o.core.value) || previous.model.animations.has(key)) return null;
-  return frameValueEdit(text, previous, props, changed) ?? skeletonValueEdit(text, previous, props, changed);
+  return frameValueEdit(length, text, previous, props, changed) ?? skeletonValueEdit(length, text, previous, props, changed);
 }
 
 /** A frame's value: that frame is checked again against its skeleton. */
-function frameValueEdit(text: string, previous: AdlDocument, props: PropertiesResult, { e, o }: { e: Entry; o: Entry }): AdlDocument | null {
+function frameValueEdit(length: number, text: () => string, previous: AdlDocument, props: PropertiesResult, { e, o }: { e: Entry; o: Entry }): AdlDocument | null {
   const m = previous.model;
   const key = o.core.upperKey;
   const info = o.core.scan;
@@ -69,10 +95,7 @@ function frameValueEdit(text: string, previous: AdlDocument, props: PropertiesRe
   const diagnostics: Diagnostic[] = sink.list.length || gone.size ? sortDiagnostics([...kept, ...sink.list]) : previous.diagnostics;
   const table = withEntry(m.table, key, next);
   const animations = withEntry(m.animations, anim.name, { ...anim, frames: withEntry(anim.frames, info.n, frame) });
-  return {
-    text, props, model: { ...m, table, animations }, diagnostics,
-    refused: diagnostics.some((d) => d.severity === 'error'),
-  };
+  return new EditedDocument(length, text, props, { ...m, table, animations }, diagnostics, diagnostics.some((d) => d.severity === 'error'));
 }
 
 /** Every piece a joint the loader accepts without a word: NAME x,y, numbers in range, nothing after. */
@@ -83,7 +106,7 @@ const plainJoint = (p: Piece) => p.kind === 'ivec2' && !Number.isNaN(p.x) && !Nu
  * of a skeleton looks at its names only (or at pieces that are not plain joints, excluded here), so
  * the diagnostics stay as they are, and so do the frames (checked against the joint names).
  */
-function skeletonValueEdit(text: string, previous: AdlDocument, props: PropertiesResult, { e, o, keyed }: { e: Entry; o: Entry; keyed: KeyedEntry }): AdlDocument | null {
+function skeletonValueEdit(length: number, text: () => string, previous: AdlDocument, props: PropertiesResult, { e, o, keyed }: { e: Entry; o: Entry; keyed: KeyedEntry }): AdlDocument | null {
   const m = previous.model;
   const key = o.core.upperKey;
   const skeleton = m.skeletons.get(key);
@@ -103,5 +126,5 @@ function skeletonValueEdit(text: string, previous: AdlDocument, props: Propertie
   const moved: Skeleton = { ...skeleton, entry: e, joints: after.map(jointOf) };
   const table = withEntry(m.table, key, next);
   const skeletons = withEntry(m.skeletons, key, moved);
-  return { text, props, model: { ...m, table, skeletons }, diagnostics: previous.diagnostics, refused: previous.refused };
+  return new EditedDocument(length, text, props, { ...m, table, skeletons }, previous.diagnostics, previous.refused);
 }

@@ -2,6 +2,7 @@
 // keep their cores (entry.ts), moved by the edit's length where they come after it.
 import { Entry } from './entry.ts';
 import { finish, lex, parseProperties, type PropertiesResult } from './properties.ts';
+import type { Span } from './span.ts';
 
 /** Whether a[i, i+len) equals b[j, j+len), compared natively (a character loop is 100x slower). */
 function same(a: string, i: number, b: string, j: number, len: number): boolean {
@@ -81,8 +82,17 @@ export function reparseProperties(text: string, prevText: string, prev: Properti
   };
   const fresh: Entry[] = [];
   lex(text, restart, fresh, comments, stop, true, kept);
+  return assemble(olds, kept, fresh, resumeAt >= 0 ? j : -1, delta, prev.comments, comments, resumeAt);
+}
+
+/**
+ * The entries and comments after a re-read: the `kept` first old entries, the `fresh` ones, then
+ * from old entry `j` on (none when j < 0) the old ones moved by `delta`, with the old comments
+ * from `resumeAt` (old offsets) on. `comments` holds those before and among the fresh entries.
+ */
+function assemble(olds: Entry[], kept: number, fresh: Entry[], j: number, delta: number, oldComments: readonly Span[], comments: Span[], resumeAt: number): PropertiesResult {
   let entries: Entry[];
-  if (resumeAt >= 0 && delta === 0 && kept + fresh.length === j) {
+  if (j >= 0 && delta === 0 && kept + fresh.length === j) {
     // As many entries as before and none moved (a drag step): one copy, the re-read ones in place.
     // Growing an array of 5,000 by pushes allocated it two or three times over.
     entries = olds.slice();
@@ -90,17 +100,82 @@ export function reparseProperties(text: string, prevText: string, prev: Properti
   } else {
     entries = olds.slice(0, kept);
     for (const e of fresh) entries.push(e);
-    if (resumeAt >= 0) {
+    if (j >= 0) {
       for (let k = j; k < olds.length; k++) {
         const e = olds[k]!;
         entries.push(delta === 0 && e.index === entries.length ? e : new Entry(e.core, e.shift + delta, entries.length));
       }
     }
   }
-  if (resumeAt >= 0) {
-    for (const c of prev.comments) {
+  if (j >= 0) {
+    for (const c of oldComments) {
       if (c.from >= resumeAt) comments.push(delta === 0 ? c : { from: c.from + delta, to: c.to + delta });
     }
   }
   return finish(entries, comments);
+}
+
+/** A text read in pieces: the editor's document, whose lines need not be joined for an edit. */
+export interface TextSource {
+  readonly length: number;
+  slice(from: number, to: number): string;
+}
+
+/** First index in [lo, hi) whose entry fails `before`, for entries in text order. */
+function firstNot(olds: Entry[], lo: number, hi: number, before: (e: Entry) => boolean): number {
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if (before(olds[mid]!)) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
+/**
+ * reparseProperties for an edit known by its range (old [from, to) became `inserted` characters),
+ * reading only the lines it touched, sliced from `text`: a drag step then never joins the whole
+ * text. The re-read starts as there; it ends at the first old line start at or after the edit,
+ * and the result must be what a reading of the whole text would give, so this answers null
+ * (read the whole text) when the end of that slice could read differently there: no line break
+ * (the edit ran up to it), a line continued by a backslash, or a last line that is no longer an
+ * entry's (a comment is read with the entry after it).
+ */
+export function reparseEdit(text: TextSource, prev: PropertiesResult, from: number, to: number, inserted: number): PropertiesResult | null {
+  const old = prev.entries;
+  if (!old.every((e) => e instanceof Entry)) return null;
+  const olds = old as Entry[];
+  const delta = inserted - (to - from);
+  const kept = firstNot(olds, 0, olds.length, (e) => e.readTo < from);
+  const restart = kept > 0 ? olds[kept - 1]!.readTo : 0;
+  const j = firstNot(olds, kept, olds.length, (e) => e.readFrom < to);
+  const end = j < olds.length ? olds[j]!.readFrom + delta : text.length;
+  const slice = text.slice(restart, end);
+  const fresh: Entry[] = [];
+  const local: Span[] = [];
+  lex(slice, 0, fresh, local, null, true, kept, restart);
+  if (j < olds.length) {
+    const last = fresh[fresh.length - 1];
+    if (!last || last.readTo !== end || !endsLine(slice)) return null;
+  }
+  const comments = prev.comments.filter((c) => c.from < restart);
+  for (const c of local) comments.push({ from: c.from + restart, to: c.to + restart });
+  return assemble(olds, kept, fresh, j < olds.length ? j : -1, delta, prev.comments, comments, j < olds.length ? olds[j]!.readFrom : 0);
+}
+
+/**
+ * Whether `s` ends with a line break that ends a logical line: not after an odd run of
+ * backslashes (a continuation, which a reading of the whole text would follow onto the next line).
+ */
+function endsLine(s: string): boolean {
+  let i = s.length - 1;
+  const c = s.charCodeAt(i);
+  if (c !== 0x0a && c !== 0x0d) return false;
+  i--;
+  if (c === 0x0a && s.charCodeAt(i) === 0x0d) i--;
+  let n = 0;
+  while (i >= 0 && s.charCodeAt(i) === 0x5c) {
+    n++;
+    i--;
+  }
+  return n % 2 === 0;
 }

@@ -5,6 +5,7 @@ export * from './pieces.ts';
 export * from './diagnostics.ts';
 export * from './model.ts';
 export * from './load.ts';
+export type { TextSource } from './incremental.ts';
 export * from './image.ts';
 export * from './layout.ts';
 export * from './compose.ts';

@@ -2,7 +2,7 @@ import { readAnimations, readUnusedSkeletons } from './animations.ts';
 import { DiagnosticSink, sortDiagnostics } from './diagnostics.ts';
 import { RESERVED_KEYS, type AdlDocument, type AdlModel, type Part } from './model.ts';
 import { keyedOf, type Entry } from './entry.ts';
-import { reparseProperties } from './incremental.ts';
+import { reparseEdit, reparseProperties, type TextSource } from './incremental.ts';
 import { floatToInt } from './pieces.ts';
 import { parseProperties, type PropEntry, type PropertiesResult } from './properties.ts';
 import type { Span } from './span.ts';
@@ -20,8 +20,23 @@ import { scanFrameKeys } from './frame-scan.ts';
 export function loadAdl(text: string, previous?: AdlDocument): AdlDocument {
   if (previous && previous.text === text) return previous;
   const props = previous ? reparseProperties(text, previous.text, previous.props) : parseProperties(text);
-  const fast = previous ? valueEdit(text, previous, props) : null;
-  if (fast) return fast;
+  return (previous && valueEdit(text.length, () => text, previous, props)) || readDocument(text, props);
+}
+
+/**
+ * loadAdl(whole(), previous) for a text held elsewhere (the editor's lines) after one edit of
+ * `previous`'s text: old [from, to) became `inserted` characters. A drag step or a digit typed
+ * over reads only the lines it touched from `source`; the whole text is built only when the
+ * document needs it (a full reading, or a caller asking for `text`).
+ */
+export function editAdl(previous: AdlDocument, from: number, to: number, inserted: number, source: TextSource, whole: () => string): AdlDocument {
+  const props = reparseEdit(source, previous.props, from, to, inserted);
+  if (!props) return loadAdl(whole(), previous);
+  return valueEdit(source.length, whole, previous, props) ?? readDocument(whole(), props);
+}
+
+/** The model and diagnostics of a text from its entries. */
+function readDocument(text: string, props: PropertiesResult): AdlDocument {
   const sink = new DiagnosticSink();
   for (const e of props.errors) sink.add(e.code, e.span, e.message);
   const model = emptyModel();

@@ -94,10 +94,11 @@ export function finish(entries: Entry[], comments: Span[]): PropertiesResult {
  * `comments`. After each entry, `stop(offset)` may end the reading where it begins the next one;
  * returns that offset, or -1 when the text ran out. With `detach`, keys and values are copied:
  * entries read after an edit outlive their text, which must not stay in memory for them. The
- * entries are numbered from `first` on (the number of entries before them).
+ * entries are numbered from `first` on (the number of entries before them), and placed `shift`
+ * further on (the offset of `text` in a longer one it was sliced from).
  */
 export function lex(
-  text: string, start: number, entries: Entry[], comments: Span[], stop: ((offset: number) => boolean) | null, detach: boolean, first = 0,
+  text: string, start: number, entries: Entry[], comments: Span[], stop: ((offset: number) => boolean) | null, detach: boolean, first = 0, shift = 0,
 ): number {
   let errors: PropError[] | null = null;
   const n = text.length;
@@ -324,7 +325,7 @@ export function lex(
     convert(valueStart, limit);
     const core = new EntryCore(key, convS, keyMap, convMap, keyFrom, keyTo, convFrom, convTo, lineFrom, lineTo, readFrom, off, errors);
     errors = null;
-    entries.push(new Entry(core, 0, first + entries.length));
+    entries.push(new Entry(core, shift, first + entries.length));
     if (stop && stop(off)) return off;
   }
 }
