@@ -6,9 +6,10 @@
 import { expect, test, type Page } from '@playwright/test';
 import { loadAdl, type View } from '../src/adl/index.ts';
 import { adlDecorations } from '../src/editor/highlight.ts';
+import { bigAdl } from './support/bench.ts';
 import { demoText } from './support/core.ts';
 import {
-  clickPixel, dragPixels, expectStageShows, expectText, pixelOf, selectedPart, showFrame, swap, swapLine, undoSteps, type Pixel,
+  clickPixel, dragPixels, expectStageShows, expectText, pasteText, pixelOf, selectedPart, showFrame, swap, swapLine, undoSteps, type Pixel,
 } from './support/drag.ts';
 import { editorContent, framePixelOnPage, hook, openStudio, pause, pickAnimation, setToggle, setZoom, stage } from './support/studio.ts';
 
@@ -338,6 +339,38 @@ test('the editor colours the moved numbers as numbers on every step of a drag, a
     const line = editorContent(page).locator('.cm-line', { hasText: want.slice(at, end) });
     await expect.poll(() => line.locator('[class*="cm-adl-"]').evaluateAll((els) => els.map((e) => [e.className, e.textContent]))).toEqual(tokens);
   }
+  await page.mouse.up();
+  expect(problems).toEqual([]);
+});
+
+test('on a 5,000-line file a drag\'s steps that keep the text\'s length never join its lines; all reads as a fresh load', async ({ page, context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  const { problems } = await start(page, 4);
+  const text = bigAdl(5000);
+  await pasteText(page, text);
+  await showFrame(page, 'ANIM_RUN', 2);
+  const from = pixelOf(text, frame('ANIM_RUN', 2), 'HEAD');
+  await dragPixels(page, from, by(from, 1, 0), { release: false });
+  const before = await hook(page, 'textsBuilt');
+  // Seven more steps, each its own pixel (and so its own text): HEAD 3,-1 to HEAD 9,-1.
+  for (let i = 2; i <= 8; i++) {
+    const p = await framePixelOnPage(page, from[0] + i, from[1]);
+    await page.mouse.move(p.x, p.y);
+  }
+  const want = swap(text, 'ANIM_RUN_2=ALL 0,1;HEAD 1,-1;', 'ANIM_RUN_2=ALL 0,1;HEAD 9,-1;');
+  await expect.poll(() => hook(page, 'selection')).toEqual({ anchor: want.indexOf('HEAD 9,-1;'), head: want.indexOf('HEAD 9,-1;') });
+  expect(await hook(page, 'textsBuilt')).toBe(before);
+  await expectText(page, want);
+  await expectStageShows(page, want, frame('ANIM_RUN', 2));
+  const marks = (t: string) => loadAdl(t).diagnostics.map(({ severity, code, from: f, to }) => ({ severity, code, from: f, to }));
+  expect(await hook(page, 'diagnostics')).toEqual(marks(want));
+  // A step that makes a number longer reads the whole text again, as before.
+  const p = await framePixelOnPage(page, from[0] + 9, from[1]);
+  await page.mouse.move(p.x, p.y);
+  const longer = swap(text, 'ANIM_RUN_2=ALL 0,1;HEAD 1,-1;', 'ANIM_RUN_2=ALL 0,1;HEAD 10,-1;');
+  await expectText(page, longer);
+  await expectStageShows(page, longer, frame('ANIM_RUN', 2));
+  expect(await hook(page, 'diagnostics')).toEqual(marks(longer));
   await page.mouse.up();
   expect(problems).toEqual([]);
 });

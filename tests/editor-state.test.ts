@@ -251,6 +251,47 @@ describe('docText', () => {
     }), { numRuns: 300 });
   });
 
+  it('builds no text for a drag\'s same-length steps, and builds every text right when asked, whatever the edits before', async () => {
+    const { loadAdl } = await import('../src/adl/index.ts');
+    const { docText, textsBuilt } = await import('../src/editor/state.ts');
+    const fc = (await import('fast-check')).default;
+    const spot = DEMO.indexOf('ANIM_RUN_2=') + 'ANIM_RUN_2=ALL 0,'.length;
+    // Each run's frame line is its own: the core memoises a frame's checks on the line as read,
+    // and a line read before under another skeleton (in an earlier run) is checked in full again.
+    let run = 0;
+    const step = fc.oneof(
+      fc.tuple(fc.constant('digit' as const), fc.integer({ min: 0, max: 9 })),
+      fc.tuple(fc.constant('edit' as const), fc.nat(), fc.nat(3), fc.constantFrom('', '1', '-', '\n', 'X=1\n', '#')),
+      fc.tuple(fc.constant('read' as const)),
+    );
+    fc.assert(fc.property(fc.array(step, { minLength: 1, maxLength: 16 }), (steps) => {
+      let state = stateOf(DEMO.replace('ANIM_RUN_2=ALL 0,1;', `ANIM_RUN_2=ALL 0,1;TAIL 0,${++run};`));
+      let pristine = true;
+      for (const s of steps) {
+        const text = state.doc.toString();
+        if (s[0] === 'read') {
+          // Asked for only now and then: the texts of the steps since are built from an older one.
+          expect(state.field(adlField).text).toBe(text);
+          expect(docText(state.doc)).toBe(text);
+          continue;
+        }
+        const builtBefore = textsBuilt();
+        // A drag step: one digit of the frame's value, written over (the same length).
+        const digitAt = text.indexOf('ANIM_RUN_2=') + 'ANIM_RUN_2=ALL 0,'.length;
+        const same = s[0] === 'digit' && digitAt === spot && /[0-9]/.test(text[digitAt]!);
+        const change = same ? { from: digitAt, to: digitAt + 1, insert: String(s[1]) }
+          : s[0] === 'edit' ? { from: s[1] % (text.length + 1), to: Math.min(text.length, (s[1] % (text.length + 1)) + s[2]), insert: s[3] }
+          : { from: 0, to: 0, insert: '' };
+        state = state.update({ changes: change }).state;
+        const now = state.doc.toString();
+        // Before any other edit the step is a drag's: read from its line alone.
+        if (same && pristine) expect(textsBuilt()).toBe(builtBefore);
+        if (!same) pristine = false;
+        expect(state.field(adlField).diagnostics).toEqual(loadAdl(now).diagnostics);
+      }
+    }), { numRuns: 300 });
+  });
+
   it('keeps a long text exactly (lone surrogates included) and stores a two-byte ASCII paste one byte per character', async () => {
     const { EditorState } = await import('@codemirror/state');
     const { serialize } = await import('node:v8');

@@ -1,6 +1,6 @@
 // Colouring after an edit: patching the previous decorations (moved through the change, made
 // again over what the edit touched) must give exactly the decorations made from scratch.
-import { ChangeSet, type RangeSet } from '@codemirror/state';
+import { ChangeSet, Text, type RangeSet } from '@codemirror/state';
 import type { Decoration } from '@codemirror/view';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
@@ -47,6 +47,8 @@ describe('patchDecorations', () => {
         if (p) {
           patched++;
           expect(list(p)).toEqual(list(fresh));
+          // The editor passes its document, whose lines are the text's where no \r is left.
+          if (!next.text.includes('\r')) expect(list(patchDecorations(decos, doc, next, changes, Text.of(next.text.split('\n')))!)).toEqual(list(fresh));
         }
         doc = next;
         decos = p ?? fresh;
@@ -77,8 +79,12 @@ describe('patchDecorations', () => {
     const doc = loadAdl(text);
     const at = text.indexOf('ANIM_RUN_2500=HEAD 1,') + 'ANIM_RUN_2500=HEAD '.length;
     const next = loadAdl(text.slice(0, at) + '7' + text.slice(at + 1), doc);
-    const p = patchDecorations(decorationsFor(doc, [{ from: 0, to: text.length }]), doc, next, ChangeSet.of([{ from: at, to: at + 1, insert: '7' }], text.length));
+    const changes = ChangeSet.of([{ from: at, to: at + 1, insert: '7' }], text.length);
+    const p = patchDecorations(decorationsFor(doc, [{ from: 0, to: text.length }]), doc, next, changes);
     expect(p).not.toBeNull();
     expect(list(p!)).toEqual(list(decorationsFor(next, [{ from: 0, to: text.length }])));
+    // Given the editor's document for the new text (its lines), the same.
+    const editorDoc = Text.of(next.text.split('\n'));
+    expect(list(patchDecorations(decorationsFor(doc, [{ from: 0, to: text.length }]), doc, next, changes, editorDoc)!)).toEqual(list(p!));
   });
 });

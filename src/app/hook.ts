@@ -2,13 +2,15 @@
 // composed and drawn, and where. Nothing here changes state.
 import { redoDepth, undoDepth } from '@codemirror/commands';
 import type { EditorView } from '@codemirror/view';
-import { docText, studioOf } from '../editor/state.ts';
+import { docText, studioOf, textsBuilt } from '../editor/state.ts';
 import type { Commands } from './commands.ts';
 import type { StageView } from './stage-view.ts';
 import type { Ui } from './ui.ts';
 
 export interface StudioHook {
   text(): string;
+  /** Times a document's whole text was built (joined from its lines). */
+  textsBuilt(): number;
   ui(): Record<string, unknown>;
   /** The core's composed frame (straight RGBA) and the uploaded display image (opaque). */
   frame(): { width: number; height: number; data: number[] } | null;
@@ -42,6 +44,7 @@ export function installHook(app: { editor: EditorView; ui: Ui; stage: StageView;
   const { editor, ui, stage, commands } = app;
   window.__adlStudio = Object.freeze({
     text: () => docText(editor.state.doc),
+    textsBuilt,
     ui: () => ({ ...ui.get() }),
     frame: () => (stage.drawn ? copy(stage.drawn.frame) : null),
     display: () => (stage.drawn ? copy(stage.drawn.display) : null),

@@ -1,6 +1,6 @@
 // Syntax colouring from the core's own reading of the text (not a separate grammar), so a `#`
 // line reached through a continuation is coloured as value, exactly as the game reads it.
-import { RangeSetBuilder, type ChangeSet, type Range } from '@codemirror/state';
+import { RangeSetBuilder, type ChangeSet, type Range, type Text } from '@codemirror/state';
 import { Decoration, ViewPlugin, type DecorationSet, type EditorView, type ViewUpdate } from '@codemirror/view';
 import type { AdlDocument, Piece, Span } from '../adl/index.ts';
 import { Entry } from '../adl/entry.ts';
@@ -105,8 +105,12 @@ const sameKeys = (a: ReadonlyMap<string, unknown>, b: ReadonlyMap<string, unknow
   return true;
 };
 
-/** Where a line of `text` begins and ends around [from, to] (any of the reader's line breaks). */
-function linesAround(text: string, from: number, to: number): { from: number; to: number } {
+/**
+ * Where a line of `text` begins and ends around [from, to] (any of the reader's line breaks). The
+ * editor's document has the core's lines: its text is them joined by \n.
+ */
+function linesAround(text: Text | string, from: number, to: number): { from: number; to: number } {
+  if (typeof text !== 'string') return { from: text.lineAt(from).from, to: text.lineAt(to).to };
   const start = Math.max(text.lastIndexOf('\n', from - 1), text.lastIndexOf('\r', from - 1)) + 1;
   const lf = text.indexOf('\n', to), cr = text.indexOf('\r', to);
   const end = lf < 0 ? (cr < 0 ? text.length : cr) : cr < 0 ? lf : Math.min(lf, cr);
@@ -118,15 +122,18 @@ function linesAround(text: string, from: number, to: number): { from: number; to
  * only over the lines the edit touched and the entries it re-read (the text elsewhere is the same,
  * and so is its reading). Null when the edit may colour anything else: entries or comments came or
  * went, or an animation or skeleton name changed (it decides how keys elsewhere are coloured). A drag move rewrites one number, and
- * colouring the whole screen again cost as much as the rest of the editor's update.
+ * colouring the whole screen again cost as much as the rest of the editor's update. `text` is the
+ * new text (the editor passes its document, whose lines need not be joined).
  */
-export function patchDecorations(decorations: DecorationSet, before: AdlDocument, after: AdlDocument, changes: ChangeSet): DecorationSet | null {
+export function patchDecorations(
+  decorations: DecorationSet, before: AdlDocument, after: AdlDocument, changes: ChangeSet, text: Text | string = after.text,
+): DecorationSet | null {
   const a = before.props.entries, b = after.props.entries;
   if (a.length !== b.length || before.props.comments.length !== after.props.comments.length) return null;
   if (!sameKeys(before.model.animations, after.model.animations) || !sameKeys(before.model.skeletons, after.model.skeletons)) return null;
   let from = Infinity, to = -1;
   changes.iterChangedRanges((_fa, _ta, fromB, toB) => {
-    const r = linesAround(after.text, fromB, toB);
+    const r = linesAround(text, fromB, toB);
     from = Math.min(from, r.from);
     to = Math.max(to, r.to);
   });
@@ -152,7 +159,7 @@ export const adlHighlight = ViewPlugin.fromClass(
     update(u: ViewUpdate) {
       const doc = u.state.field(adlField), before = u.startState.field(adlField);
       if (!u.docChanged && !u.viewportChanged && doc === before) return;
-      const patched = u.docChanged && !u.viewportChanged ? patchDecorations(this.decorations, before, doc, u.changes) : null;
+      const patched = u.docChanged && !u.viewportChanged ? patchDecorations(this.decorations, before, doc, u.changes, u.state.doc) : null;
       this.decorations = patched ?? decorationsFor(doc, u.view.visibleRanges);
     }
   },

@@ -5,7 +5,7 @@ import { linter, setDiagnosticsEffect, type Action, type Diagnostic as LintDiagn
 import { EditorState, StateEffect, StateField, type ChangeSet, type Extension } from '@codemirror/state';
 import type { AdlDocument, Diagnostic } from '../adl/index.ts';
 import { quickFixes, type ImageSizes } from '../adl/edit/index.ts';
-import { assetsField, deriveStudio, docText, parseAdl, setAssets, studioOf, type AssetSet } from './state.ts';
+import { adlOf, assetsField, deriveStudio, setAssets, studioOf, type AssetSet } from './state.ts';
 
 const FIXABLE = new Set<string>([
   'frame-missing', 'reserved-key-case', 'missing-reserved-key', 'empty-piece', 'space-after-semicolon',
@@ -22,7 +22,7 @@ function actionsFor(doc: AdlDocument, d: Diagnostic, assets?: AssetSet): Action[
   return fixes.map((f) => ({
     name: f.title,
     apply: (view, from, to) => {
-      if (docText(view.state.doc) === doc.text) {
+      if (studioOf(view.state).doc === doc) {
         view.dispatch({ changes: f.changes, userEvent: 'input.fix', scrollIntoView: true });
         return;
       }
@@ -101,7 +101,7 @@ function sameMarks(before: readonly Diagnostic[], after: readonly Diagnostic[], 
 
 /**
  * Adds the new text's diagnostics to every transaction that changes the text or the images. The
- * parse is cached by text, so the model field reuses this very reading instead of parsing again.
+ * reading is cached by document, so the model field reuses this very one instead of reading again.
  * When they would make the marks already shown, none are sent: remaking them redraws the
  * gutter's markers, on every move of a drag.
  */
@@ -110,7 +110,7 @@ const diagnosticsInTransaction = EditorState.transactionExtender.of((tr) => {
   if (!tr.docChanged && !assetsChanged) return null;
   let assets = tr.startState.field(assetsField);
   for (const e of tr.effects) if (e.is(setAssets)) assets = e.value;
-  const doc = parseAdl(docText(tr.newDoc, tr));
+  const doc = adlOf(tr.newDoc, tr);
   const studio = deriveStudio(doc, assets);
   const before = tr.startState.field(shownField, false);
   if (!assetsChanged && before && sameMarks(before, studio.diagnostics, tr.changes)) return null;

@@ -2,7 +2,7 @@
 // stays the single source of truth and undo covers everything that edits it.
 import { StateEffect, StateField, type ChangeSet, type EditorState, type Text } from '@codemirror/state';
 import {
-  loadAdl, partImageDiagnostics, sortDiagnostics, type AdlDocument, type Diagnostic, type PartImageStatus, type RgbaImage,
+  editAdl, loadAdl, partImageDiagnostics, sortDiagnostics, type AdlDocument, type Diagnostic, type PartImageStatus, type RgbaImage, type TextSource,
 } from '../adl/index.ts';
 import type { PreviewExtras } from '../io/preview.ts';
 
@@ -36,6 +36,10 @@ export const assetsField = StateField.define<AssetSet>({
 
 const texts = new WeakMap<Text, string>();
 let last: { doc: Text; text: string } | null = null;
+let built = 0;
+
+/** How many times a document's whole text was built (tests check that drag steps build none). */
+export const textsBuilt = (): number => built;
 
 /** What a transaction changed, for building its new text from the old one. */
 export interface DocUpdate {
@@ -44,19 +48,41 @@ export interface DocUpdate {
 }
 
 /**
- * The document as one string, built once per document version: the lint extender, the model
- * field, the unsaved mark and autosave all ask for it on every keystroke. Given the transaction,
- * the old text with the changes spliced in (a copy, where joining 5,000 lines walks them all).
+ * For documents whose text was not built (drag steps), the last built text before them and the
+ * changes since: their text is that one with the changes spliced in, should it be asked for.
+ */
+const unbuilt = new WeakMap<Text, { text: string; changes: ChangeSet }>();
+
+/** Notes how `update`'s new document's text can be built from an older one, if it is ever asked for. */
+function track(doc: Text, update: DocUpdate): void {
+  const text = texts.get(update.startState.doc);
+  if (text !== undefined) unbuilt.set(doc, { text, changes: update.changes });
+  else {
+    const older = unbuilt.get(update.startState.doc);
+    if (older) unbuilt.set(doc, { text: older.text, changes: older.changes.compose(update.changes) });
+  }
+}
+
+/**
+ * The document as one string, built once per document version when asked for (a keystroke's
+ * full reading, autosave, the unsaved mark after opening). Given the transaction, or after drag
+ * steps, an older text with the changes spliced in (a copy, where joining 5,000 lines walks them
+ * all and makes the text narrow again).
  */
 export function docText(doc: Text, from?: DocUpdate): string {
   let s = texts.get(doc);
   if (s === undefined) {
     const before = from && texts.get(from.startState.doc);
+    const older = unbuilt.get(doc);
     // The lint extender rebuilds the transaction, and with it an equal document: comparing shared
     // lines is cheap, and the same string lets parseAdl's cache answer by identity.
     if (last && last.doc.length === doc.length && last.doc.eq(doc)) s = last.text;
-    else if (before !== undefined && from!.changes.length === before.length) s = spliced(before, from!.changes);
-    else s = narrow(doc.toJSON().join('\n'));
+    else {
+      built++;
+      if (before !== undefined && from!.changes.length === before.length) s = spliced(before, from!.changes);
+      else if (older) s = spliced(older.text, older.changes);
+      else s = narrow(doc.toJSON().join('\n'));
+    }
     texts.set(doc, s);
   }
   last = { doc, text: s };
@@ -88,7 +114,7 @@ function spliced(text: string, changes: ChangeSet): string {
 let cachedText: string | null = null;
 let cachedDoc: AdlDocument | null = null;
 
-/** loadAdl, remembering the last text: the lint extender and the field share one parse. */
+/** loadAdl, remembering the last text: a text read again (a new document, a session) is read once. */
 export function parseAdl(text: string): AdlDocument {
   if (cachedDoc && text === cachedText) return cachedDoc;
   cachedDoc = loadAdl(text, cachedDoc ?? undefined);
@@ -96,10 +122,54 @@ export function parseAdl(text: string): AdlDocument {
   return cachedDoc;
 }
 
+const readings = new WeakMap<Text, AdlDocument>();
+let lastReading: { doc: Text; adl: AdlDocument } | null = null;
+
+/** The document's lines as the core reads an edit: slices, the whole text only when asked. */
+function sourceOf(doc: Text): TextSource {
+  return { length: doc.length, slice: (from, to) => doc.sliceString(from, to) };
+}
+
+/**
+ * The core's reading of a document version. Given the transaction, an edit of the reading
+ * before it: one change (a drag step, a keystroke) is read from the lines it touched, without
+ * joining the document's lines (which made most of what a drag step allocated).
+ */
+export function adlOf(doc: Text, from?: DocUpdate): AdlDocument {
+  let adl = readings.get(doc);
+  if (adl) return adl;
+  // The lint extender rebuilds the transaction, and with it an equal document (sharing lines).
+  if (lastReading && lastReading.doc.length === doc.length && lastReading.doc.eq(doc)) {
+    adl = lastReading.adl;
+    const chain = unbuilt.get(lastReading.doc);
+    if (chain) unbuilt.set(doc, chain);
+  } else {
+    if (from) track(doc, from);
+    const before = from && readings.get(from.startState.doc);
+    const change = before ? onlyChange(from!.changes) : null;
+    if (before && change) {
+      adl = editAdl(before, change.from, change.to, change.inserted, sourceOf(doc), () => docText(doc, from));
+    } else adl = parseAdl(docText(doc, from));
+  }
+  readings.set(doc, adl);
+  lastReading = { doc, adl };
+  return adl;
+}
+
+/** The transaction's change when it made just one. */
+function onlyChange(changes: ChangeSet): { from: number; to: number; inserted: number } | null {
+  let one: { from: number; to: number; inserted: number } | null = null, count = 0;
+  changes.iterChanges((fromA, toA, fromB, toB) => {
+    count++;
+    one = { from: fromA, to: toA, inserted: toB - fromB };
+  });
+  return count === 1 ? one : null;
+}
+
 /** The core's reading of the current text. */
 export const adlField = StateField.define<AdlDocument>({
-  create: (state) => parseAdl(docText(state.doc)),
-  update: (value, tr) => (tr.docChanged ? parseAdl(docText(tr.newDoc, tr)) : value),
+  create: (state) => adlOf(state.doc),
+  update: (value, tr) => (tr.docChanged ? adlOf(tr.newDoc, tr) : value),
 });
 
 /** Everything the editor, stage and panels need, derived from the text and the images. */

@@ -1,7 +1,7 @@
 // What the file features share: the document's identity (name, file handle, last saved text, line
 // ending), the held images, and the one way each of them changes, so the title, the parts panel,
 // the stage and the autosave always follow.
-import { EditorState, type Extension } from '@codemirror/state';
+import { EditorState, Text, type Extension } from '@codemirror/state';
 import { EditorView } from '@codemirror/view';
 import type { AdlModel } from '../../adl/model.ts';
 import { lineEnding } from '../../adl/edit/index.ts';
@@ -84,6 +84,14 @@ export function createContext(host: FilesHost, notices: Notices, held: HeldImage
   mark.hidden = true;
   host.shell.fileName.after(mark);
 
+  // The saved text as a document, so that the unsaved mark compares lines (and skips the ones both
+  // share) instead of joining them on every keystroke and drag step: after opening or saving it is
+  // the document itself.
+  let saved: { text: string; doc: Text } | null = null;
+  const savedDoc = (text: string, now: Text): Text => {
+    if (saved?.text !== text) saved = { text, doc: docText(now) === text ? now : Text.of(text.split('\n')) };
+    return saved.doc;
+  };
   const ctx: FilesContext = {
     host,
     notices,
@@ -101,8 +109,8 @@ export function createContext(host: FilesHost, notices: Notices, held: HeldImage
     dirty() {
       const e = host.editor();
       if (!e) return false;
-      const text = docText(e.state.doc);
-      return ctx.doc.lastSavedText === null ? text.length > 0 : text !== ctx.doc.lastSavedText;
+      const saved = ctx.doc.lastSavedText;
+      return saved === null ? e.state.doc.length > 0 : !e.state.doc.eq(savedDoc(saved, e.state.doc));
     },
     displayName: () => ctx.doc.fileName ?? UNTITLED,
     setHeld(next) {
