@@ -38,6 +38,8 @@ export default defineConfig({
   build: { target: 'es2022', sourcemap: true },
   // The stage worker is an ES module, as the page's code.
   worker: { format: 'es' },
+  // Found only when the worker loads: named here, the dev server does not reload the page for it.
+  optimizeDeps: { include: ['pixi.js/webworker'] },
   preview: { headers: { 'Content-Security-Policy': CSP } },
   test: {
     include: ['tests/**/*.test.ts'],
