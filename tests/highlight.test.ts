@@ -58,6 +58,17 @@ describe('patchDecorations', () => {
     expect(patched / total).toBeGreaterThan(0.3);
   });
 
+  it('colours again the first line when an edit at the very start puts a line break there', () => {
+    // Found by the property above: the line around offset 0 was taken to start at 1.
+    const text = 'SPRITESHEET=a/\nEXTENSION=.tga\nCONFIG=SIZE 20,40;ORIGINX 10\nBODYPARTS=HEAD 1,1\nPOSE_A=HEAD 0,30\n' +
+      'ANIM_X=DELAY 1;ROW 1;SKELETON POSE_A\nANIM_X_1=HEAD 1,1\n';
+    const doc = loadAdl(text);
+    const next = loadAdl('\n' + text.slice(1), doc);
+    const p = patchDecorations(decorationsFor(doc, [{ from: 0, to: text.length }]), doc, next, ChangeSet.of([{ from: 0, to: 1, insert: '\n' }], text.length));
+    expect(p).not.toBeNull();
+    expect(list(p!)).toEqual(list(decorationsFor(next, [{ from: 0, to: text.length }])));
+  });
+
   it('colours again keys elsewhere when an animation names another skeleton', () => {
     const text = 'SPRITESHEET=a/\nEXTENSION=.tga\nCONFIG=SIZE 20,40;ORIGINX 10\nBODYPARTS=HEAD 1,1\nPOSE_A=HEAD 0,30\nPOSE_B=HEAD 0,31\n' +
       'ANIM_X=DELAY 1;ROW 1;SKELETON POSE_A\nANIM_X_1=HEAD 1,1\n';

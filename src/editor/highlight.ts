@@ -111,7 +111,8 @@ const sameKeys = (a: ReadonlyMap<string, unknown>, b: ReadonlyMap<string, unknow
  */
 function linesAround(text: Text | string, from: number, to: number): { from: number; to: number } {
   if (typeof text !== 'string') return { from: text.lineAt(from).from, to: text.lineAt(to).to };
-  const start = Math.max(text.lastIndexOf('\n', from - 1), text.lastIndexOf('\r', from - 1)) + 1;
+  // lastIndexOf reads a negative start as 0: at 0 it would find a line break at 0 itself.
+  const start = from === 0 ? 0 : Math.max(text.lastIndexOf('\n', from - 1), text.lastIndexOf('\r', from - 1)) + 1;
   const lf = text.indexOf('\n', to), cr = text.indexOf('\r', to);
   const end = lf < 0 ? (cr < 0 ? text.length : cr) : cr < 0 ? lf : Math.min(lf, cr);
   return { from: start, to: end };
