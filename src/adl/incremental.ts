@@ -41,6 +41,16 @@ export function commonSuffix(a: string, b: string, max: number): number {
   return i;
 }
 
+/** First index in [lo, hi) whose entry fails `before`, for entries in text order. */
+function firstNot(olds: Entry[], lo: number, hi: number, before: (e: Entry) => boolean): number {
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if (before(olds[mid]!)) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
 /**
  * parseProperties(text), reusing `prev` (the result for `prevText`). The reader starts a logical
  * line knowing nothing but its offset, so: lines it finished before the first changed character
@@ -56,13 +66,7 @@ export function reparseProperties(text: string, prevText: string, prev: Properti
   const s = commonSuffix(prevText, text, Math.min(prevText.length, text.length) - p);
   const delta = text.length - prevText.length;
   // Lines read to an end before p (strictly: a line read to the end of the text also saw that end).
-  let lo = 0, hi = olds.length;
-  while (lo < hi) {
-    const mid = (lo + hi) >> 1;
-    if (olds[mid]!.readTo < p) lo = mid + 1;
-    else hi = mid;
-  }
-  const kept = lo;
+  const kept = firstNot(olds, 0, olds.length, (e) => e.readTo < p);
   const restart = kept > 0 ? olds[kept - 1]!.readTo : 0;
   const comments = prev.comments.filter((c) => c.from < restart);
   // Old line starts, the reader's last start (after the last entry) included, are where it may resume.
@@ -119,16 +123,6 @@ function assemble(olds: Entry[], kept: number, fresh: Entry[], j: number, delta:
 export interface TextSource {
   readonly length: number;
   slice(from: number, to: number): string;
-}
-
-/** First index in [lo, hi) whose entry fails `before`, for entries in text order. */
-function firstNot(olds: Entry[], lo: number, hi: number, before: (e: Entry) => boolean): number {
-  while (lo < hi) {
-    const mid = (lo + hi) >> 1;
-    if (before(olds[mid]!)) lo = mid + 1;
-    else hi = mid;
-  }
-  return lo;
 }
 
 /**

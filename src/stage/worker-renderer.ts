@@ -80,13 +80,17 @@ export class WorkerStageRenderer {
   }
 
   draw(scene: StageScene): void {
-    this.posted.set(++this.seq, performance.now());
-    send(this.worker, { type: 'draw', scene, seq: this.seq });
+    send(this.worker, { type: 'draw', scene, seq: this.next() });
   }
 
   clear(): void {
+    send(this.worker, { type: 'clear', seq: this.next() });
+  }
+
+  /** The number of the next scene posted, noting when it was posted. */
+  private next(): number {
     this.posted.set(++this.seq, performance.now());
-    send(this.worker, { type: 'clear', seq: this.seq });
+    return this.seq;
   }
 
   destroy(): void {
