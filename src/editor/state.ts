@@ -75,7 +75,7 @@ export function docText(doc: Text, from?: DocUpdate): string {
     const before = from && texts.get(from.startState.doc);
     const older = unbuilt.get(doc);
     // The lint extender rebuilds the transaction, and with it an equal document: comparing shared
-    // lines is cheap, and the same string lets parseAdl's cache answer by identity.
+    // lines is cheap, and gives the same string.
     if (last && last.doc.length === doc.length && last.doc.eq(doc)) s = last.text;
     else {
       built++;
@@ -111,17 +111,6 @@ function spliced(text: string, changes: ChangeSet): string {
   return parts.join('');
 }
 
-let cachedText: string | null = null;
-let cachedDoc: AdlDocument | null = null;
-
-/** loadAdl, remembering the last text: a text read again (a new document, a session) is read once. */
-export function parseAdl(text: string): AdlDocument {
-  if (cachedDoc && text === cachedText) return cachedDoc;
-  cachedDoc = loadAdl(text, cachedDoc ?? undefined);
-  cachedText = text;
-  return cachedDoc;
-}
-
 const readings = new WeakMap<Text, AdlDocument>();
 let lastReading: { doc: Text; adl: AdlDocument } | null = null;
 
@@ -149,7 +138,7 @@ export function adlOf(doc: Text, from?: DocUpdate): AdlDocument {
     const change = before ? onlyChange(from!.changes) : null;
     if (before && change) {
       adl = editAdl(before, change.from, change.to, change.inserted, sourceOf(doc), () => docText(doc, from));
-    } else adl = parseAdl(docText(doc, from));
+    } else adl = loadAdl(docText(doc, from), before ?? lastReading?.adl);
   }
   readings.set(doc, adl);
   lastReading = { doc, adl };
