@@ -5,6 +5,9 @@ import { EditorView } from '@codemirror/view';
 export const adlTheme = EditorView.theme(
   {
     '&': { color: '#c9d1e0', backgroundColor: '#161922', height: '100%', fontSize: '13px' },
+    // Each line its own stacking context: a drag step repaints the line it rewrote, and Chromium
+    // reuses the painting of the others (see the containment notes in styles.css).
+    '.cm-line': { isolation: 'isolate' },
     '.cm-scroller': { fontFamily: 'ui-monospace, "JetBrains Mono", "Cascadia Mono", Menlo, Consolas, monospace', lineHeight: '1.55' },
     '.cm-content': { caretColor: '#ffcf6e', padding: '6px 0' },
     '&.cm-focused .cm-cursor': { borderLeftColor: '#ffcf6e', borderLeftWidth: '2px' },
