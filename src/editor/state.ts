@@ -137,7 +137,10 @@ export function adlOf(doc: Text, from?: DocUpdate): AdlDocument {
     const before = from && readings.get(from.startState.doc);
     const change = before ? onlyChange(from!.changes) : null;
     if (before && change) {
-      adl = editAdl(before, change.from, change.to, change.inserted, sourceOf(doc), () => docText(doc, from));
+      // The thunk must not hold the transaction: its start state holds the reading before, whose
+      // thunk holds the one before that, so a drag's every step (and model) would stay alive.
+      // track() has noted how to build this text without them.
+      adl = editAdl(before, change.from, change.to, change.inserted, sourceOf(doc), () => docText(doc));
     } else adl = loadAdl(docText(doc, from), before ?? lastReading?.adl);
   }
   readings.set(doc, adl);
