@@ -41,6 +41,7 @@ const readJson = (p) => (existsSync(p) ? JSON.parse(readFileSync(p, 'utf8')) : n
 const vitest = readJson('bench/vitest.json');
 const editor = readJson('bench/editor.json');
 const drag = readJson('bench/drag.json');
+const dragCpu = readJson('bench/drag-cpu.json');
 
 /** Every Vitest benchmark as {group, name, mean, p99, hz}. */
 function benches() {
@@ -152,6 +153,22 @@ if (drag) {
     ...[...dragRuns, ...firstRuns].map(([label, r]) => `| ${label} | ${f(r.fps)}${r.runsFps ? ` (runs ${r.runsFps.join(', ')})` : ''} | ${f(r.droppedFrames)} | ${f(r.droppedAfterBusyFrame)} | ${f(r.droppedWhileIdle)} | ${f(r.moveHandledMs?.p50)} / ${f(r.moveHandledMs?.p95)} ms | ${f(r.frameWorkMs?.p95)} / ${f(r.frameWorkMs?.max)} ms | ${f(r.stageLagMs?.p50)} / ${f(r.stageLagMs?.p95)} ms |`),
     ...(drag.control ? [`| control: same path, app idle | ${f(drag.control.fps)}${drag.control.runsFps ? ` (runs ${drag.control.runsFps.join(', ')})` : ''} | ${f(drag.control.droppedFrames)} | – | ${f(drag.control.droppedFrames)} | no moves handled | ${f(drag.control.frameWorkMs?.p95)} / ${f(drag.control.frameWorkMs?.max)} ms | – |`] : []),
     '', '```json', JSON.stringify(drag, null, 2), '```', '');
+}
+if (dragCpu?.moves) {
+  const total = dragCpu.threads.reduce((n, t) => n + t.cpuMs, 0);
+  lines.push('## Where a drag move\'s CPU time goes (Playwright, traced)', '',
+    `A steady drag of ${dragCpu.moves} moves in a frame of the 5,000-line file, traced (${dragCpu.spanMs} ms from the first move to the`,
+    'last: tracing slows everything, so this is no frame rate). Per move, each thread\'s CPU time and',
+    'its time running a task (CPU time plus waiting for one of the two cores), the threads of all',
+    `the browser's processes together: ${total.toFixed(1)} ms of CPU per move.`, '',
+    '| process | thread | CPU per move | running per move |',
+    '| --- | --- | --- | --- |',
+    ...dragCpu.threads.slice(0, 12).map((t) => `| ${t.process} | ${t.thread} | ${t.cpuMs} ms | ${t.wallMs} ms |`),
+    '', 'The page\'s main thread by step (CPU per move; style and layout forced by a script are inside its step):', '',
+    '| step | CPU per move |',
+    '| --- | --- |',
+    ...Object.entries(dragCpu.main).map(([step, v]) => `| ${step} | ${v} ms |`),
+    '');
 }
 writeFileSync('bench/results.md', lines.join('\n'));
 console.log(lines.slice(0, 22).join('\n'));

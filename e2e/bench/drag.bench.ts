@@ -12,8 +12,8 @@ import { test, type Page } from '@playwright/test';
 import type { View } from '../../src/adl/index.ts';
 import { bigAdl, stats } from '../support/bench.ts';
 import { demoText } from '../support/core.ts';
-import { pasteText, pixelOf, showFrame } from '../support/drag.ts';
-import { framePixelOnPage, hook, openStudio, pause, pickAnimation, setZoom, swReady } from '../support/studio.ts';
+import { cancelledDrag, DRAG_FRAME as RUN2, DRAG_REST as REST, openForDrag, pixelOf, squarePath } from '../support/drag.ts';
+import { framePixelOnPage, hook } from '../support/studio.ts';
 
 const MOVES = 120;
 /** A frame at 60 Hz; a gap longer than 1.5 of these is a dropped frame. */
@@ -31,15 +31,7 @@ function dropped(gaps: number[]): number {
 }
 
 /** The drag's path: 30 pixels right, 30 up, 30 left, 30 down — every move a new pixel. */
-function path(from: readonly [number, number]): [number, number][] {
-  const out: [number, number][] = [];
-  let [c, r] = from;
-  const leg = MOVES / 4;
-  for (const [dc, dr] of [[1, 0], [0, -1], [-1, 0], [0, 1]] as const) {
-    for (let i = 0; i < leg; i++) out.push([(c += dc), (r += dr)]);
-  }
-  return out;
-}
+const path = (from: readonly [number, number]) => squarePath(from, MOVES);
 
 /** A long animation frame (Chrome's LoAF entry, 50 ms or more), with what ran in it. */
 interface LongFrame {
@@ -163,18 +155,7 @@ async function measureDrag(page: Page, from: readonly [number, number]): Promise
   };
 }
 
-async function setUp(page: Page, text: string | null, view: View) {
-  await openStudio(page);
-  await swReady(page);
-  await pause(page);
-  if (text) await pasteText(page, text);
-  await setZoom(page, 4);
-  if (view.kind === 'skeleton') await pickAnimation(page, `Rest pose: ${view.skeleton}`);
-  else await showFrame(page, view.animation, view.frame);
-}
-
-const REST: View = { kind: 'skeleton', skeleton: 'SKELETON_STAND' };
-const RUN2: View = { kind: 'animation', animation: 'ANIM_RUN', frame: 2 };
+const setUp = openForDrag;
 
 test.use({ permissions: ['clipboard-read', 'clipboard-write'] });
 
@@ -198,15 +179,6 @@ function median(runs: Run[]): Run {
  * artist's later drags run compiled code.
  */
 const SETTLING_DRAGS = 2;
-
-/** The path dragged and cancelled: its text edits, undo entry and all are discarded. */
-async function cancelledDrag(page: Page, points: { x: number; y: number }[]) {
-  await page.mouse.move(points[0]!.x, points[0]!.y);
-  await page.mouse.down();
-  for (const p of points.slice(1)) await page.mouse.move(p.x, p.y);
-  await page.keyboard.press('Escape');
-  await page.mouse.up();
-}
 
 /**
  * A fresh page on `view`, a short drag cancelled (warm-up), the measured first drag, then after

@@ -5,7 +5,7 @@
 import { expect, type Page } from '@playwright/test';
 import { layoutFrame, loadAdl, type View } from '../../src/adl/index.ts';
 import { expectedFrame, partImages } from './core.ts';
-import { editorContent, framePixelOnPage, hook, stage } from './studio.ts';
+import { editorContent, framePixelOnPage, hook, openStudio, pause, pickAnimation, setZoom, stage, swReady } from './studio.ts';
 
 export type Pixel = readonly [col: number, row: number];
 
@@ -101,6 +101,44 @@ export async function dragPixels(page: Page, from: Pixel, to: Pixel, o: DragOpti
   await page.mouse.move(b.x, b.y, { steps: o.steps ?? 6 });
   if (o.release !== false) await page.mouse.up();
   for (const m of mods) await page.keyboard.up(m);
+}
+
+/**
+ * The benches' drag path from a frame pixel: right, up, left and down again, a quarter of the
+ * moves each, every move a new pixel (so every move rewrites the text).
+ */
+export function squarePath(from: Pixel, moves: number): [number, number][] {
+  const out: [number, number][] = [];
+  let [c, r] = from;
+  const leg = moves / 4;
+  for (const [dc, dr] of [[1, 0], [0, -1], [-1, 0], [0, 1]] as const) {
+    for (let i = 0; i < leg; i++) out.push([(c += dc), (r += dr)]);
+  }
+  return out;
+}
+
+/** The benches' views: the rest pose (the SKELETON entry) and a frame (its own piece). */
+export const DRAG_REST: View = { kind: 'skeleton', skeleton: 'SKELETON_STAND' };
+export const DRAG_FRAME: View = { kind: 'animation', animation: 'ANIM_RUN', frame: 2 };
+
+/** A fresh page for a bench's drags: paused, `text` pasted (the demo when null), zoom 4, on `view`. */
+export async function openForDrag(page: Page, text: string | null, view: View): Promise<void> {
+  await openStudio(page);
+  await swReady(page);
+  await pause(page);
+  if (text) await pasteText(page, text);
+  await setZoom(page, 4);
+  if (view.kind === 'skeleton') await pickAnimation(page, `Rest pose: ${view.skeleton}`);
+  else await showFrame(page, view.animation, view.frame);
+}
+
+/** A drag along page points, cancelled with Escape: its text edits and undo entry are discarded. */
+export async function cancelledDrag(page: Page, points: { x: number; y: number }[]): Promise<void> {
+  await page.mouse.move(points[0]!.x, points[0]!.y);
+  await page.mouse.down();
+  for (const p of points.slice(1)) await page.mouse.move(p.x, p.y);
+  await page.keyboard.press('Escape');
+  await page.mouse.up();
 }
 
 /** Clicks a frame pixel. */
