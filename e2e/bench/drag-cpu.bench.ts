@@ -25,8 +25,13 @@ test('where a drag move\'s CPU time goes (5,000 lines, traced)', async ({ page, 
   const points = await Promise.all([from, ...squarePath(from, MOVES)].map(([c, r]) => framePixelOnPage(page, c, r)));
   // Compiled code, as for the drag bench's steady drag.
   for (let k = 0; k < 3; k++) await cancelledDrag(page, points);
+  await page.mouse.move(points[0]!.x, points[0]!.y);
   await browser.startTracing(undefined, { categories: CATEGORIES });
-  await cancelledDrag(page, points);
+  // The traced drag: exactly its moves, cancelled like the others.
+  await page.mouse.down();
+  for (const p of points.slice(1)) await page.mouse.move(p.x, p.y);
+  await page.keyboard.press('Escape');
+  await page.mouse.up();
   const trace = JSON.parse((await browser.stopTracing()).toString('utf8')) as Parameters<typeof dragCpu>[0];
   const result = { date: new Date().toISOString(), machine: `${process.platform} ${process.arch}, ${cpus().length} cores, Chromium (software GL)`, ...dragCpu(trace) };
   mkdirSync('bench', { recursive: true });
