@@ -7,7 +7,7 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
 import { test } from '@playwright/test';
 import { bigAdl } from '../support/bench.ts';
-import { cancelledDrag, DRAG_FRAME, openForDrag, pixelOf, squarePath } from '../support/drag.ts';
+import { cancelledDrag, DRAG_FRAME, heldDrag, openForDrag, pixelOf, squarePath } from '../support/drag.ts';
 import { framePixelOnPage } from '../support/studio.ts';
 import { dragCpu } from '../support/trace-cpu.ts';
 
@@ -27,11 +27,8 @@ test('where a drag move\'s CPU time goes (5,000 lines, traced)', async ({ page, 
   for (let k = 0; k < 3; k++) await cancelledDrag(page, points);
   await page.mouse.move(points[0]!.x, points[0]!.y);
   await browser.startTracing(undefined, { categories: CATEGORIES });
-  // The traced drag: exactly its moves, cancelled like the others.
-  await page.mouse.down();
-  for (const p of points.slice(1)) await page.mouse.move(p.x, p.y);
-  await page.keyboard.press('Escape');
-  await page.mouse.up();
+  // The traced drag: exactly its moves (the pointer is already at its start), cancelled like the others.
+  await heldDrag(page, points.slice(1));
   const trace = JSON.parse((await browser.stopTracing()).toString('utf8')) as Parameters<typeof dragCpu>[0];
   const result = { date: new Date().toISOString(), machine: `${process.platform} ${process.arch}, ${cpus().length} cores, Chromium (software GL)`, ...dragCpu(trace) };
   mkdirSync('bench', { recursive: true });

@@ -12,7 +12,7 @@ import { test, type Page } from '@playwright/test';
 import type { View } from '../../src/adl/index.ts';
 import { bigAdl, stats } from '../support/bench.ts';
 import { demoText } from '../support/core.ts';
-import { cancelledDrag, DRAG_FRAME as RUN2, DRAG_REST as REST, openForDrag, pixelOf, squarePath } from '../support/drag.ts';
+import { cancelledDrag, DRAG_FRAME, DRAG_REST, openForDrag, pixelOf, squarePath } from '../support/drag.ts';
 import { framePixelOnPage, hook } from '../support/studio.ts';
 
 const MOVES = 120;
@@ -155,8 +155,6 @@ async function measureDrag(page: Page, from: readonly [number, number]): Promise
   };
 }
 
-const setUp = openForDrag;
-
 test.use({ permissions: ['clipboard-read', 'clipboard-write'] });
 
 /**
@@ -185,7 +183,7 @@ const SETTLING_DRAGS = 2;
  * SETTLING_DRAGS more the measured steady drag.
  */
 async function oneDrag(page: Page, text: string, big: boolean, view: View): Promise<{ first: Run; steady: Run }> {
-  await setUp(page, big ? text : null, view);
+  await openForDrag(page, big ? text : null, view);
   const from = pixelOf(text, view, 'HEAD');
   await page.mouse.move(0, 0);
   const short = await Promise.all([0, 1, 2, 3, 4, 5, 6, 7, 8].map((i) => framePixelOnPage(page, from[0] + i, from[1])));
@@ -206,7 +204,7 @@ for (const [name, big] of [['demo', false], ['lines5000', true]] as const) {
     test.setTimeout(600000);
     const text = big ? bigAdl(5000) : demoText();
     const out: Record<string, unknown> = { lines: text.split('\n').length - 1 };
-    for (const [label, view] of [['restPose', REST], ['frame', RUN2]] as const) {
+    for (const [label, view] of [['restPose', DRAG_REST], ['frame', DRAG_FRAME]] as const) {
       const runs: { first: Run; steady: Run }[] = [];
       for (let k = 0; k < REPEATS; k++) runs.push(await oneDrag(page, text, big, view));
       out[label] = median(runs.map((r) => r.steady));
@@ -225,8 +223,8 @@ for (const [name, big] of [['demo', false], ['lines5000', true]] as const) {
 test('frame rate of the same mouse path when the app does nothing (control)', async ({ page }) => {
   const runs: Run[] = [];
   for (let k = 0; k < REPEATS; k++) {
-    await setUp(page, null, RUN2);
-    const from = pixelOf(demoText(), RUN2, 'HEAD');
+    await openForDrag(page, null, DRAG_FRAME);
+    const from = pixelOf(demoText(), DRAG_FRAME, 'HEAD');
     await page.locator('.stage-canvas canvas').evaluate((c) => { (c as HTMLElement).style.visibility = 'hidden'; });
     const loadBefore = load();
     const r = await measureDrag(page, from);

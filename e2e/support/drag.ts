@@ -135,8 +135,13 @@ export async function openForDrag(page: Page, text: string | null, view: View): 
 /** A drag along page points, cancelled with Escape: its text edits and undo entry are discarded. */
 export async function cancelledDrag(page: Page, points: { x: number; y: number }[]): Promise<void> {
   await page.mouse.move(points[0]!.x, points[0]!.y);
+  await heldDrag(page, points.slice(1));
+}
+
+/** Presses where the pointer is, moves along `points` and cancels with Escape: only the drag's own moves. */
+export async function heldDrag(page: Page, points: { x: number; y: number }[]): Promise<void> {
   await page.mouse.down();
-  for (const p of points.slice(1)) await page.mouse.move(p.x, p.y);
+  for (const p of points) await page.mouse.move(p.x, p.y);
   await page.keyboard.press('Escape');
   await page.mouse.up();
 }
