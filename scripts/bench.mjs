@@ -168,7 +168,9 @@ if (dragCpu?.moves) {
     '| step | CPU per move |',
     '| --- | --- |',
     ...Object.entries(dragCpu.main).map(([step, v]) => `| ${step} | ${v} ms |`),
-    '');
+    '',
+    ...(dragCpu.layouts ? [`Layouts of the page in the drag: ${dragCpu.layouts.runs}; ${dragCpu.layouts.partial} of them began at a box whose size and layout`,
+      `are contained (the editor's block, the status values), not at the document; median ${dragCpu.layouts.dirtyObjects} objects marked for layout.`, ''] : []));
 }
 writeFileSync('bench/results.md', lines.join('\n'));
 console.log(lines.slice(0, 22).join('\n'));

@@ -18,11 +18,13 @@ describe('dragCpu', () => {
       x(1, 1, 'RunTask', 1000, 9000, 6000),
       x(1, 1, 'EventDispatch', 1100, 2000, 1500, 'pointermove'),
       x(1, 1, 'FireAnimationFrame', 3200, 3000, 2000),
-      x(1, 1, 'Layout', 3300, 1000, 800),
+      { ...x(1, 1, 'Layout', 3300, 1000, 800), args: { beginData: { partialLayout: true, dirtyObjects: 10 } } },
       x(1, 1, 'Paint', 6500, 2000, 1000),
       x(1, 1, 'Paint', 6600, 500, 400),
       x(1, 1, 'RunTask', 20000, 5000, 4000),
       x(1, 1, 'EventDispatch', 20100, 1000, 500, 'pointermove'),
+      { ...x(1, 1, 'Layout', 20150, 300, 300), args: { beginData: { partialLayout: false, dirtyObjects: 20 } } },
+      { ...x(1, 1, 'Layout', 20600, 300, 300), args: { beginData: { partialLayout: true, dirtyObjects: 4 } } },
       // Another event type is not a move; the compositor's task overlaps the drag.
       x(1, 1, 'EventDispatch', 20500, 100, 100, 'click'),
       x(2, 7, 'RunTask', 5000, 4000, 3000),
@@ -48,12 +50,16 @@ describe('dragCpu', () => {
   it('splits the main thread by step, a step nested in itself counted once', () => {
     expect(r.main['input events']).toBe(1);
     expect(r.main['animation frame callbacks']).toBe(1);
-    expect(r.main.layout).toBe(0.4);
+    expect(r.main.layout).toBe(0.7);
     expect(r.main.paint).toBe(0.5);
     expect(r.main.commit).toBe(0);
   });
 
+  it('counts the layouts, those that began at a contained box, and the median objects to lay out', () => {
+    expect(r.layouts).toEqual({ runs: 3, partial: 2, dirtyObjects: 10 });
+  });
+
   it('reads a trace without moves as nothing measured', () => {
-    expect(dragCpu([])).toEqual({ moves: 0, spanMs: 0, threads: [], main: {} });
+    expect(dragCpu([])).toEqual({ moves: 0, spanMs: 0, threads: [], main: {}, layouts: { runs: 0, partial: 0, dirtyObjects: 0 } });
   });
 });

@@ -11,7 +11,7 @@ interface TraceEvent {
   ts?: number;
   dur?: number;
   tdur?: number;
-  args?: { name?: string; data?: { type?: string } };
+  args?: { name?: string; data?: { type?: string }; beginData?: { partialLayout?: boolean; dirtyObjects?: number } };
 }
 
 export interface ThreadCpu {
@@ -31,6 +31,11 @@ export interface DragCpu {
   threads: ThreadCpu[];
   /** The page's main thread, per move: its steps by the names Chrome gives them (CPU ms). */
   main: Record<string, number>;
+  /**
+   * The page's layouts in the drag: how many, how many began below the document (at a box whose
+   * size and layout are contained), and the median count of objects marked for layout.
+   */
+  layouts: { runs: number; partial: number; dirtyObjects: number };
 }
 
 /** The page's main-thread steps reported, by trace event name. */
@@ -71,7 +76,7 @@ export function dragCpu(trace: { traceEvents?: TraceEvent[] } | TraceEvent[]): D
   }
   const complete = events.filter((e) => e.ph === 'X' && typeof e.dur === 'number' && typeof e.ts === 'number');
   const moves = complete.filter((e) => e.name === 'EventDispatch' && e.args?.data?.type === 'pointermove');
-  if (moves.length === 0) return { moves: 0, spanMs: 0, threads: [], main: {} };
+  if (moves.length === 0) return { moves: 0, spanMs: 0, threads: [], main: {}, layouts: { runs: 0, partial: 0, dirtyObjects: 0 } };
   const from = Math.min(...moves.map((e) => e.ts!)), to = Math.max(...moves.map((e) => e.ts! + e.dur!));
   const byThread = new Map<string, TraceEvent[]>();
   for (const e of complete) {
@@ -98,5 +103,10 @@ export function dragCpu(trace: { traceEvents?: TraceEvent[] } | TraceEvent[]): D
     const top = outermost(mainEvents.filter((e) => e.name === name));
     main[label] = perMove(top.reduce((s, e) => s + (e.tdur ?? 0), 0));
   }
-  return { moves: n, spanMs: Math.round((to - from) / 100) / 10, threads: threads.filter((t) => t.cpuMs >= 0.05), main };
+  const layouts = outermost(mainEvents.filter((e) => e.name === 'Layout')).map((e) => e.args?.beginData ?? {});
+  const dirty = layouts.map((b) => b.dirtyObjects ?? 0).sort((a, b) => a - b);
+  return {
+    moves: n, spanMs: Math.round((to - from) / 100) / 10, threads: threads.filter((t) => t.cpuMs >= 0.05), main,
+    layouts: { runs: layouts.length, partial: layouts.filter((b) => b.partialLayout === true).length, dirtyObjects: dirty[dirty.length >> 1] ?? 0 },
+  };
 }

@@ -173,15 +173,21 @@ export async function startApp(parent: HTMLElement): Promise<void> {
   }
   // A drag on the stage is under way: the text has no focus and the pointer is the stage's.
   const shadow = editorShadowRoot(shell.editorHost, () => editor?.state.field(dragActive, false) === true && !editor.hasFocus);
+  // The editor's block contains its size and layout, so a drag step lays out the edited line, not
+  // the page (styles.css, containment). Its tooltips live next to it: a box with contained layout
+  // holds its fixed-position content, and the host's overflow would clip them at the stage.
   const mount = document.createElement('div');
   mount.className = 'cm-mount';
-  mount.style.height = '100%';
-  shadow.append(mount);
+  Object.assign(mount.style, { height: '100%', position: 'relative', contain: 'size layout' });
+  const tooltipLayer = document.createElement('div');
+  tooltipLayer.className = 'cm-tooltip-layer';
+  shadow.append(mount, tooltipLayer);
   editor = new EditorView({
     parent: mount,
     root: shadow,
     state: files.initialState(text, editorExtensions({
         label: 'ADL text',
+        tooltipParent: tooltipLayer,
         currentView: () => stage.resolved().view,
         onUpdate: (u) => {
           if (u.state.field(studioField) === u.startState.field(studioField)) return;

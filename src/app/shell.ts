@@ -56,8 +56,9 @@ export function buildShell(parent: HTMLElement): Shell {
   const stageColumn = h('div', { class: 'column stage-column' }, toolbar, stage, timeline);
 
   const workspace = h('main', { class: 'workspace' }, sourceColumn, splitter, stageColumn);
-  const status = h('footer', { class: 'statusbar', 'aria-label': 'Status' });
-  const root = h('div', { class: 'app' }, header, workspace, status);
+  // The values sit in a row of their own, laid out apart from the page (styles.css, containment).
+  const status = h('div', { class: 'status-row' });
+  const root = h('div', { class: 'app' }, header, workspace, h('footer', { class: 'statusbar', 'aria-label': 'Status' }, status));
   parent.classList.remove('boot');
   parent.replaceChildren(root);
   return {

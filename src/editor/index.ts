@@ -5,7 +5,7 @@ import { defaultKeymap, history, historyKeymap } from '@codemirror/commands';
 import { lintGutter, lintKeymap } from '@codemirror/lint';
 import { Compartment, EditorState, type Extension } from '@codemirror/state';
 import {
-  drawSelection, EditorView, highlightActiveLine, highlightActiveLineGutter, highlightSpecialChars, keymap, lineNumbers,
+  drawSelection, EditorView, highlightActiveLine, highlightActiveLineGutter, highlightSpecialChars, keymap, lineNumbers, tooltips,
   type ViewUpdate,
 } from '@codemirror/view';
 import type { View } from '../adl/index.ts';
@@ -28,6 +28,8 @@ export interface EditorOptions {
   onUpdate?: (update: ViewUpdate) => void;
   /** Accessible label of the text area. */
   label?: string;
+  /** Where tooltips go, when not in the editor's own element. */
+  tooltipParent?: HTMLElement;
 }
 
 /** The ADL language support without the view-independent state (usable in tests with a state). */
@@ -70,6 +72,7 @@ export function editorExtensions(options: EditorOptions): Extension {
     adlTheme,
     EditorView.contentAttributes.of({ 'aria-label': options.label ?? 'ADL text', spellcheck: 'false', autocapitalize: 'off', autocorrect: 'off', tabindex: '0' }),
     EditorView.updateListener.of((u) => options.onUpdate?.(u)),
+    options.tooltipParent ? tooltips({ parent: options.tooltipParent }) : [],
   ];
 }
 
