@@ -54,9 +54,8 @@ test('where WebGL is drawn by the CPU the stage draws on a 2D canvas, and both d
   const [webgl, canvas] = pictures as [number[], number[]];
   expect(canvas.length).toBe(webgl.length);
   expect(new Set(webgl).size).toBeGreaterThan(10);
-  // The overlays (the grid at 7 % white, the handles' shadows) are blended at an alpha each
-  // backend rounds to 8 bits its own way: within two steps of 255, where the frame is exact.
-  const off = canvas.findIndex((v, i) => Math.abs(v - webgl[i]!) > 2);
+  // The overlays blend in 8 bits on a 2D canvas and in floats in WebGL: within one step.
+  const off = canvas.findIndex((v, i) => Math.abs(v - webgl[i]!) > 1);
   expect(off, `channel ${off}: canvas ${canvas[off]}, webgl ${webgl[off]}`).toBe(-1);
   // Left to choose, the stage takes the 2D canvas exactly where the page's WebGL is software.
   const page = await context.newPage();

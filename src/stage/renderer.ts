@@ -2,7 +2,7 @@
 // drawn in device pixels. Rendering happens on demand, never on a free-running ticker.
 import 'pixi.js/unsafe-eval';
 import {
-  BufferImageSource, CanvasRenderer, Container, isWebGLSupported, Sprite, Texture, WebGLRenderer, type AutoDetectOptions,
+  autoDetectRenderer, BufferImageSource, CanvasRenderer, Container, isWebGLSupported, Sprite, Texture, WebGLRenderer, type AutoDetectOptions,
   type Renderer,
 } from 'pixi.js';
 import type { RgbaImage } from '../adl/image.ts';
@@ -57,18 +57,20 @@ function softwareGl(): boolean {
   }
 }
 
-/** WebGL where a GPU draws it (or where asked for), the 2D canvas where WebGL is software or missing. */
-function pickBackend(backend: StageBackend): 'webgl' | 'canvas' {
-  if (backend === 'canvas' || !isWebGLSupported()) return 'canvas';
-  return backend === 'webgl' || !softwareGl() ? 'webgl' : 'canvas';
-}
-
 /**
- * Both renderers are imported with this module, not on demand as autoDetectRenderer would: the
- * stage's first frame waited for that chunk, and in the worker for the chunks it loads in turn.
+ * WebGL where a GPU draws it, the 2D canvas where WebGL is software or missing. Both are imported
+ * with this module, not on demand as autoDetectRenderer would: the stage's first frame waited
+ * for that chunk, and in the worker for the chunks it loads in turn.
  */
-async function startRenderer(kind: 'webgl' | 'canvas', options: Partial<AutoDetectOptions>): Promise<Renderer> {
-  const renderer = kind === 'webgl' ? new WebGLRenderer() : new CanvasRenderer();
+async function chooseRenderer(options: Partial<AutoDetectOptions>, backend: StageBackend): Promise<Renderer> {
+  const webgl = backend === 'webgl' || (backend === 'auto' && isWebGLSupported(options.failIfMajorPerformanceCaveat) && !softwareGl());
+  if (webgl && isWebGLSupported(options.failIfMajorPerformanceCaveat)) {
+    const renderer = new WebGLRenderer();
+    await renderer.init(options);
+    return renderer;
+  }
+  if (backend === 'webgl') return autoDetectRenderer({ ...options, preference: 'webgl' });
+  const renderer = new CanvasRenderer();
   await renderer.init(options);
   return renderer;
 }
@@ -79,14 +81,6 @@ export class StageRenderer {
   private readonly lines = new RectLayer();
   private source: BufferImageSource | null = null;
   private dpr = 1;
-  /**
-   * Device pixels per renderer unit. WebGL renders at the display's resolution, rounding to device
-   * pixels; PixiJS's 2D canvas rounds positions in its own units, which at a fractional ratio
-   * (1.5) fall between device pixels, so it renders in device pixels at resolution 1.
-   */
-  private readonly perUnit: (dpr: number) => number;
-  /** The page canvas this renderer sizes itself (not a worker's OffscreenCanvas). */
-  private readonly ownCanvas: boolean;
   /** Counts draws (the stage brought up to date); the test hook and benchmarks watch it. */
   draws = 0;
   /** Counts the draws that rendered: a draw whose picture would not change renders nothing. */
@@ -94,43 +88,29 @@ export class StageRenderer {
   /** What the canvas shows now: the scene's image and a key of everything else drawn. */
   private shown: { display: RgbaImage; key: string } | null = null;
 
-  private constructor(readonly renderer: Renderer, ownCanvas: boolean) {
+  private constructor(readonly renderer: Renderer) {
     this.root.addChild(this.sprite, this.lines.container);
-    this.perUnit = renderer instanceof CanvasRenderer ? () => 1 : (dpr) => dpr;
-    this.ownCanvas = ownCanvas;
   }
 
   /** With `canvas` (a worker's OffscreenCanvas), draws there; its page canvas is sized by the page. */
   static async create(width: number, height: number, dpr: number, canvas?: OffscreenCanvas, backend: StageBackend = 'auto'): Promise<StageRenderer> {
-    const kind = pickBackend(backend);
-    const unit = kind === 'webgl' ? dpr : 1;
-    const renderer = await startRenderer(kind, {
+    const renderer = await chooseRenderer({
       ...(canvas ? { canvas } : {}),
-      width: (width * dpr) / unit, height: (height * dpr) / unit, resolution: unit, autoDensity: !canvas && kind === 'webgl',
+      width, height, resolution: dpr, autoDensity: !canvas,
       antialias: false, roundPixels: true, background: STAGE_BACKGROUND,
       // No preserved buffer: the compositor swaps instead of copying the canvas every frame.
       preserveDrawingBuffer: false,
       // The stage handles pointer input itself; PixiJS's own hit testing of the overlay sprites
       // on every pointer move cost several milliseconds per move while dragging.
       eventFeatures: { move: false, globalMove: false, click: false, wheel: false },
-    });
+    }, backend);
     fewBatchTextures(renderer);
-    const stage = new StageRenderer(renderer, !canvas);
+    const stage = new StageRenderer(renderer);
     // A restored context starts blank: the next draw must render.
     onContextChange(renderer, () => { stage.shown = null; });
-    stage.setScale(width, height, dpr);
+    stage.dpr = dpr;
+    stage.root.scale.set(1 / dpr);
     return stage;
-  }
-
-  /** Scene coordinates are device pixels; the page canvas's CSS size is set here when PixiJS does not. */
-  private setScale(cssWidth: number, cssHeight: number, dpr: number) {
-    this.dpr = dpr;
-    this.root.scale.set(1 / this.perUnit(dpr));
-    if (this.ownCanvas && this.perUnit(dpr) === 1) {
-      const style = (this.renderer.canvas as HTMLCanvasElement).style;
-      style.width = `${cssWidth}px`;
-      style.height = `${cssHeight}px`;
-    }
   }
 
   get canvas(): HTMLCanvasElement {
@@ -140,9 +120,9 @@ export class StageRenderer {
   /** CSS size chosen so that css × dpr is a whole number of device pixels. */
   resize(cssWidth: number, cssHeight: number, dpr: number): void {
     this.shown = null;
-    const unit = this.perUnit(dpr);
-    this.renderer.resize((cssWidth * dpr) / unit, (cssHeight * dpr) / unit, unit);
-    this.setScale(cssWidth, cssHeight, dpr);
+    this.dpr = dpr;
+    this.root.scale.set(1 / dpr);
+    this.renderer.resize(cssWidth, cssHeight, dpr);
   }
 
   /** Draws nothing but the background (no frame can be built and none was built before). */
