@@ -52,15 +52,7 @@ export default defineConfig({
       ],
     },
   },
-  // Without a GPU (as here and in CI) the stage draws on PixiJS's 2D canvas; the webgl project runs
-  // the specs that look at the stage again with WebGL forced, the way a GPU machine draws it.
-  projects: [
-    ...DISPLAYS,
-    {
-      name: 'webgl', use: DISPLAYS[0]!.use, metadata: { stage: 'webgl' },
-      testMatch: ['stage.spec.ts', 'stage-worker.spec.ts', 'overlays.spec.ts', 'drag.spec.ts', 'select.spec.ts', 'playback.spec.ts', 'load.spec.ts'],
-    },
-  ],
+  projects: DISPLAYS,
   webServer: {
     command: `npx vite preview --port ${PORT} --strictPort --host 127.0.0.1 --outDir ${DIST} --bypass-lock`,
     url: `http://127.0.0.1:${PORT}/`,

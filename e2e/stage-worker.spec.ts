@@ -37,39 +37,6 @@ test('the stage is drawn by a worker, and where a worker cannot draw the page dr
   await context.close();
 });
 
-test('where WebGL is drawn by the CPU the stage draws on a 2D canvas, and both draw it the same', async ({ browser }) => {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
-  const pictures: number[][] = [];
-  const problems: string[][] = [];
-  for (const backend of ['webgl', 'canvas'] as const) {
-    const page = await context.newPage();
-    problems.push((await openStudio(page, `./?stage=${backend}`)).problems);
-    expect((await hook(page, 'stageThread')).backend).toBe(backend);
-    const picture = await stagePicture(page);
-    // The frame itself, pixel for pixel: the core's display image, block by block.
-    await plainStage(page);
-    await expectStageMatches(page, await screenshot(page));
-    pictures.push(picture);
-  }
-  const [webgl, canvas] = pictures as [number[], number[]];
-  expect(canvas.length).toBe(webgl.length);
-  expect(new Set(webgl).size).toBeGreaterThan(10);
-  // The overlays blend in 8 bits on a 2D canvas and in floats in WebGL: within one step.
-  const off = canvas.findIndex((v, i) => Math.abs(v - webgl[i]!) > 1);
-  expect(off, `channel ${off}: canvas ${canvas[off]}, webgl ${webgl[off]}`).toBe(-1);
-  // Left to choose, the stage takes the 2D canvas exactly where the page's WebGL is software.
-  const page = await context.newPage();
-  problems.push((await openStudio(page, './')).problems);
-  const software = await page.evaluate(() => {
-    const gl = document.createElement('canvas').getContext('webgl2') ?? document.createElement('canvas').getContext('webgl');
-    const info = gl?.getExtension('WEBGL_debug_renderer_info');
-    return /swiftshader|llvmpipe|softpipe|software/i.test(String(gl && info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : ''));
-  });
-  expect((await hook(page, 'stageThread')).backend).toBe(software ? 'canvas' : 'webgl');
-  expect(problems.flat()).toEqual([]);
-  await context.close();
-});
-
 test('the first frame needs two scripts: the page\'s and the stage worker\'s, with its renderer in it', async ({ page }) => {
   // Loaded on demand, PixiJS's renderer and its extensions were fetched one after another, each
   // holding up the first frame.

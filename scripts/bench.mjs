@@ -79,7 +79,7 @@ const dragHandled = drag?.lines5000?.frame?.moveHandledMs?.p95;
 /** The stage's worker, from a move's scene posted to its picture on the canvas: the worst p95 of the runs. */
 const stageLags = dragRuns.map(([, r]) => r.stageLagMs?.p95).filter((v) => typeof v === 'number');
 const stageLag = stageLags.length ? Math.max(...stageLags) : undefined;
-const stageBy = dragRuns.map(([, r]) => (r.stageDrawnBy ? `${r.stageDrawnBy}${r.stageBackend ? `, ${r.stageBackend === 'canvas' ? '2D canvas' : 'WebGL'}` : ''}` : undefined)).find((b) => b);
+const stageBy = dragRuns.map(([, r]) => r.stageDrawnBy).find((b) => b);
 const appDrops = sumOf(dragRuns, 'droppedAfterBusyFrame');
 
 const goals = [

@@ -148,7 +148,6 @@ async function measureDrag(page: Page, from: readonly [number, number]): Promise
     slowestMoves: m.handled.map((ms, i) => ({ move: i, ms: Math.round(ms * 10) / 10 })).sort((a, b) => b.ms - a.ms).slice(0, 3),
     moveLatencyMs: stats(m.latency),
     stageDrawnBy: stageThread.by,
-    stageBackend: stageThread.backend,
     stageLagMs: stats(stageThread.lags.slice(-MOVES)),
     movesHandled: m.handled.length,
     redraws: m.texts,

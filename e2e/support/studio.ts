@@ -1,6 +1,6 @@
 // Shared steps for the editor's end-to-end tests: open the app, watch the console, read the
 // stage's pixels from a real screenshot, and act on controls the way a user does.
-import { expect, test, type Locator, type Page } from '@playwright/test';
+import { expect, type Locator, type Page } from '@playwright/test';
 import { decode } from 'fast-png';
 import type { StudioHook } from '../../src/app/hook.ts';
 
@@ -9,14 +9,8 @@ export interface Opened {
   problems: string[];
 }
 
-/** The app's URL; a project may ask for one way of drawing the stage (playwright.config.ts). */
-export function stageUrl(): string {
-  const stage = (test.info().project.metadata as { stage?: string } | undefined)?.stage;
-  return stage ? `./?stage=${stage}` : './';
-}
-
 /** Loads the app, waits for the first drawn frame and records anything that reaches the console. */
-export async function openStudio(page: Page, url = stageUrl()): Promise<Opened> {
+export async function openStudio(page: Page): Promise<Opened> {
   const problems: string[] = [];
   page.on('console', (m) => {
     // Chromium's software GL reports its own stalls when a screenshot reads pixels back.
@@ -29,7 +23,7 @@ export async function openStudio(page: Page, url = stageUrl()): Promise<Opened> 
       console.error(`CSP violation: ${e.violatedDirective} ${e.blockedURI} ${e.sourceFile}:${e.lineNumber}:${e.columnNumber} ${e.sample}`);
     });
   });
-  await page.goto(url);
+  await page.goto('./');
   await page.waitForFunction(() => (window.__adlStudio?.draws() ?? 0) > 0 && window.__adlStudio?.frame() !== null);
   return { problems };
 }

@@ -20,7 +20,7 @@ export interface StudioHook {
   /** Draws that rendered (a draw whose picture is unchanged renders nothing). */
   renders(): number;
   /** Where the stage is drawn (a worker, or the page's thread where a worker cannot), and how many scenes the worker has still to draw. */
-  stageThread(): { by: 'worker' | 'page' | null; backend: 'webgl' | 'canvas' | null; pending: number; lags: number[] };
+  stageThread(): { by: 'worker' | 'page' | null; pending: number; lags: number[] };
   /** performance.now() of the first drawn frame (from navigation start) and of the last draw (its picture on the canvas). */
   firstDrawAt(): number;
   lastDrawAt(): number;
@@ -54,7 +54,7 @@ export function installHook(app: { editor: EditorView; ui: Ui; stage: StageView;
     },
     draws: () => stage.draws,
     renders: () => stage.renders,
-    stageThread: () => ({ by: stage.drawnBy, backend: stage.backend, pending: stage.pending, lags: [...stage.lags] }),
+    stageThread: () => ({ by: stage.drawnBy, pending: stage.pending, lags: [...stage.lags] }),
     firstDrawAt: () => stage.firstDrawAt,
     lastDrawAt: () => stage.lastDrawAt,
     diagnostics: () => studioOf(editor.state).diagnostics.map(({ severity, code, from, to }) => ({ severity, code, from, to })),

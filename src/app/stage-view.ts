@@ -4,7 +4,6 @@ import type { RgbaImage } from '../adl/image.ts';
 import type { FrameLayout } from '../adl/layout.ts';
 import type { Studio } from '../editor/state.ts';
 import { deviceBox, devicePixelStart, fitCamera, panBy, viewTransform, zoomAt, type Viewport } from '../stage/camera.ts';
-import { backendOf } from '../stage/backend.ts';
 import { cssPoint, cssToDevice, devicePoint, deviceToFrame, type DevicePoint, type ViewTransform } from '../stage/coords.ts';
 import { IDLE, panStep, type PanEvent, type PanState } from '../stage/gestures.ts';
 import { partAt } from '../stage/hit.ts';
@@ -42,7 +41,7 @@ export interface StageInteraction {
 /** The renderer on the page's own thread, loaded only where the worker cannot draw. */
 async function pageRenderer(vp: Viewport): Promise<StageRenderer> {
   const { StageRenderer } = await import('../stage/renderer.ts');
-  return StageRenderer.create(vp.width / vp.dpr, vp.height / vp.dpr, vp.dpr, undefined, backendOf(location.search));
+  return StageRenderer.create(vp.width / vp.dpr, vp.height / vp.dpr, vp.dpr);
 }
 
 /** Frames above this many pixels (2048 × 2048) are not recomposed live. */
@@ -79,7 +78,7 @@ export class StageView {
     this.renderer = (await WorkerStageRenderer.create(vp.width / vp.dpr, vp.height / vp.dpr, vp.dpr, {
       drawn: (at) => this.drawnAt(at),
       failed: (reason) => void this.workerFailed(reason),
-    }, backendOf(location.search))) ?? await pageRenderer(vp);
+    })) ?? await pageRenderer(vp);
     this.mount(this.renderer.canvas);
     this.measure();
     new ResizeObserver(() => this.onResize()).observe(this.canvasHost);
@@ -90,11 +89,6 @@ export class StageView {
   /** Where the stage is drawn: by a worker, or on the page's thread (where a worker cannot). */
   get drawnBy(): 'worker' | 'page' | null {
     return this.renderer ? (this.renderer instanceof WorkerStageRenderer ? 'worker' : 'page') : null;
-  }
-
-  /** How the renderer draws: WebGL, or PixiJS's 2D canvas (where WebGL is software). */
-  get backend(): 'webgl' | 'canvas' | null {
-    return this.renderer ? this.renderer.backend : null;
   }
 
   /** Scenes posted to the worker whose picture is not on the canvas yet (0 on the page). */

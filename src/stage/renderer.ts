@@ -2,11 +2,9 @@
 // drawn in device pixels. Rendering happens on demand, never on a free-running ticker.
 import 'pixi.js/unsafe-eval';
 import {
-  autoDetectRenderer, BufferImageSource, CanvasRenderer, Container, isWebGLSupported, Sprite, Texture, WebGLRenderer, type AutoDetectOptions,
-  type Renderer,
+  autoDetectRenderer, BufferImageSource, Container, isWebGLSupported, Sprite, Texture, WebGLRenderer, type AutoDetectOptions, type Renderer,
 } from 'pixi.js';
 import type { RgbaImage } from '../adl/image.ts';
-import type { StageBackend } from './backend.ts';
 import type { FrameLayout } from '../adl/layout.ts';
 import { displayColumn, framePixel, frameToDevice, type FrameGeometry, type ViewTransform } from './coords.ts';
 import { jointHandle } from './interaction/handle.ts';
@@ -39,38 +37,13 @@ const BORDER = 0x4a5366, BORDER_REFUSED = 0xe5534b, ACCENT = 0xffcf6e, JOINT = 0
 export const GRID_MIN_ZOOM = 6;
 
 /**
- * Whether WebGL here is drawn by the CPU (SwiftShader, llvmpipe). There, PixiJS's 2D canvas
- * draws the stage's one image and its rectangles for about half the CPU time of a software GL
- * (traced drags on two cores), and the compositor reads no GL picture back.
+ * A WebGL renderer where WebGL works, else whichever PixiJS finds. WebGL is imported with this
+ * module, not on demand as autoDetectRenderer would: the stage's first frame waited for that
+ * chunk, and in the worker for the chunks it loads in turn.
  */
-function softwareGl(): boolean {
-  try {
-    const probe = typeof OffscreenCanvas === 'function' ? new OffscreenCanvas(1, 1) : document.createElement('canvas');
-    const gl = (probe.getContext('webgl2') ?? probe.getContext('webgl')) as WebGLRenderingContext | null;
-    if (!gl) return false;
-    const info = gl.getExtension('WEBGL_debug_renderer_info');
-    const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
-    gl.getExtension('WEBGL_lose_context')?.loseContext();
-    return /swiftshader|llvmpipe|softpipe|software/i.test(name);
-  } catch {
-    return false;
-  }
-}
-
-/**
- * WebGL where a GPU draws it, the 2D canvas where WebGL is software or missing. Both are imported
- * with this module, not on demand as autoDetectRenderer would: the stage's first frame waited
- * for that chunk, and in the worker for the chunks it loads in turn.
- */
-async function chooseRenderer(options: Partial<AutoDetectOptions>, backend: StageBackend): Promise<Renderer> {
-  const webgl = backend === 'webgl' || (backend === 'auto' && isWebGLSupported(options.failIfMajorPerformanceCaveat) && !softwareGl());
-  if (webgl && isWebGLSupported(options.failIfMajorPerformanceCaveat)) {
-    const renderer = new WebGLRenderer();
-    await renderer.init(options);
-    return renderer;
-  }
-  if (backend === 'webgl') return autoDetectRenderer({ ...options, preference: 'webgl' });
-  const renderer = new CanvasRenderer();
+async function webglFirst(options: Partial<AutoDetectOptions>): Promise<Renderer> {
+  if (!isWebGLSupported(options.failIfMajorPerformanceCaveat)) return autoDetectRenderer({ ...options, preference: 'webgl' });
+  const renderer = new WebGLRenderer();
   await renderer.init(options);
   return renderer;
 }
@@ -93,8 +66,8 @@ export class StageRenderer {
   }
 
   /** With `canvas` (a worker's OffscreenCanvas), draws there; its page canvas is sized by the page. */
-  static async create(width: number, height: number, dpr: number, canvas?: OffscreenCanvas, backend: StageBackend = 'auto'): Promise<StageRenderer> {
-    const renderer = await chooseRenderer({
+  static async create(width: number, height: number, dpr: number, canvas?: OffscreenCanvas): Promise<StageRenderer> {
+    const renderer = await webglFirst({
       ...(canvas ? { canvas } : {}),
       width, height, resolution: dpr, autoDensity: !canvas,
       antialias: false, roundPixels: true, background: STAGE_BACKGROUND,
@@ -103,7 +76,7 @@ export class StageRenderer {
       // The stage handles pointer input itself; PixiJS's own hit testing of the overlay sprites
       // on every pointer move cost several milliseconds per move while dragging.
       eventFeatures: { move: false, globalMove: false, click: false, wheel: false },
-    }, backend);
+    });
     fewBatchTextures(renderer);
     const stage = new StageRenderer(renderer);
     // A restored context starts blank: the next draw must render.
@@ -156,20 +129,8 @@ export class StageRenderer {
     this.renders++;
   }
 
-  /** `webgl` or `canvas`: how this renderer draws. */
-  get backend(): 'webgl' | 'canvas' {
-    return this.renderer instanceof CanvasRenderer ? 'canvas' : 'webgl';
-  }
-
   private upload(img: RgbaImage) {
     const s = this.source;
-    // The 2D canvas keeps its copy of a source's pixels until the source says its resource is
-    // another one; a same-size update does not say so, unload does.
-    if (s && s.width === img.width && s.height === img.height && this.backend === 'canvas') {
-      s.resource = img.data;
-      s.unload();
-      return;
-    }
     if (s && s.width === img.width && s.height === img.height) {
       s.resource = img.data;
       s.update();

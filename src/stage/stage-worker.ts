@@ -5,17 +5,16 @@
 // PixiJS's worker extensions, bundled here: loaded on demand they held up the first frame.
 import 'pixi.js/webworker';
 import { DOMAdapter, WebWorkerAdapter } from 'pixi.js';
-import type { StageBackend } from './backend.ts';
 import { StageRenderer, type StageScene } from './renderer.ts';
 
 export type ToWorker =
-  | { type: 'init'; canvas: OffscreenCanvas; width: number; height: number; dpr: number; backend: StageBackend }
+  | { type: 'init'; canvas: OffscreenCanvas; width: number; height: number; dpr: number }
   | { type: 'resize'; width: number; height: number; dpr: number }
   | { type: 'draw'; scene: StageScene; seq: number }
   | { type: 'clear'; seq: number };
 
 export type FromWorker =
-  | { type: 'ready'; backend: 'webgl' | 'canvas' }
+  | { type: 'ready' }
   /** `at`: when the picture went to the canvas, in ms since the epoch (the page's clock is not the worker's). */
   | { type: 'done'; seq: number; draws: number; renders: number; at: number }
   | { type: 'failed'; message: string };
@@ -55,9 +54,9 @@ scope.onmessage = (e) => {
     else waiting.push(m);
     return;
   }
-  StageRenderer.create(m.width, m.height, m.dpr, m.canvas, m.backend).then((r) => {
+  StageRenderer.create(m.width, m.height, m.dpr, m.canvas).then((r) => {
     renderer = r;
-    scope.postMessage({ type: 'ready', backend: r.backend });
+    scope.postMessage({ type: 'ready' });
     for (const w of waiting.splice(0)) run(w, r);
   }, (err: unknown) => scope.postMessage({ type: 'failed', message: err instanceof Error ? err.message : String(err) }));
 };

@@ -1,7 +1,6 @@
 // The page's side of the stage worker (stage-worker.ts): the canvas element stays in the page
 // (input, layout), the worker draws into it. The same surface as StageRenderer, except that a
 // draw finishes later: `drawn` is called when the picture is on the canvas.
-import type { StageBackend } from './backend.ts';
 import type { StageScene } from './renderer.ts';
 import type { FromWorker, ToWorker } from './stage-worker.ts';
 
@@ -22,7 +21,7 @@ export class WorkerStageRenderer {
   private done = 0;
   private readonly posted = new Map<number, number>();
 
-  private constructor(readonly canvas: HTMLCanvasElement, private readonly worker: Worker, events: WorkerEvents, readonly backend: 'webgl' | 'canvas') {
+  private constructor(readonly canvas: HTMLCanvasElement, private readonly worker: Worker, events: WorkerEvents) {
     worker.addEventListener('message', (e: MessageEvent<FromWorker>) => {
       const m = e.data;
       if (m.type === 'failed') events.failed(m.message);
@@ -44,7 +43,7 @@ export class WorkerStageRenderer {
   }
 
   /** Null where a worker cannot draw on a page canvas (no OffscreenCanvas, no module workers, no WebGL there). */
-  static async create(width: number, height: number, dpr: number, events: WorkerEvents, backend: StageBackend = 'auto'): Promise<WorkerStageRenderer | null> {
+  static async create(width: number, height: number, dpr: number, events: WorkerEvents): Promise<WorkerStageRenderer | null> {
     if (typeof HTMLCanvasElement.prototype.transferControlToOffscreen !== 'function' || typeof Worker !== 'function') return null;
     const canvas = document.createElement('canvas');
     size(canvas, width, height);
@@ -55,20 +54,19 @@ export class WorkerStageRenderer {
       return null;
     }
     const offscreen = canvas.transferControlToOffscreen();
-    const ready = new Promise<'webgl' | 'canvas' | null>((resolve) => {
+    const ready = new Promise<boolean>((resolve) => {
       worker.addEventListener('message', (e: MessageEvent<FromWorker>) => {
-        if (e.data.type === 'ready') resolve(e.data.backend);
-        else if (e.data.type === 'failed') resolve(null);
+        if (e.data.type === 'ready') resolve(true);
+        else if (e.data.type === 'failed') resolve(false);
       });
-      worker.addEventListener('error', () => resolve(null));
+      worker.addEventListener('error', () => resolve(false));
     });
-    send(worker, { type: 'init', canvas: offscreen, width, height, dpr, backend }, [offscreen]);
-    const drawsWith = await ready;
-    if (!drawsWith) {
+    send(worker, { type: 'init', canvas: offscreen, width, height, dpr }, [offscreen]);
+    if (!(await ready)) {
       worker.terminate();
       return null;
     }
-    return new WorkerStageRenderer(canvas, worker, events, drawsWith);
+    return new WorkerStageRenderer(canvas, worker, events);
   }
 
   /** Scenes posted whose picture is not on the canvas yet. */
