@@ -1,6 +1,9 @@
 // Layer two (ADL-ENGINE.md §2): values split into pieces, pieces into name and typed input.
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { floatToInt, parseProperties, splitPieces, toFloat32, type Piece } from '../src/adl/index.ts';
+import { plainVectorName } from '../src/adl/pieces.ts';
+import { checkVectorPiece } from '../src/adl/vectors.ts';
 
 const KEY = 'K=';
 
@@ -141,5 +144,29 @@ describe('Java number conversions', () => {
     expect(toFloat32('0.1')).toBe(Math.fround(0.1));
     expect(toFloat32('0.1')).not.toBe(0.1);
     expect(toFloat32('1' + '0'.repeat(50))).toBe(Infinity);
+  });
+});
+
+describe('the fast check of a plain move (plainVectorName)', () => {
+  // Pieces built from the characters that matter: names, blanks, signs, digits, commas, numbers
+  // at and past the int range, letters after numbers.
+  const TOKENS = ['HEAD', 'arm_l', 'ALL', 'X', ' ', '  ', '\t', '-', '+', ',', '0', '7', '12', '2147483647', '2147483648', '-2147483648', '99999999999', 'x', '.', '\u00e9'];
+  const piece = fc.array(fc.constantFrom(...TOKENS), { maxLength: 8 }).map((ts) => ts.join(''));
+
+  it('names a piece only when the full check accepts it without a word, and names it the same', () => {
+    fc.assert(fc.property(piece, (v) => {
+      const fast = plainVectorName(v, 0, v.length);
+      const [p] = pieces(v);
+      const words: string[] = [];
+      const ok = checkVectorPiece(p!, true, 'frame K', { add: (code) => void words.push(code) });
+      if (fast !== null) {
+        expect(ok, v).toBe(true);
+        expect(words, v).toEqual([]);
+        expect(fast, v).toBe(p!.name.toUpperCase());
+      } else if (ok && words.length === 0 && /^[\x21-\x7e]+$/.test(p!.name)) {
+        // Whatever the full check takes without a word, the fast one takes too (ASCII names).
+        expect.unreachable(`the fast check refused ${JSON.stringify(v)}`);
+      }
+    }), { numRuns: 3000 });
   });
 });

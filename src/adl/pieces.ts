@@ -245,17 +245,28 @@ export function plainVectorName(v: string, from: number, to: number): string | n
     if (c >= 0x61 && c <= 0x7a) ownUpper = false;
   }
   if (sp === to) return null;
-  let inStart = sp;
-  while (inStart < to && v.charCodeAt(inStart) === 0x20) inStart++;
-  let inEnd = inStart;
-  while (inEnd < to && v.charCodeAt(inEnd) !== 0x20) inEnd++;
-  let rest = inEnd;
-  while (rest < to && v.charCodeAt(rest) === 0x20) rest++;
-  if (rest < to) return null;
-  const comma = ivec2Comma(v, inStart, inEnd);
-  if (comma < 0) return null;
-  const at = inStart + comma;
-  if (Number.isNaN(parseInt32(v, inStart, at)) || Number.isNaN(parseInt32(v, at + 1, inEnd))) return null;
+  let i = sp;
+  while (i < to && v.charCodeAt(i) === 0x20) i++;
+  // `-?[0-9]+,-?[0-9]+` in one pass, each number in the int range, then only blanks to the end.
+  for (let k = 0; k < 2; k++) {
+    const neg = i < to && v.charCodeAt(i) === 45; /* - */
+    if (neg) i++;
+    const digits = i;
+    let n = 0;
+    for (; i < to; i++) {
+      const c = v.charCodeAt(i);
+      if (c < 48 || c > 57) break;
+      n = n * 10 + (c - 48);
+      if (n > 2147483648) return null;
+    }
+    if (i === digits || (!neg && n > 2147483647)) return null;
+    if (k === 0) {
+      if (i >= to || v.charCodeAt(i) !== 44 /* , */) return null;
+      i++;
+    }
+  }
+  while (i < to && v.charCodeAt(i) === 0x20) i++;
+  if (i < to) return null;
   const name = v.slice(from, sp);
   return ownUpper ? name : name.toUpperCase();
 }
