@@ -100,6 +100,19 @@ function parseInt32(s: string, from: number, to: number): number {
   return v > 2147483647 ? NaN : v;
 }
 
+/** Index past `-?[0-9]+` from i (before end) when that number is in the int range, else -1. */
+function int32End(s: string, i: number, end: number): number {
+  const neg = i < end && s.charCodeAt(i) === 45; /* - */
+  if (neg) i++;
+  const start = i;
+  let v = 0;
+  for (; i < end && isDigit(s.charCodeAt(i)); i++) {
+    v = v * 10 + (s.charCodeAt(i) - 48);
+    if (v > 2147483648) return -1;
+  }
+  return i === start || (!neg && v > 2147483647) ? -1 : i;
+}
+
 /**
  * A piece that keeps only its text and a few offsets, computing its parts when asked: a large file
  * has hundreds of thousands of pieces, and holding each part and span as its own object made
@@ -248,23 +261,10 @@ export function plainVectorName(v: string, from: number, to: number): string | n
   let i = sp;
   while (i < to && v.charCodeAt(i) === 0x20) i++;
   // `-?[0-9]+,-?[0-9]+` in one pass, each number in the int range, then only blanks to the end.
-  for (let k = 0; k < 2; k++) {
-    const neg = i < to && v.charCodeAt(i) === 45; /* - */
-    if (neg) i++;
-    const digits = i;
-    let n = 0;
-    for (; i < to; i++) {
-      const c = v.charCodeAt(i);
-      if (c < 48 || c > 57) break;
-      n = n * 10 + (c - 48);
-      if (n > 2147483648) return null;
-    }
-    if (i === digits || (!neg && n > 2147483647)) return null;
-    if (k === 0) {
-      if (i >= to || v.charCodeAt(i) !== 44 /* , */) return null;
-      i++;
-    }
-  }
+  i = int32End(v, i, to);
+  if (i < 0 || i >= to || v.charCodeAt(i) !== 44 /* , */) return null;
+  i = int32End(v, i + 1, to);
+  if (i < 0) return null;
   while (i < to && v.charCodeAt(i) === 0x20) i++;
   if (i < to) return null;
   const name = v.slice(from, sp);
