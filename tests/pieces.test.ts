@@ -151,12 +151,19 @@ describe('the fast check of a plain move (plainVectorName)', () => {
   // Pieces built from the characters that matter: names, blanks, signs, digits, commas, numbers
   // at and past the int range, letters after numbers.
   const TOKENS = ['HEAD', 'arm_l', 'ALL', 'X', ' ', '  ', '\t', '-', '+', ',', '0', '7', '12', '2147483647', '2147483648', '-2147483648', '99999999999', 'x', '.', '\u00e9'];
-  const piece = fc.array(fc.constantFrom(...TOKENS), { maxLength: 8 }).map((ts) => ts.join(''));
+  const soup = fc.array(fc.constantFrom(...TOKENS), { maxLength: 8 }).map((ts) => ts.join(''));
+  // And pieces shaped like a move, each part right or just wrong.
+  const num = fc.constantFrom('0', '7', '-12', '2147483647', '2147483648', '-2147483648', '-2147483649', '99999999999', '-', '', '+1', '1.5');
+  const blank = fc.constantFrom('', ' ', '  ', '\t');
+  const name = fc.constantFrom('HEAD', 'arm_l', 'ALL', 'X', '', '\u00e9', 'HE AD');
+  const shaped = fc.tuple(name, blank, num, fc.constantFrom(',', '', ',,', ', '), num, blank).map((ps) => ps.join(''));
+  const piece = fc.oneof(shaped, soup);
 
   it('names a piece only when the full check accepts it without a word, and names it the same', () => {
     fc.assert(fc.property(piece, (v) => {
       const fast = plainVectorName(v, 0, v.length);
-      const [p] = pieces(v);
+      // After a first piece, so that the properties reader keeps the piece's leading blanks.
+      const p = pieces('A 0,0;' + v)[1];
       const words: string[] = [];
       const ok = checkVectorPiece(p!, true, 'frame K', { add: (code) => void words.push(code) });
       if (fast !== null) {
