@@ -1,7 +1,7 @@
 // The stage is drawn by a worker on the page's canvas. Where no worker can (no OffscreenCanvas),
 // the page draws it, pixel for pixel the same; if the worker stops, the page takes over.
 import { expect, test, type Page } from '@playwright/test';
-import { demoText } from './support/core.ts';
+import { demoText, expectedFrame } from './support/core.ts';
 import { dragPixels, expectStageShows, expectText, pixelOf, showFrame, swap } from './support/drag.ts';
 import { expectStageMatches, hook, openStudio, pause, plainStage, screenshot, setToggle, setZoom, stage, stagePixels } from './support/studio.ts';
 
@@ -83,4 +83,79 @@ test('when the worker stops, the stage goes on drawing on the page, and a drag s
   await expectStageMatches(page, await screenshot(page));
   expect(problems).toHaveLength(1);
   expect(problems[0]).toContain("The stage's worker stopped");
+});
+
+test('a worker that never starts gives way to the page after 10 s, and the stage is drawn the same', async ({ page }) => {
+  // The stage worker gets its canvas but never hears "init", so it never says it is ready.
+  await page.addInitScript(() => {
+    const Real = window.Worker;
+    window.Worker = class extends Real {
+      override postMessage(m: unknown, t?: unknown) {
+        if ((m as { type?: string } | null)?.type === 'init') return;
+        super.postMessage(m, t as Transferable[]);
+      }
+    };
+  });
+  const started = Date.now();
+  const { problems } = await openStudio(page);
+  expect(Date.now() - started).toBeGreaterThan(9000);
+  expect((await hook(page, 'stageThread')).by).toBe('page');
+  await pause(page);
+  await showFrame(page, 'ANIM_RUN', 2);
+  await plainStage(page);
+  await expectStageMatches(page, await screenshot(page));
+  expect(problems).toEqual(["warning: The stage's worker did not start within 10 s; the stage draws on the page."]);
+});
+
+test('a worker that hangs gives way to the page once a scene has waited 10 s for it', async ({ page }) => {
+  const workers: import('@playwright/test').Worker[] = [];
+  page.on('worker', (w) => workers.push(w));
+  const { problems } = await openStudio(page);
+  await pause(page);
+  await showFrame(page, 'ANIM_RUN', 2);
+  await plainStage(page);
+  const stageWorker = workers.find((w) => w.url().includes('stage-worker'))!;
+  await stageWorker.evaluate(() => { setTimeout(() => { for (;;) { /* hangs the worker's thread */ } }); });
+  await showFrame(page, 'ANIM_RUN', 3);
+  await expect.poll(async () => (await hook(page, 'stageThread')).by, { timeout: 20000 }).toBe('page');
+  await expectStageShows(page, demoText(), { kind: 'animation', animation: 'ANIM_RUN', frame: 3 });
+  await expectStageMatches(page, await screenshot(page));
+  expect(problems).toEqual(["warning: The stage's worker stopped (it rendered nothing for 10 s); the stage now draws on the page."]);
+});
+
+test('a busy worker is sent only the newest scene: it never falls behind the running character', async ({ page }) => {
+  const workers: import('@playwright/test').Worker[] = [];
+  page.on('worker', (w) => workers.push(w));
+  const { problems } = await openStudio(page);
+  await expect(page.getByRole('button', { name: 'Pause', exact: true })).toBeVisible();
+  const stageWorker = workers.find((w) => w.url().includes('stage-worker'))!;
+  // The page records the most scenes ever in the worker unrendered, and counts the frames shown.
+  await page.evaluate(() => {
+    const w = window as unknown as { mostQueued: number; frames: number };
+    w.mostQueued = 0;
+    w.frames = 0;
+    let last: unknown = null;
+    const look = () => {
+      const hook = window.__adlStudio!;
+      w.mostQueued = Math.max(w.mostQueued, hook.stageThread().queued);
+      const picked = JSON.stringify(hook.ui().picked);
+      if (picked !== last) w.frames++;
+      last = picked;
+      requestAnimationFrame(look);
+    };
+    look();
+  });
+  const frames = () => page.evaluate(() => (window as unknown as { frames: number }).frames);
+  // Two seconds in which the worker does nothing else while the character runs on.
+  const before = await frames();
+  await stageWorker.evaluate(() => { const end = Date.now() + 2000; while (Date.now() < end) { /* busy */ } });
+  expect(await frames() - before).toBeGreaterThan(3);
+  // Two scenes went to the worker, the newest was held back; once free it catches up at once.
+  await pause(page);
+  await expect.poll(async () => (await hook(page, 'stageThread')).pending, { timeout: 3000 }).toBe(0);
+  expect(await page.evaluate(() => (window as unknown as { mostQueued: number }).mostQueued)).toBe(2);
+  const shown = await hook(page, 'frame');
+  const picked = (await hook(page, 'ui')).picked as Parameters<typeof expectedFrame>[1];
+  expect(shown!.data).toEqual(Array.from(expectedFrame(demoText(), picked).data));
+  expect(problems).toEqual([]);
 });

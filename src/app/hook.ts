@@ -19,8 +19,11 @@ export interface StudioHook {
   draws(): number;
   /** Draws that rendered (a draw whose picture is unchanged renders nothing). */
   renders(): number;
-  /** Where the stage is drawn (a worker, or the page's thread where a worker cannot), and how many scenes the worker has still to draw. */
-  stageThread(): { by: 'worker' | 'page' | null; pending: number; lags: number[] };
+  /**
+   * Where the stage is drawn (a worker, or the page's thread where a worker cannot), how many
+   * scenes asked for are not on the canvas yet, and how many of them are in the worker unrendered.
+   */
+  stageThread(): { by: 'worker' | 'page' | null; pending: number; queued: number; lags: number[] };
   /** performance.now() of the first drawn frame (from navigation start) and of the last draw (its picture on the canvas). */
   firstDrawAt(): number;
   lastDrawAt(): number;
@@ -54,7 +57,7 @@ export function installHook(app: { editor: EditorView; ui: Ui; stage: StageView;
     },
     draws: () => stage.draws,
     renders: () => stage.renders,
-    stageThread: () => ({ by: stage.drawnBy, pending: stage.pending, lags: [...stage.lags] }),
+    stageThread: () => ({ by: stage.drawnBy, pending: stage.pending, queued: stage.queued, lags: [...stage.lags] }),
     firstDrawAt: () => stage.firstDrawAt,
     lastDrawAt: () => stage.lastDrawAt,
     diagnostics: () => studioOf(editor.state).diagnostics.map(({ severity, code, from, to }) => ({ severity, code, from, to })),

@@ -96,6 +96,11 @@ export class StageView {
     return this.renderer instanceof WorkerStageRenderer ? this.renderer.pending : 0;
   }
 
+  /** Scenes in the worker not rendered yet (0 on the page). */
+  get queued(): number {
+    return this.renderer instanceof WorkerStageRenderer ? this.renderer.queued : 0;
+  }
+
   /** From a scene posted to the worker to its picture on the canvas, in ms (the last 256). */
   get lags(): readonly number[] {
     return this.renderer instanceof WorkerStageRenderer ? this.renderer.lags : [];

@@ -15,6 +15,8 @@ export type ToWorker =
 
 export type FromWorker =
   | { type: 'ready' }
+  /** A scene is rendered (the page sends the next one it holds back). */
+  | { type: 'took'; seq: number }
   /** `at`: when the picture went to the canvas, in ms since the epoch (the page's clock is not the worker's). */
   | { type: 'done'; seq: number; draws: number; renders: number; at: number }
   | { type: 'failed'; message: string };
@@ -38,13 +40,20 @@ function run(m: ToWorker, r: StageRenderer) {
   else if (m.type === 'clear') r.clear();
   else return;
   const { draws, renders } = r;
+  scope.postMessage({ type: 'took', seq: m.seq });
   // The canvas takes the picture as this task ends: `at` is then. "done" is said two frames later,
   // when the picture is on screen (the browser may hold a frame back while the one before is shown).
+  // A loaded machine can hold a worker's animation frames back for seconds: then a timer says it.
   const at = performance.timeOrigin + performance.now();
-  const say = () => scope.postMessage({ type: 'done', seq: m.seq, draws, renders, at });
+  let said = false;
+  const say = () => {
+    if (said) return;
+    said = true;
+    scope.postMessage({ type: 'done', seq: m.seq, draws, renders, at });
+  };
   const raf = scope.requestAnimationFrame;
   if (typeof raf === 'function') raf(() => raf(say));
-  else setTimeout(say, 34);
+  setTimeout(say, typeof raf === 'function' ? 250 : 34);
 }
 
 scope.onmessage = (e) => {

@@ -1,8 +1,15 @@
 // The page's side of the stage worker (stage-worker.ts): the canvas element stays in the page
 // (input, layout), the worker draws into it. The same surface as StageRenderer, except that a
 // draw finishes later: `drawn` is called when the picture is on the canvas.
+import { Backlog } from './backlog.ts';
 import type { StageScene } from './renderer.ts';
 import type { FromWorker, ToWorker } from './stage-worker.ts';
+
+/** A worker that has not started in this long, or has not rendered a scene in this long, has stalled. */
+export const WORKER_START_MS = 10000;
+export const WORKER_ANSWER_MS = 10000;
+
+type Scene = { type: 'draw'; scene: StageScene } | { type: 'clear' };
 
 export interface WorkerEvents {
   /** A posted scene is on the canvas (when it went there, on the page's performance.now() clock). */
@@ -20,11 +27,15 @@ export class WorkerStageRenderer {
   private seq = 0;
   private done = 0;
   private readonly posted = new Map<number, number>();
+  /** When a scene was asked for, kept with it while the backlog holds it. */
+  private readonly backlog = new Backlog<{ m: Scene; at: number }>();
+  private watchdog: ReturnType<typeof setTimeout> | undefined;
 
-  private constructor(readonly canvas: HTMLCanvasElement, private readonly worker: Worker, events: WorkerEvents) {
+  private constructor(readonly canvas: HTMLCanvasElement, private readonly worker: Worker, private readonly events: WorkerEvents) {
     worker.addEventListener('message', (e: MessageEvent<FromWorker>) => {
       const m = e.data;
       if (m.type === 'failed') events.failed(m.message);
+      if (m.type === 'took') this.took();
       if (m.type !== 'done') return;
       // When the worker put it on the canvas, not when the page (busy with its own frame) heard it.
       const now = m.at - performance.timeOrigin;
@@ -54,24 +65,36 @@ export class WorkerStageRenderer {
       return null;
     }
     const offscreen = canvas.transferControlToOffscreen();
+    let timer: ReturnType<typeof setTimeout> | undefined;
     const ready = new Promise<boolean>((resolve) => {
       worker.addEventListener('message', (e: MessageEvent<FromWorker>) => {
         if (e.data.type === 'ready') resolve(true);
         else if (e.data.type === 'failed') resolve(false);
       });
       worker.addEventListener('error', () => resolve(false));
+      timer = setTimeout(() => {
+        console.warn(`The stage's worker did not start within ${WORKER_START_MS / 1000} s; the stage draws on the page.`);
+        resolve(false);
+      }, WORKER_START_MS);
     });
     send(worker, { type: 'init', canvas: offscreen, width, height, dpr }, [offscreen]);
-    if (!(await ready)) {
+    const started = await ready;
+    clearTimeout(timer);
+    if (!started) {
       worker.terminate();
       return null;
     }
     return new WorkerStageRenderer(canvas, worker, events);
   }
 
-  /** Scenes posted whose picture is not on the canvas yet. */
+  /** Scenes asked for whose picture is not on the canvas yet. */
   get pending(): number {
-    return this.seq - this.done;
+    return this.seq - this.done + (this.backlog.held ? 1 : 0);
+  }
+
+  /** Scenes sent to the worker that it has not rendered yet (at most two: see Backlog). */
+  get queued(): number {
+    return this.backlog.inWorker;
   }
 
   resize(cssWidth: number, cssHeight: number, dpr: number): void {
@@ -80,21 +103,45 @@ export class WorkerStageRenderer {
   }
 
   draw(scene: StageScene): void {
-    send(this.worker, { type: 'draw', scene, seq: this.next() });
+    this.offer({ type: 'draw', scene });
   }
 
   clear(): void {
-    send(this.worker, { type: 'clear', seq: this.next() });
-  }
-
-  /** The number of the next scene posted, noting when it was posted. */
-  private next(): number {
-    this.posted.set(++this.seq, performance.now());
-    return this.seq;
+    this.offer({ type: 'clear' });
   }
 
   destroy(): void {
+    clearTimeout(this.watchdog);
     this.worker.terminate();
+  }
+
+  private offer(m: Scene) {
+    const item = this.backlog.offer({ m, at: performance.now() });
+    if (item) this.post(item);
+  }
+
+  /** The worker rendered a scene: send the one held back, and watch the rest. */
+  private took() {
+    const next = this.backlog.rendered();
+    if (next) this.post(next);
+    clearTimeout(this.watchdog);
+    this.watchdog = undefined;
+    this.watch();
+  }
+
+  private post({ m, at }: { m: Scene; at: number }) {
+    this.posted.set(++this.seq, at);
+    send(this.worker, { ...m, seq: this.seq });
+    this.watch();
+  }
+
+  /** A scene the worker has had for WORKER_ANSWER_MS without rendering it means it hangs. */
+  private watch() {
+    if (this.watchdog !== undefined || this.backlog.inWorker === 0) return;
+    this.watchdog = setTimeout(() => {
+      this.watchdog = undefined;
+      this.events.failed(`it rendered nothing for ${WORKER_ANSWER_MS / 1000} s`);
+    }, WORKER_ANSWER_MS);
   }
 }
 
