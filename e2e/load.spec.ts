@@ -1,15 +1,15 @@
 // Opening the page: the demo character is on stage, alive, with no console error.
 import { expect, test } from '@playwright/test';
 import AxeBuilder from '@axe-core/playwright';
-import { frameCounter, hook, openStudio, screenshot, stage } from './support/studio.ts';
+import { frameCounter, hook, openStudio, shootOnce, stage } from './support/studio.ts';
 
 test('loads the demo with no console error, no CSP violation and a non-blank stage', async ({ page }) => {
   const { problems } = await openStudio(page);
   await expect(page.getByRole('region', { name: 'ADL source' })).toBeVisible();
   await expect(stage(page)).toBeVisible();
   await expect(page.getByRole('region', { name: 'ADL source' }).locator('.cm-line').first()).toContainText('Kit');
-  // The stage shows the character: many distinct colours inside the canvas.
-  const shot = await screenshot(page);
+  // The stage shows the character: many distinct colours inside the canvas (it runs: one shot).
+  const shot = await shootOnce(page);
   const t = (await hook(page, 'transform'))!;
   const colours = new Set<string>();
   for (let y = 0; y < t.height; y += 2) {

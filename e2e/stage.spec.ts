@@ -4,7 +4,7 @@ import { blendOnto } from '../src/adl/compose.ts';
 import { makeBackdrop } from '../src/stage/composite.ts';
 import { demoText, expectedFrame } from './support/core.ts';
 import {
-  expectStageMatches, frameCounter, hook, openStudio, pause, pickAnimation, plainStage, screenshot, setZoom, stage,
+  expectStageMatches, frameCounter, hook, openStudio, pause, pickAnimation, plainStage, screenshot, setZoom, settle, stage,
 } from './support/studio.ts';
 
 test('the stage shows the core\'s composed frame pixel for pixel at zoom 1 and 3', async ({ page }) => {
@@ -95,9 +95,12 @@ test('typing that leaves the frame on stage as it was renders nothing; a change 
   // A comment at the end: the stage is brought up to date (a draw) without rendering again.
   await editor.click();
   await page.keyboard.press('Control+End');
+  // The click may have put the cursor on a part's name, which selects it on stage: a render.
+  await settle(page);
   const draws = await hook(page, 'draws'), renders = await hook(page, 'renders');
   await page.keyboard.type('\n# x');
-  await expect.poll(() => hook(page, 'draws')).toBeGreaterThan(draws);
+  await settle(page);
+  expect(await hook(page, 'draws')).toBeGreaterThan(draws);
   expect(await hook(page, 'renders')).toBe(renders);
   // Moving the head in the rest pose changes the picture: it renders, and shows what the core composes.
   const text = await hook(page, 'text');

@@ -90,22 +90,32 @@ export interface Shot {
   canvasHeight: number;
 }
 
+function frames(page: Page, n: number): Promise<unknown> {
+  return page.evaluate((k) => new Promise((resolve) => {
+    const step = (left: number) => (left === 0 ? resolve(null) : requestAnimationFrame(() => step(left - 1)));
+    step(k);
+  }), n);
+}
+
+/**
+ * Waits until every change so far is on the stage: a change reaches the stage within a frame or
+ * two (a click, a key), then the worker draws it and counts it (draws, renders).
+ */
+export async function settle(page: Page): Promise<void> {
+  await frames(page, 2);
+  await page.waitForFunction(() => window.__adlStudio?.stageThread().pending === 0);
+}
+
 /**
  * A screenshot of the whole page in device pixels (no clipping, so no resampling), once the
  * stage's worker has drawn every scene posted to it, and the stage looks the same in two shots
  * taken frames apart (the screen may show a worker's picture a frame late).
  */
 export async function screenshot(page: Page): Promise<Shot> {
-  const frames = (n: number) => page.evaluate((k) => new Promise((resolve) => {
-    const step = (left: number) => (left === 0 ? resolve(null) : requestAnimationFrame(() => step(left - 1)));
-    step(k);
-  }), n);
-  // A change reaches the stage within a frame or two (a click, a key); then the worker draws it.
-  await frames(2);
-  await page.waitForFunction(() => window.__adlStudio?.stageThread().pending === 0);
+  await settle(page);
   let shot = await shootOnce(page);
   for (let i = 0; i < 8; i++) {
-    await frames(2);
+    await frames(page, 2);
     const next = await shootOnce(page);
     const same = sameStage(shot, next);
     shot = next;
@@ -133,7 +143,8 @@ function sameStage(a: Shot, b: Shot): boolean {
   return pa.every((v, i) => v === pb[i]);
 }
 
-async function shootOnce(page: Page): Promise<Shot> {
+/** One screenshot as the page is now (for a stage that keeps moving, such as a running character). */
+export async function shootOnce(page: Page): Promise<Shot> {
   const dpr = await page.evaluate(() => devicePixelRatio);
   const box = await page.locator('.stage-canvas canvas').boundingBox();
   if (!box) throw new Error('no stage canvas');
