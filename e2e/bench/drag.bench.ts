@@ -179,11 +179,23 @@ function median(runs: Run[]): Run {
 const SETTLING_DRAGS = 2;
 
 /**
+ * DRAG_CPU_SLOWDOWN=2.5 runs the page's main thread that many times slower (Chrome's CPU
+ * throttling): what the drags would do on a slower machine than this one.
+ */
+const SLOWDOWN = Number(process.env.DRAG_CPU_SLOWDOWN ?? 1);
+if (SLOWDOWN > 1) results.cpuSlowdown = SLOWDOWN;
+
+async function slowDown(page: Page): Promise<void> {
+  if (SLOWDOWN > 1) await (await page.context().newCDPSession(page)).send('Emulation.setCPUThrottlingRate', { rate: SLOWDOWN });
+}
+
+/**
  * A fresh page on `view`, a short drag cancelled (warm-up), the measured first drag, then after
  * SETTLING_DRAGS more the measured steady drag.
  */
 async function oneDrag(page: Page, text: string, big: boolean, view: View): Promise<{ first: Run; steady: Run }> {
   await openForDrag(page, big ? text : null, view);
+  await slowDown(page);
   const from = pixelOf(text, view, 'HEAD');
   await page.mouse.move(0, 0);
   const short = await Promise.all([0, 1, 2, 3, 4, 5, 6, 7, 8].map((i) => framePixelOnPage(page, from[0] + i, from[1])));
@@ -224,6 +236,7 @@ test('frame rate of the same mouse path when the app does nothing (control)', as
   const runs: Run[] = [];
   for (let k = 0; k < REPEATS; k++) {
     await openForDrag(page, null, DRAG_FRAME);
+    await slowDown(page);
     const from = pixelOf(demoText(), DRAG_FRAME, 'HEAD');
     await page.locator('.stage-canvas canvas').evaluate((c) => { (c as HTMLElement).style.visibility = 'hidden'; });
     const loadBefore = load();
