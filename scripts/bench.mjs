@@ -82,21 +82,25 @@ const stageLag = stageLags.length ? Math.max(...stageLags) : undefined;
 const stageBy = dragRuns.map(([, r]) => r.stageDrawnBy).find((b) => b);
 const appDrops = sumOf(dragRuns, 'droppedAfterBusyFrame');
 
-/** A drag run with DRAG_CPU_SLOWDOWN says so in every row it fills. */
+/** A row of drag figures: a run with DRAG_CPU_SLOWDOWN says so in each. */
 const slowed = drag?.cpuSlowdown ? ` (page CPU slowed ×${drag.cpuSlowdown})` : '';
+const dragRow = (label, ...cells) => [label + slowed, ...cells];
+/** Frames whose own work overran the budget, against the goal of none. */
+const overrunRow = (label, over, frames) =>
+  dragRow(label, over === undefined ? 'not measured' : `${over} of ${frames}`, '0', over === undefined ? '–' : over === 0 ? 'met' : '**missed**');
 const goals = [
   ['1 MB ADL: lex + model + diagnostics (mean)', ms(oneMb?.mean), '< 50 ms', verdict(oneMb?.mean, 50)],
   ['Sheet 8 × 16 frames × 20 parts (mean)', ms(sheet?.mean), '< 30 ms', verdict(sheet?.mean, 30)],
   ['Keystroke to stage, 5,000-line file (p95)', ms(keystroke), '< 16 ms', verdict(keystroke, 16)],
   ['Keystroke to stage, 5,000-line file: handling only (p95)', ms(keystrokeWork), '< 16 ms', verdict(keystrokeWork, 16)],
-  ['Drag frame rate, 5,000-line file, steady drags (observed; control: same path, app idle)' + slowed,
+  dragRow('Drag frame rate, 5,000-line file, steady drags (observed; control: same path, app idle)',
     dragFps === undefined ? 'not measured' : `${Number(dragFps).toFixed(1)} fps${drag?.control ? ` (control ${Number(drag.control.fps).toFixed(1)})` : ''}`,
     '60 fps, no frame dropped by the app',
-    dragFps === undefined ? '–' : dragFps >= 59.5 || (appDrops === 0 && overBudget === 0) ? 'met' + (dragFps < 59.5 ? ': every drop came with the main thread idle' : '') : '**missed**'],
-  ['Drag: one move handled, 5,000-line file (p95)' + slowed, ms(dragHandled), '< 16 ms', verdict(dragHandled, 16)],
-  ['Drag: frames whose own work overran 16.7 ms, steady drags' + slowed, overBudget === undefined ? 'not measured' : `${overBudget} of ${dragFrames}`, '0', overBudget === undefined ? '–' : overBudget === 0 ? 'met' : '**missed**'],
-  ['Drag: frames whose own work overran 16.7 ms, the first drag after opening' + slowed, firstOverBudget === undefined ? 'not measured' : `${firstOverBudget} of ${framesOf(firstRuns)}`, '0', firstOverBudget === undefined ? '–' : firstOverBudget === 0 ? 'met' : '**missed**'],
-  [`Drag: a move's picture on the stage canvas after its scene is posted (p95, worst run; drawn by ${stageBy ?? 'unknown'})` + slowed, ms(stageLag), '< 16.7 ms (keeps up with every frame)', verdict(stageLag, 1000 / 60)],
+    dragFps === undefined ? '–' : dragFps >= 59.5 || (appDrops === 0 && overBudget === 0) ? 'met' + (dragFps < 59.5 ? ': every drop came with the main thread idle' : '') : '**missed**'),
+  dragRow('Drag: one move handled, 5,000-line file (p95)', ms(dragHandled), '< 16 ms', verdict(dragHandled, 16)),
+  overrunRow('Drag: frames whose own work overran 16.7 ms, steady drags', overBudget, dragFrames),
+  overrunRow('Drag: frames whose own work overran 16.7 ms, the first drag after opening', firstOverBudget, framesOf(firstRuns)),
+  dragRow(`Drag: a move's picture on the stage canvas after its scene is posted (p95, worst run; drawn by ${stageBy ?? 'unknown'})`, ms(stageLag), '< 16.7 ms (keeps up with every frame)', verdict(stageLag, 1000 / 60)),
   ['Navigation to first drawn frame (p50)', ms(firstFrame), '< 1 s', verdict(firstFrame, 1000)],
   ['JavaScript loaded at start (gzip)', gzipKb === undefined ? 'not measured' : `${gzipKb.toFixed(0)} KB`, '< 350 KB', verdict(gzipKb, 350)],
 ];

@@ -8,7 +8,7 @@
 // no dropped frames. Run: npx vite build && npx playwright test -c e2e/bench/playwright.config.ts drag
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';
-import { test, type Page } from '@playwright/test';
+import { test, type CDPSession, type Page } from '@playwright/test';
 import type { View } from '../../src/adl/index.ts';
 import { bigAdl, stats } from '../support/bench.ts';
 import { demoText } from '../support/core.ts';
@@ -185,8 +185,14 @@ const SETTLING_DRAGS = 2;
 const SLOWDOWN = Number(process.env.DRAG_CPU_SLOWDOWN ?? 1);
 if (SLOWDOWN > 1) results.cpuSlowdown = SLOWDOWN;
 
+/** One DevTools session per page: the throttling holds while it is attached, across reloads. */
+const sessions = new WeakMap<Page, CDPSession>();
+
 async function slowDown(page: Page): Promise<void> {
-  if (SLOWDOWN > 1) await (await page.context().newCDPSession(page)).send('Emulation.setCPUThrottlingRate', { rate: SLOWDOWN });
+  if (SLOWDOWN <= 1) return;
+  let cdp = sessions.get(page);
+  if (!cdp) sessions.set(page, (cdp = await page.context().newCDPSession(page)));
+  await cdp.send('Emulation.setCPUThrottlingRate', { rate: SLOWDOWN });
 }
 
 /**
