@@ -3,8 +3,13 @@ import tseslint from 'typescript-eslint';
 import globals from 'globals';
 
 const noInnerHtml = {
-  selector: "AssignmentExpression[left.property.name=/^(innerHTML|outerHTML)$/]",
+  // el.innerHTML = …, el.innerHTML += …, el['innerHTML'] = …
+  selector: "AssignmentExpression:matches([left.property.name=/^(innerHTML|outerHTML)$/], [left.property.value=/^(innerHTML|outerHTML)$/])",
   message: 'User text and file names must never reach innerHTML; build DOM nodes and set textContent.',
+};
+const noDocumentWrite = {
+  selector: "CallExpression[callee.object.name='document'][callee.property.name=/^(write|writeln)$/]",
+  message: 'No HTML strings: build DOM nodes and set textContent.',
 };
 const noInsertAdjacentHtml = {
   selector: "CallExpression[callee.property.name='insertAdjacentHTML']",
@@ -21,7 +26,7 @@ export default tseslint.config(
       'no-eval': 'error',
       'no-implied-eval': 'error',
       'no-new-func': 'error',
-      'no-restricted-syntax': ['error', noInnerHtml, noInsertAdjacentHtml],
+      'no-restricted-syntax': ['error', noInnerHtml, noInsertAdjacentHtml, noDocumentWrite],
       '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_' }],
     },
   },
