@@ -62,6 +62,17 @@ describe('decodeImage: sniffing by content', () => {
   });
 });
 
+describe('decodeImage allocates no more than the image needs', () => {
+  it('a zip bomb: a 1 × 1 PNG whose data inflates to 64 MB gives its one pixel, and the rest is never held', () => {
+    const bomb = writePng({ width: 1, height: 1, colorType: 6, depth: 8, samples: [[1, 2, 3, 4]], zlib: (raw) => deflateSync(Buffer.concat([raw, Buffer.alloc(64 * 1024 * 1024)]), { level: 9 }) });
+    expect(bomb.length).toBeLessThan(100_000);
+    const before = process.memoryUsage().arrayBuffers;
+    expect(decodeImage(bomb)).toEqual({ ok: true, format: 'png', image: { width: 1, height: 1, data: new Uint8Array([1, 2, 3, 4]) } });
+    // What the decoder allocated and did not free yet: a buffer grown with the stream would be 64 MB.
+    expect(process.memoryUsage().arrayBuffers - before).toBeLessThan(1024 * 1024);
+  });
+});
+
 /** decodeImage must return a well-formed result for anything. */
 function checkResult(r: DecodeResult): void {
   if (r.ok) {
