@@ -3,7 +3,7 @@
 // part's BODYPARTS anchor. Escape cancels, one drag is one undo step from either pane, arrow keys
 // nudge, and an edit an error makes unsafe is refused with a message. After each: the whole text
 // is exactly as expected and the stage shows what the core composes from it.
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test, type Page } from './support/test.ts';
 import { loadAdl, type View } from '../src/adl/index.ts';
 import { adlDecorations } from '../src/editor/highlight.ts';
 import { bigAdl } from './support/bench.ts';

@@ -181,7 +181,7 @@ test.describe('bad input gets a clear message and changes nothing', () => {
     await pause(page);
   });
 
-  async function unchanged(page: import('@playwright/test').Page, text: string, frame: number[]) {
+  async function unchanged(page: import('./support/test.ts').Page, text: string, frame: number[]) {
     expect(await hook(page, 'text')).toBe(text);
     expect((await hook(page, 'frame'))!.data).toEqual(frame);
     await expect(page.locator('.file-name')).toHaveText('kit.properties');

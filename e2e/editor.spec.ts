@@ -1,6 +1,6 @@
 // The source pane: problems that jump, completion from the model, joint hover, colouring that
 // follows the game's reading of comments, and New with undo.
-import { expect, test } from '@playwright/test';
+import { expect, test } from './support/test.ts';
 import { demoText } from './support/core.ts';
 import { cursorAtEndOf, editorContent, goToLine, hook, openStudio, pause, pickAnimation } from './support/studio.ts';
 

@@ -1,7 +1,7 @@
 // Exports, built by the same core as `adl export`: the sheet (TGA, PNG) and the frame on stage are
 // byte-identical to the CLI's output on the same files; the animation on stage as GIF or APNG at
 // the game's timing. Downloads are named after the ADL file; the equipment preview never shows.
-import type { Download, Page } from '@playwright/test';
+import type { Download, Page } from './support/test.ts';
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';

@@ -2,7 +2,7 @@
 // browser has it (a stand-in here, as a headless browser cannot show pickers), downloads
 // otherwise; the file keeps its line ending; the header and title show the name and an unsaved
 // mark; leaving with unsaved changes asks first.
-import type { Page } from '@playwright/test';
+import type { Page } from './support/test.ts';
 import { readFileSync } from 'node:fs';
 import { expect, files, foxText, kitImages, lastNotice, partRow, test } from './support/files.ts';
 import { editorContent, hook, openStudio } from './support/studio.ts';

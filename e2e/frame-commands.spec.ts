@@ -2,7 +2,7 @@
 // delete, move left/right, the later ANIM_X_N keys renumbered in place), animations (new on the
 // next free ROW, duplicate, rename) and renaming a joint everywhere, through an accessible dialog.
 // After each, the whole text is exactly as expected and the stage shows what the core makes of it.
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test, type Page } from './support/test.ts';
 import type { View } from '../src/adl/index.ts';
 import { demoText } from './support/core.ts';
 import { expectStageShows, expectText, showFrame, swap } from './support/drag.ts';

@@ -1,9 +1,9 @@
 // The stage under the mouse and keyboard: the pixel under the pointer in ADL coordinates, part
 // selection, pan (middle drag, Space + drag), zoom by wheel, buttons and keys, and the split.
-import { expect, test } from '@playwright/test';
+import { expect, test } from './support/test.ts';
 import { framePixelOnPage, hook, openStudio, pause, pickAnimation, setZoom, stage } from './support/studio.ts';
 
-const camera = async (page: import('@playwright/test').Page) => (await hook(page, 'ui')).camera as { level: number; panX: number; panY: number };
+const camera = async (page: import('./support/test.ts').Page) => (await hook(page, 'ui')).camera as { level: number; panX: number; panY: number };
 
 test('the cursor position reads the pixel under the pointer in ADL coordinates (origin-relative, y up)', async ({ page }) => {
   await openStudio(page);

@@ -1,7 +1,7 @@
 // Keyboard access: Tab reaches every control on the page, in turn, and each one shows that it has
 // the focus (pixels around it change on screen, whatever draws the indicator: an outline, a box
 // shadow, the label of a hidden file input, the editor's own focus ring).
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test, type Page } from './support/test.ts';
 import { openStudio, pause, shootOnce, type Shot } from './support/studio.ts';
 
 // The demo does not start playing: a still page, so only focus changes what is on screen.

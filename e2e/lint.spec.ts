@@ -1,5 +1,5 @@
 // Typing an error marks it within one frame and lists it in Problems; fixing it clears both.
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test, type Page } from './support/test.ts';
 import { demoText } from './support/core.ts';
 import { cursorAtEndOf, editorContent, hook, openStudio, pause } from './support/studio.ts';
 

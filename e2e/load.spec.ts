@@ -1,5 +1,5 @@
 // Opening the page: the demo character is on stage, alive, with no console error.
-import { expect, test } from '@playwright/test';
+import { expect, test } from './support/test.ts';
 import AxeBuilder from '@axe-core/playwright';
 import { frameCounter, hook, openStudio, shootOnce, stage } from './support/studio.ts';
 

@@ -1,6 +1,6 @@
 // What is shown on demand: onion skin, the flipped preview, checkerboard, frame box, origin,
 // joints and the pixel grid each change what is drawn, never the frame the game composes.
-import { expect, test } from '@playwright/test';
+import { expect, test } from './support/test.ts';
 import { framePixelOnPage, frameCounter, hook, openStudio, pause, pickAnimation, pixel, plainStage, screenshot, setToggle, setZoom } from './support/studio.ts';
 
 test('onion skin ghosts the previous and next frames; opacity and range change them', async ({ page }) => {

@@ -33,7 +33,7 @@ function expected(text: string, view: View, replace: Record<string, RgbaImage> =
   return Array.from(frame!.data).join();
 }
 
-async function shown(page: import('@playwright/test').Page): Promise<{ view: View; data: string }> {
+async function shown(page: import('./support/test.ts').Page): Promise<{ view: View; data: string }> {
   const view = (await hook(page, 'ui')).picked as View;
   return { view, data: (await hook(page, 'frame'))!.data.join() };
 }

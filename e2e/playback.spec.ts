@@ -1,5 +1,5 @@
 // Play holds each frame max(DELAY, 1/16) s like the game, with a speed factor; driven by a fake clock.
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test, type Page } from './support/test.ts';
 import { demoText } from './support/core.ts';
 import { frameCounter, goToLine, openStudio, pause, pickAnimation } from './support/studio.ts';
 

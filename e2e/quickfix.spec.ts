@@ -1,7 +1,7 @@
 // Every quick fix the lint offers, reached by mouse (hover the mark, click the action) and by
 // keyboard (Ctrl+Shift+M opens the diagnostics panel, arrows pick the diagnostic, the action's
 // underlined letter applies it): the text becomes exactly the expected one, in one undo step.
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test, type Page } from './support/test.ts';
 import type { View } from '../src/adl/index.ts';
 import { demoText } from './support/core.ts';
 import { dragPixels, expectStageShows, expectText, pasteText, pixelOf, showFrame, swap } from './support/drag.ts';

@@ -1,6 +1,6 @@
 // Whatever the text, the page keeps working: no exception reaches the console, the stage keeps a
 // picture, and the app says whether the game would load the file.
-import { expect, test } from '@playwright/test';
+import { expect, test } from './support/test.ts';
 import { editorContent, hook, openStudio, pause } from './support/studio.ts';
 
 const HOSTILE = [

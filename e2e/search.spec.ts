@@ -1,5 +1,5 @@
 // Search is loaded on first use: Ctrl+F opens it (a chunk fetched then, not at start).
-import { expect, test } from '@playwright/test';
+import { expect, test } from './support/test.ts';
 import { editorContent, openStudio, pause } from './support/studio.ts';
 
 test('Ctrl+F opens the search panel, loaded on demand', async ({ page }) => {

@@ -1,7 +1,7 @@
 // The built app runs under a strict Content-Security-Policy (vite.config.ts), sent as a header and
 // kept in the page as a <meta> for when the service worker serves it. These check what the
 // browser enforces, not only the policy's text: a weaker policy fails them.
-import { expect, test } from '@playwright/test';
+import { expect, test } from './support/test.ts';
 import { openStudio } from './support/studio.ts';
 
 /** A policy's directives, each with its sources. */

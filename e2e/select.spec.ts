@@ -1,7 +1,7 @@
 // Selecting on stage: a click picks the topmost part with an opaque pixel there (not bounding
 // boxes), highlights it with its joint handle, and puts the editor's cursor on the piece that
 // defines it in the view shown; the cursor on a name in the text selects on stage; Escape clears.
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test, type Page } from './support/test.ts';
 import type { View } from '../src/adl/index.ts';
 import { demoText } from './support/core.ts';
 import { clickPixel, jointPixel, partBox, pixelOf, pixelsIn, selectedPart, topPartAt } from './support/drag.ts';

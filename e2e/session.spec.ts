@@ -1,7 +1,7 @@
 // The autosaved session: every change reaches IndexedDB within half a second; a reload restores
 // text, images, undo history, what is on stage and the zoom; a new tab restores a saved document
 // and offers unsaved work back; storage that is full or missing is reported and editing goes on.
-import type { Page } from '@playwright/test';
+import type { Page } from './support/test.ts';
 import { dropTree, expect, files, foxText, kitImages, lastNotice, partRow, test } from './support/files.ts';
 import { dragPixels, expectText, pixelOf, swap } from './support/drag.ts';
 import { demoText } from './support/core.ts';
@@ -18,7 +18,7 @@ async function typeAtEnd(page: Page, text: string): Promise<void> {
 
 /** Reloads; the page asks before leaving unsaved work, and the test says yes. */
 async function reload(page: Page): Promise<void> {
-  const accept = (d: import('@playwright/test').Dialog) => void d.accept();
+  const accept = (d: import('./support/test.ts').Dialog) => void d.accept();
   page.on('dialog', accept);
   await page.reload();
   await page.waitForFunction(() => (window.__adlStudio?.draws() ?? 0) > 0 && window.__adlStudio?.frame() !== null);

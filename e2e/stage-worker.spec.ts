@@ -1,6 +1,6 @@
 // The stage is drawn by a worker on the page's canvas. Where no worker can (no OffscreenCanvas),
 // the page draws it, pixel for pixel the same; if the worker stops, the page takes over.
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test, type Page } from './support/test.ts';
 import { demoText, expectedFrame } from './support/core.ts';
 import { dragPixels, expectStageShows, expectText, pixelOf, showFrame, swap } from './support/drag.ts';
 import { expectStageMatches, hook, openStudio, pause, plainStage, screenshot, setToggle, setZoom, stage, stagePixels } from './support/studio.ts';
@@ -52,7 +52,7 @@ test('the first frame needs two scripts: the page\'s and the stage worker\'s, wi
 });
 
 test('when the worker stops, the stage goes on drawing on the page, and a drag still writes the text', async ({ page }) => {
-  const workers: import('@playwright/test').Worker[] = [];
+  const workers: import('./support/test.ts').Worker[] = [];
   page.on('worker', (w) => workers.push(w));
   const { problems } = await openStudio(page);
   await pause(page);
@@ -108,7 +108,7 @@ test('a worker that never starts gives way to the page after 10 s, and the stage
 });
 
 test('a worker that hangs gives way to the page once a scene has waited 10 s for it', async ({ page }) => {
-  const workers: import('@playwright/test').Worker[] = [];
+  const workers: import('./support/test.ts').Worker[] = [];
   page.on('worker', (w) => workers.push(w));
   const { problems } = await openStudio(page);
   await pause(page);
@@ -124,7 +124,7 @@ test('a worker that hangs gives way to the page once a scene has waited 10 s for
 });
 
 test('a busy worker is sent only the newest scene: it never falls behind the running character', async ({ page }) => {
-  const workers: import('@playwright/test').Worker[] = [];
+  const workers: import('./support/test.ts').Worker[] = [];
   page.on('worker', (w) => workers.push(w));
   const { problems } = await openStudio(page);
   await expect(page.getByRole('button', { name: 'Pause', exact: true })).toBeVisible();

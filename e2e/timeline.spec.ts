@@ -1,6 +1,6 @@
 // The timeline's thumbnails show each frame as the stage would (backdrop, flip), kept up to date
 // while a drag, a rest-pose edit or a toggle changes some pictures and leaves others as they were.
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test, type Page } from './support/test.ts';
 import { loadAdl, type View } from '../src/adl/index.ts';
 import { composeForDisplay } from '../src/app/frames.ts';
 import { demoText, partImages } from './support/core.ts';

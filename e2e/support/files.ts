@@ -1,7 +1,7 @@
 // Shared steps for the file tests: the demo's files as bytes, drops synthesised in the page (real
 // File objects in a DataTransfer; folders as FileSystemEntry-like objects, which a page cannot
 // build for real), the file hook, and a check that nothing leaves the site.
-import { test as base, expect, type Locator, type Page } from '@playwright/test';
+import { test as base, expect, type Locator, type Page } from './test.ts';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import type { FilesHook } from '../../src/app/files/hook.ts';
