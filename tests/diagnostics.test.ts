@@ -1,7 +1,7 @@
 // Every diagnostic of the core (ADL-ENGINE.md §6 errors, §7 warnings), with its exact range.
 import { describe, expect, it } from 'vitest';
 import { partImageDiagnostics } from '../src/adl/assets.ts';
-import { DIAGNOSTIC_CODES, loadAdl, type Diagnostic, type DiagnosticCode } from '../src/adl/index.ts';
+import { DIAGNOSTIC_CODES, gameDiagnostics, loadAdl, type Diagnostic, type DiagnosticCode, type GameContext } from '../src/adl/index.ts';
 import { VALID, variant } from './support/adl.ts';
 
 interface Row {
@@ -120,7 +120,25 @@ const WARNINGS: Row[] = [
   { bullet: 'more', name: 'an unused skeleton', text: variant({}, 'SKELETON_SIT=HEAD 0,20'), code: 'key-unused', marked: 'SKELETON_SIT' },
 ];
 
-const ROWS = [...ERRORS, ...WARNINGS];
+// §8: the game around the loader; these need the file's name, its images or its main file.
+const MAIN = loadAdl(variant({}, 'ANIM_RUN=DELAY 0.1;ROW 2;SKELETON SKELETON_STAND', 'ANIM_RUN_1=')).model;
+const game = (context: Omit<GameContext, 'fileName'> & { fileName?: string }) => (text: string) =>
+  gameDiagnostics(loadAdl(text).model, { fileName: 'kit_glow.properties', ...context });
+const hairImage = { width: 1, height: 1, data: new Uint8Array(4) };
+const GAME: Row[] = [
+  { bullet: 'player', name: 'a main file without ANIM_RUN', text: VALID, code: 'player-run-missing', marked: 'ANIM_IDLE', run: game({ fileName: 'kit.properties' }) },
+  { bullet: 'player', name: 'a main file without ANIM_IDLE', text: variant({ 5: 'ANIM_RUN=DELAY 2;ROW 1;SKELETON SKELETON_STAND', 6: 'ANIM_RUN_1=', 7: 'ANIM_RUN_2=HEAD 0,-1' }), code: 'player-idle-missing', marked: 'ANIM_RUN', run: game({ fileName: 'kit.properties' }) },
+  { bullet: 'player', name: 'a glow layer without ANIM_RUN', text: VALID, code: 'layer-run-missing', marked: 'ANIM_IDLE', run: game({}) },
+  { bullet: 'player', name: 'an emissive layer without ANIM_IDLE', text: variant({ 5: 'ANIM_RUN=DELAY 2;ROW 1;SKELETON SKELETON_STAND', 6: 'ANIM_RUN_1=', 7: 'ANIM_RUN_2=HEAD 0,-1' }), code: 'layer-idle-missing', marked: 'ANIM_RUN', run: game({ fileName: 'kit_emsv.properties' }) },
+  { bullet: 'portrait', name: 'a HAIR image without a HAIR entry', text: VALID, code: 'portrait-part-missing', marked: 'BODYPARTS', run: game({ fileName: 'kit.properties', images: (n) => (n === 'HAIR' ? hairImage : null) }) },
+  { bullet: 'layers', name: 'the body has ANIM_RUN, the glow does not', text: VALID, code: 'layer-anim-missing', marked: 'ANIM_IDLE', run: game({ main: MAIN }) },
+  { bullet: 'layers', name: 'the glow has ANIM_JUMP, the body does not', text: variant({}, 'ANIM_RUN=DELAY 0.1;ROW 2;SKELETON SKELETON_STAND', 'ANIM_RUN_1=', 'ANIM_JUMP=DELAY 1;ROW 3;SKELETON SKELETON_STAND', 'ANIM_JUMP_1='), code: 'layer-anim-extra', marked: 'ANIM_JUMP', run: game({ main: MAIN }) },
+  { bullet: 'layers', name: 'one frame of ANIM_IDLE in the glow, two in the body', text: variant({ 7: null }, 'ANIM_RUN=DELAY 0.1;ROW 2;SKELETON SKELETON_STAND', 'ANIM_RUN_1='), code: 'layer-frames-differ', marked: 'ANIM_IDLE', run: game({ main: MAIN }) },
+  { bullet: 'layers', name: 'DELAY 1 in the glow, 2 in the body', text: variant({ 5: 'ANIM_IDLE=DELAY 1;ROW 1;SKELETON SKELETON_STAND' }, 'ANIM_RUN=DELAY 0.1;ROW 2;SKELETON SKELETON_STAND', 'ANIM_RUN_1='), code: 'layer-delay-differs', marked: '1', after: 'DELAY', run: game({ main: MAIN }) },
+  { bullet: 'layers', name: 'HEAD elsewhere in the glow', text: variant({ 4: 'SKELETON_STAND=HEAD 0,30;TORSO 0,22' }, 'ANIM_RUN=DELAY 0.1;ROW 2;SKELETON SKELETON_STAND', 'ANIM_RUN_1='), code: 'layer-skeleton-differs', marked: '0,30', run: game({ main: MAIN }) },
+];
+
+const ROWS = [...ERRORS, ...WARNINGS, ...GAME];
 
 function diagnose(row: Row): Diagnostic[] {
   return row.run ? row.run(row.text) : loadAdl(row.text).diagnostics;
@@ -143,7 +161,7 @@ describe('every code has a row', () => {
   });
 });
 
-describe.each([['§6 errors', ERRORS], ['§7 warnings', WARNINGS]] as const)('%s', (_title, rows) => {
+describe.each([['§6 errors', ERRORS], ['§7 warnings', WARNINGS], ['§8 game', GAME]] as const)('%s', (_title, rows) => {
   it.each(rows.map((r) => [`${r.bullet}: ${r.name}`, r] as const))('%s', (_label, row) => {
     const found = diagnose(row).filter((d) => d.code === row.code);
     expect(found.length, `expected one ${row.code}`).toBe(1);

@@ -67,6 +67,17 @@ export const DIAGNOSTIC_CODES = {
   'piece-extra-text': 'warning',
   'name-whitespace': 'warning',
   'key-unused': 'info',
+  // Loads, but the game around the loader fails or drifts (§8); need the file's name, images or siblings.
+  'player-run-missing': 'error',
+  'player-idle-missing': 'warning',
+  'layer-run-missing': 'warning',
+  'layer-idle-missing': 'warning',
+  'portrait-part-missing': 'error',
+  'layer-anim-missing': 'warning',
+  'layer-anim-extra': 'warning',
+  'layer-frames-differ': 'warning',
+  'layer-delay-differs': 'warning',
+  'layer-skeleton-differs': 'warning',
 } as const satisfies Record<string, Severity>;
 
 export type DiagnosticCode = keyof typeof DIAGNOSTIC_CODES;

@@ -6,6 +6,7 @@ import { normalizeChanges, type TextChange } from './changes.ts';
 import { bodypartsFixes, type ImageSizes, type QuickFix } from './bodyparts.ts';
 import { pieceLayout } from './entry.ts';
 import { frameStyle, insertFrameLines } from './frames.ts';
+import { newAnimation } from './animations.ts';
 
 export interface QuickFixOptions {
   /** Part image sizes by joint name, for generating BODYPARTS anchors at image centres. */
@@ -118,6 +119,18 @@ function frameMissingFix(doc: AdlDocument, d: Diagnostic): QuickFix[] {
   return [];
 }
 
+const PLAYER_CODES = new Set<string>(['player-run-missing', 'player-idle-missing', 'layer-run-missing', 'layer-idle-missing']);
+
+/** The animation the game asks for, as the New animation command writes one: one empty frame, the first skeleton, the next free ROW. */
+function playerAnimationFix(doc: AdlDocument, d: Diagnostic): QuickFix[] {
+  const name = d.subject;
+  if (!name || doc.model.animations.has(name)) return [];
+  const r = newAnimation(doc, name);
+  if (!r.ok) return [];
+  const skel = [...doc.model.skeletons.values()].sort((a, b) => a.entry.index - b.entry.index)[0]!;
+  return [{ title: `Add ${name} (one frame of ${skel.name})`, changes: r.changes }];
+}
+
 /**
  * The quick fixes for a diagnostic, each a titled set of changes to the original text; empty
  * when there is none. Each fix removes its diagnostic and touches nothing else.
@@ -131,6 +144,7 @@ export function quickFixes(doc: AdlDocument, d: Diagnostic, options: QuickFixOpt
   } else if (d.code === 'missing-reserved-key') {
     // The core names the missing key only in its message.
     fixes = d.subject === 'BODYPARTS' ? bodypartsFixes(doc, options.imageSizes) : [];
-  } else fixes = pieceFix(doc, d);
+  } else if (PLAYER_CODES.has(d.code)) fixes = playerAnimationFix(doc, d);
+  else fixes = pieceFix(doc, d);
   return fixes.map((f) => ({ title: f.title, changes: normalizeChanges(f.changes) })).filter((f) => f.changes.length > 0);
 }
