@@ -14,12 +14,14 @@ import { installHook } from './hook.ts';
 import { mountFiles } from './files/index.ts';
 import { mountProblems } from './problems.ts';
 import { defaultView, viewOptions, withFrame } from './selection.ts';
+import { showLineOf } from './text-follow.ts';
 import { buildShell } from './shell.ts';
 import { mountSplit } from './split.ts';
 import { StageView } from './stage-view.ts';
 import { mountStatusBar } from './statusbar.ts';
 import { mountTimeline } from './timeline.ts';
 import { mountToolbar } from './toolbar.ts';
+import { mountTools } from './tools.ts';
 import { createUi, type UiState } from './ui.ts';
 
 export async function startApp(parent: HTMLElement): Promise<void> {
@@ -44,12 +46,13 @@ export async function startApp(parent: HTMLElement): Promise<void> {
   });
 
   const updateToolbar = mountToolbar(shell.toolbar, commands, (level) => stage.zoomTo(level));
+  const tools = mountTools({ toolbar: shell.toolbar, stage: shell.stage, ui, commands, view: stage, resolved: () => stage.resolved() });
   const updateTimeline = mountTimeline(shell.timeline, ui, commands, (value) => {
     const opt = viewOptions(studio().doc.model).find((o) => o.value === value);
     if (!opt) return;
     const s = ui.get();
     ui.set({ picked: opt.view, selectedPart: null, run: s.playing ? { startedAt: performance.now(), startFrame: 1 } : null });
-  });
+  }, (view) => showLineOf(editor!, view));
   const updateProblems = mountProblems(shell.problems, () => editor!);
   const updateStatus = mountStatusBar(shell.status);
   mountSplit(shell.workspace, shell.splitter, () => undefined);
@@ -80,6 +83,7 @@ export async function startApp(parent: HTMLElement): Promise<void> {
     const res = stage.resolved();
     stage.render();
     updateToolbar(s);
+    tools.update(s);
     updateTimeline(st, s, res);
     updateProblems(st.diagnostics, (pos) => editor!.state.doc.lineAt(Math.min(pos, editor!.state.doc.length)).number);
     updateStatus(st, s);
@@ -206,7 +210,8 @@ export async function startApp(parent: HTMLElement): Promise<void> {
   stage.refit(true);
   refresh();
   // Direct manipulation on stage and the editing commands (src/app/editing.ts).
-  installEditing({ shell, ui, stage, commands, editor });
+  installEditing({ shell, ui, stage, commands, editor, hovered: (part) => tools.hovered(part) });
+  tools.attach(editor);
   installHook({ editor, ui, stage, commands });
   files.start(assets, shell.fileName.textContent ?? 'untitled.properties');
 }

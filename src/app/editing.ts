@@ -3,7 +3,8 @@
 // dialog, the notices and the shortcuts. The app calls this once the editor exists.
 import { StateEffect } from '@codemirror/state';
 import { EditorView } from '@codemirror/view';
-import { cursorSelectsJoint } from '../editor/selection-sync.ts';
+import { cursorSelectsJoint, cursorShowsView } from '../editor/selection-sync.ts';
+import { sameView } from './selection.ts';
 import { studioOf } from '../editor/state.ts';
 import type { Commands } from './commands.ts';
 import { listenForEditKeys, registerEditCommands } from './edit-commands.ts';
@@ -21,6 +22,8 @@ export interface EditingApp {
   stage: StageView;
   commands: Commands;
   editor: EditorView;
+  /** The part under the pointer on stage changed. */
+  hovered?: (part: string | null) => void;
 }
 
 export function installEditing(app: EditingApp): StageEditor {
@@ -30,11 +33,16 @@ export function installEditing(app: EditingApp): StageEditor {
   const dialog = createRenameDialog(shell.root);
   const list = registerEditCommands(commands, { ui, editor: () => editor, studio, resolved: () => stage.resolved(), notice, dialog });
   const updateBar = mountEditToolbar(shell.editorHost, list, commands);
-  const stageEditor = new StageEditor({ ui, stage, stageElement: shell.stage, editor: () => editor, studio, notice });
+  const stageEditor = new StageEditor({ ui, stage, stageElement: shell.stage, editor: () => editor, studio, notice, ...(app.hovered ? { hovered: app.hovered } : {}) });
   stage.interaction = stageEditor;
   editor.dispatch({
     effects: StateEffect.appendConfig.of([
       cursorSelectsJoint((joint) => ui.set({ selectedPart: joint })),
+      cursorShowsView((view) => {
+        const s = ui.get();
+        if (s.picked && sameView(s.picked, view) && !s.playing) return;
+        ui.set({ picked: view, playing: false, run: null });
+      }),
       EditorView.updateListener.of((u) => {
         if (u.docChanged) updateBar();
       }),

@@ -9,6 +9,7 @@ import { definingPiece, fromStage } from '../editor/selection-sync.ts';
 import type { Studio } from '../editor/state.ts';
 import { deviceToFrame, type DevicePoint } from '../stage/coords.ts';
 import { IDLE, interact, pickJoint, type InteractionState, type InteractionStep } from '../stage/interaction/index.ts';
+import { toolFor } from './drag-hint.ts';
 import type { Notice } from './notice.ts';
 import type { StageInteraction, StageView } from './stage-view.ts';
 import type { Ui } from './ui.ts';
@@ -24,6 +25,8 @@ export interface StageEditHost {
   editor: () => EditorView;
   studio: () => Studio;
   notice: Notice;
+  /** The part under the pointer changed (null: none), for the hint line. */
+  hovered?: (part: string | null) => void;
 }
 
 interface Session {
@@ -55,7 +58,9 @@ export class StageEditor implements StageInteraction {
     const pixel = deviceToFrame(at, d.transform);
     const hit = pickJoint(d.layout, this.host.studio().partImages, d.transform, at, pixel, { selected: s.selectedPart, handles: s.joints });
     const threshold = DRAG_THRESHOLD_CSS * (window.devicePixelRatio || 1);
-    const step = interact(this.state, { type: 'down', at, pixel, hit, threshold, shift: e.shiftKey, alt: e.altKey });
+    // The "Drag moves" choice, unless Alt or Shift held at the press switches it.
+    const tool = toolFor(s.tool, { alt: e.altKey, shift: e.shiftKey });
+    const step = interact(this.state, { type: 'down', at, pixel, hit, threshold, shift: tool === 'all', alt: tool === 'anchor' });
     // What is being edited must hold still: a press that may drag stops playback on this frame.
     if (step.state.kind === 'pointing' && step.state.target && s.playing) this.host.ui.set({ playing: false, run: null });
     this.apply(step);
@@ -109,6 +114,7 @@ export class StageEditor implements StageInteraction {
     const s = this.host.ui.get();
     const hit = d?.layout ? pickJoint(d.layout, this.host.studio().partImages, d.transform, at, deviceToFrame(at, d.transform), { selected: s.selectedPart, handles: s.joints }) : null;
     this.host.stageElement.classList.toggle('over-part', hit !== null);
+    this.host.hovered?.(hit);
   }
 
   /** Selects a joint on stage and puts the editor's cursor on the piece that defines it here. */
@@ -170,7 +176,7 @@ export class StageEditor implements StageInteraction {
     const n = nudgeStep(shift);
     // On a flipped stage, right on screen is left in the frame.
     const dx = dir[0] * n * (ui.get().flip ? -1 : 1), dy = dir[1] * n;
-    const target: DragTarget = alt ? { kind: 'anchor', part: joint } : { kind: 'joint', joint };
+    const target: DragTarget = alt || ui.get().tool === 'anchor' ? { kind: 'anchor', part: joint } : { kind: 'joint', joint };
     this.write(dragEdit(this.host.studio().doc, view, target, dx, dy), 'input.nudge');
     return true;
   }

@@ -11,8 +11,9 @@ export const TOGGLES: Toggle[] = [
   { id: 'toggle-frame-box', key: 'frameBox', label: 'Frame', title: 'Frame rectangle; headroom shaded apart from the SIZE area' },
   { id: 'toggle-origin', key: 'origin', label: 'Origin', title: 'Origin marker (ORIGINX, bottom row)' },
   { id: 'toggle-joints', key: 'joints', label: 'Joints', title: 'Joint markers' },
+  { id: 'toggle-labels', key: 'labels', label: 'Labels', title: 'Joint names on the stage' },
   { id: 'toggle-grid', key: 'grid', label: 'Grid', title: 'Pixel grid (from 6× zoom)' },
-  { id: 'toggle-onion', key: 'onion', label: 'Onion', title: 'Onion skin: previous frames red, next frames blue' },
+  { id: 'toggle-onion', key: 'onion', label: 'Onion', title: 'Onion skin: previous frames filled red, next frames outlined blue' },
   { id: 'toggle-flip', key: 'flip', label: 'Flip', title: 'Mirror about the origin column, as the game does facing left' },
 ];
 

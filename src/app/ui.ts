@@ -31,7 +31,16 @@ export interface UiState {
   selectedPart: string | null;
   /** The frame pixel under the pointer. */
   pointer: FramePixel | null;
+  /** What a drag on stage moves (the "Drag moves" choice). */
+  tool: DragTool;
+  /** Set while Alt or Shift is held: the tool it switches to until released. */
+  heldTool: DragTool | null;
+  /** Joint names drawn on the stage. */
+  labels: boolean;
 }
+
+/** Joint: the part's joint; anchor: its BODYPARTS anchor; all: the whole body (ALL / every joint). */
+export type DragTool = 'joint' | 'anchor' | 'all';
 
 export type Ui = Store<UiState>;
 
@@ -53,8 +62,12 @@ export function createUi(): Ui {
     flip: false,
     onion: false,
     onionRange: 1,
-    onionOpacity: 0.35,
+    // Strong enough to read at a glance over the checkerboard.
+    onionOpacity: 0.6,
     selectedPart: null,
     pointer: null,
+    tool: 'joint',
+    heldTool: null,
+    labels: false,
   });
 }
