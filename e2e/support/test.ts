@@ -2,5 +2,77 @@
 // Tags: '@display' for a test that depends on the display (pixels, device-pixel rounding, layout
 // at a small window, pointer geometry): it runs at every display set-up, the rest on the desktop
 // only. '@chromium' for a test that needs a Chromium-only means (CDP, worker.evaluate, ...).
-export { test, expect } from '@playwright/test';
+//
+// Every test fails after it ends if any page it opened logged a console error, threw an uncaught
+// error or hit a Content-Security-Policy violation. A test that provokes one says which:
+//   test.use({ allowConsole: [/regex/] })   tolerated in every test of the file or group;
+//   expectConsole(/regex/)                  (a fixture) this test must log it, at least once.
+import { test as base, expect, type BrowserContext } from '@playwright/test';
+
 export type { Browser, BrowserContext, CDPSession, Dialog, Download, Locator, Page, Worker } from '@playwright/test';
+export { expect };
+
+interface ConsoleFixtures {
+  /** Messages (console errors, page errors, CSP violations) this file or group tolerates. */
+  allowConsole: RegExp[];
+  /** Declares a message this test provokes: tolerated, and the test fails if it never came. */
+  expectConsole: (pattern: RegExp) => void;
+  /** Internal: what the test's pages logged, and what it declared. */
+  consoleLog: { problems: string[]; expected: RegExp[] };
+  /** Internal: watches every page of the test and checks the log when it ends. */
+  consoleGuard: void;
+}
+
+/** Listens on a context: every page it has or opens, its workers' page errors, CSP violations. */
+async function watch(context: BrowserContext, problems: string[]): Promise<void> {
+  context.on('console', (m) => {
+    if (m.type() === 'error') problems.push(`console error: ${m.text()}`);
+  });
+  context.on('weberror', (e) => problems.push(`page error: ${e.error().message}`));
+  // The page hears its CSP violations as an event; the console then carries them like any error.
+  await context.addInitScript(() => {
+    document.addEventListener('securitypolicyviolation', (e) => {
+      console.error(`CSP violation: ${e.violatedDirective} ${e.blockedURI} ${e.sourceFile}:${e.lineNumber}:${e.columnNumber} ${e.sample}`);
+    });
+  });
+}
+
+export const test = base.extend<ConsoleFixtures>({
+  allowConsole: [[], { option: true }],
+  // eslint-disable-next-line no-empty-pattern -- Playwright's fixture signature
+  consoleLog: async ({}, use) => {
+    await use({ problems: [], expected: [] });
+  },
+  expectConsole: async ({ consoleLog }, use) => {
+    await use((pattern) => void consoleLog.expected.push(pattern));
+  },
+  consoleGuard: [
+    async ({ context, browser, allowConsole, consoleLog }, use) => {
+      const { problems, expected } = consoleLog;
+      await watch(context, problems);
+      // Contexts a test makes itself (browser.newContext / newPage) are watched as well.
+      const newContext = browser.newContext.bind(browser);
+      browser.newContext = async (...args) => {
+        const c = await newContext(...args);
+        await watch(c, problems);
+        return c;
+      };
+      const newPage = browser.newPage.bind(browser);
+      browser.newPage = async (...args) => {
+        const p = await newPage(...args);
+        await watch(p.context(), problems);
+        return p;
+      };
+      try {
+        await use();
+      } finally {
+        browser.newContext = newContext;
+        browser.newPage = newPage;
+      }
+      const unexpected = problems.filter((p) => ![...allowConsole, ...expected].some((re) => re.test(p)));
+      expect(unexpected, 'console errors, page errors or CSP violations during the test').toEqual([]);
+      for (const re of expected) expect(problems.some((p) => re.test(p)), `expected a console message matching ${re}`).toBe(true);
+    },
+    { auto: true },
+  ],
+});
