@@ -14,20 +14,23 @@ function chromiumPath(): string | undefined {
 const PORT = Number(process.env.E2E_PORT ?? 4173);
 const DIST = process.env.E2E_DIST ?? 'dist';
 
-// Every browser test runs on a plain desktop, on high-density displays and in a small window
-// (`npm test`); `--project=desktop` (npm run test:e2e:desktop) takes the desktop only.
+// Every browser test runs on a plain desktop; those tagged '@display' (pixels, device-pixel
+// rounding, layout at a small window, pointer geometry) also on high-density displays and in a
+// small window (`npm test`). `--project=desktop` (npm run test:e2e:desktop) takes the desktop only.
+const DISPLAY = /@display/;
 const DISPLAYS = [
   { name: 'desktop', use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 } },
-  { name: 'dpr-1.5', use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1.5 } },
-  { name: 'dpr-2', use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 2 } },
-  { name: 'small-window', use: { viewport: { width: 1024, height: 700 }, deviceScaleFactor: 1 } },
+  { name: 'dpr-1.5', grep: DISPLAY, use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1.5 } },
+  { name: 'dpr-2', grep: DISPLAY, use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 2 } },
+  { name: 'small-window', grep: DISPLAY, use: { viewport: { width: 1024, height: 700 }, deviceScaleFactor: 1 } },
 ];
 
 export default defineConfig({
   testDir: 'e2e',
   testMatch: '**/*.spec.ts',
   fullyParallel: true,
-  workers: process.env.CI ? 2 : 2,
+  // One worker per core of the 2-core CI machine (each runs its own Chromium).
+  workers: 2,
   retries: 0,
   // Generous for a loaded two-core machine; waits are on conditions, so a pass is never slower.
   timeout: 60000,
@@ -38,6 +41,9 @@ export default defineConfig({
     browserName: 'chromium',
     viewport: { width: 1280, height: 800 },
     acceptDownloads: true,
+    // A failed test leaves its trace and a screenshot in test-results/ (npx playwright show-trace).
+    trace: 'retain-on-failure',
+    screenshot: 'only-on-failure',
     launchOptions: {
       executablePath: chromiumPath(),
       args: [

@@ -24,7 +24,7 @@ async function start(page: Page, zoom = 6) {
   return opened;
 }
 
-test('in the rest pose a drag moves the joint in the SKELETON entry, following the pointer pixel by pixel', async ({ page }) => {
+test('in the rest pose a drag moves the joint in the SKELETON entry, following the pointer pixel by pixel', { tag: '@display' }, async ({ page }) => {
   const { problems } = await start(page, 12);
   await pickAnimation(page, 'Rest pose: SKELETON_STAND');
   const text = demoText();
@@ -249,7 +249,7 @@ test('a drag or nudge the entry\'s error makes unsafe is refused with a message,
   await expectText(page, swapLine(broken, 'ANIM_RUN_2=', 'ANIM_RUN_2=ALL 0,1;HEAD 1, -1;LEG_FRONT 1,1;LEG_BACK -1,-1;TAIL -1,3;WISP -1,1;TORSO 1,0'));
 });
 
-test('on the flipped stage a drag to the right moves the joint left in the frame', async ({ page }) => {
+test('on the flipped stage a drag to the right moves the joint left in the frame', { tag: '@display' }, async ({ page }) => {
   await start(page);
   await pickAnimation(page, 'Rest pose: SKELETON_STAND');
   await setToggle(page, 'Flip', true);
@@ -268,7 +268,7 @@ test('on the flipped stage a drag to the right moves the joint left in the frame
   await expectText(page, swap(text, 'HEAD 0,17', 'HEAD -3,17'));
 });
 
-test('a joint without a part (HELD_ITEM) is grabbed by its handle when the Joints overlay shows it', async ({ page }) => {
+test('a joint without a part (HELD_ITEM) is grabbed by its handle when the Joints overlay shows it', { tag: '@display' }, async ({ page }) => {
   await start(page);
   await pickAnimation(page, 'Rest pose: SKELETON_STAND');
   await setToggle(page, 'Joints', true);

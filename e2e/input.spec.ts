@@ -5,7 +5,7 @@ import { framePixelOnPage, hook, openStudio, pause, pickAnimation, setZoom, stag
 
 const camera = async (page: import('./support/test.ts').Page) => (await hook(page, 'ui')).camera as { level: number; panX: number; panY: number };
 
-test('the cursor position reads the pixel under the pointer in ADL coordinates (origin-relative, y up)', async ({ page }) => {
+test('the cursor position reads the pixel under the pointer in ADL coordinates (origin-relative, y up)', { tag: '@display' }, async ({ page }) => {
   await openStudio(page);
   await pause(page);
   await setZoom(page, 6);
@@ -22,7 +22,7 @@ test('the cursor position reads the pixel under the pointer in ADL coordinates (
   await expect(out).toHaveText('-8, 45');
 });
 
-test('clicking a part selects it and the status bar names it', async ({ page }) => {
+test('clicking a part selects it and the status bar names it', { tag: '@display' }, async ({ page }) => {
   await openStudio(page);
   await pause(page);
   await pickAnimation(page, 'Rest pose: SKELETON_STAND');
@@ -35,7 +35,7 @@ test('clicking a part selects it and the status bar names it', async ({ page }) 
   await expect(page.getByLabel('Selected part')).toHaveText('none');
 });
 
-test('pans with the middle button and with Space held, and Space + drag does not toggle playback', async ({ page }) => {
+test('pans with the middle button and with Space held, and Space + drag does not toggle playback', { tag: '@display' }, async ({ page }) => {
   await openStudio(page);
   await pause(page);
   const box = (await stage(page).boundingBox())!;
@@ -67,7 +67,7 @@ test('pans with the middle button and with Space held, and Space + drag does not
   await expect.poll(async () => (await camera(page)).panX).toBe(0);
 });
 
-test('zooms with the wheel about the pointer, with the buttons and with + - 0', async ({ page }) => {
+test('zooms with the wheel about the pointer, with the buttons and with + - 0', { tag: '@display' }, async ({ page }) => {
   await openStudio(page);
   await pause(page);
   await setZoom(page, 4);
@@ -106,7 +106,7 @@ test('zooms with the wheel about the pointer, with the buttons and with + - 0', 
   await expect(page.getByLabel('Zoom', { exact: true })).toHaveValue(String(fit));
 });
 
-test('the splitter resizes the panes by mouse and keyboard, and the stage stays crisp-sized', async ({ page }) => {
+test('the splitter resizes the panes by mouse and keyboard, and the stage stays crisp-sized', { tag: '@display' }, async ({ page }) => {
   await openStudio(page);
   const splitter = page.getByRole('separator', { name: 'Resize source and stage' });
   const before = (await stage(page).boundingBox())!.width;

@@ -58,7 +58,7 @@ function changed(a: Shot, b: Shot, box: Stop['box'], dpr: number): number {
   return n;
 }
 
-test('Tab reaches every control in turn, and each shows its focus', async ({ page }) => {
+test('Tab reaches every control in turn, and each shows its focus', { tag: '@display' }, async ({ page }) => {
   test.setTimeout(120000);
   await openStudio(page);
   await pause(page);

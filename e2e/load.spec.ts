@@ -3,7 +3,7 @@ import { expect, test } from './support/test.ts';
 import AxeBuilder from '@axe-core/playwright';
 import { frameCounter, hook, openStudio, shootOnce, stage } from './support/studio.ts';
 
-test('loads the demo with no console error, no CSP violation and a non-blank stage', async ({ page }) => {
+test('loads the demo with no console error, no CSP violation and a non-blank stage', { tag: '@display' }, async ({ page }) => {
   const { problems } = await openStudio(page);
   await expect(page.getByRole('region', { name: 'ADL source' })).toBeVisible();
   await expect(stage(page)).toBeVisible();

@@ -3,7 +3,7 @@
 import { expect, test } from './support/test.ts';
 import { framePixelOnPage, frameCounter, hook, openStudio, pause, pickAnimation, pixel, plainStage, screenshot, setToggle, setZoom } from './support/studio.ts';
 
-test('onion skin ghosts the previous and next frames; opacity and range change them', async ({ page }) => {
+test('onion skin ghosts the previous and next frames; opacity and range change them', { tag: '@display' }, async ({ page }) => {
   await openStudio(page);
   await pause(page);
   await pickAnimation(page, 'ANIM_WALK');
@@ -43,7 +43,7 @@ test('onion skin ghosts the previous and next frames; opacity and range change t
   expect(await hook(page, 'display')).toEqual(plain);
 });
 
-test('Flip mirrors the frame about the origin column, as the game draws a character facing left', async ({ page }) => {
+test('Flip mirrors the frame about the origin column, as the game draws a character facing left', { tag: '@display' }, async ({ page }) => {
   await openStudio(page);
   await pause(page);
   await plainStage(page);
@@ -73,7 +73,7 @@ test('Flip mirrors the frame about the origin column, as the game draws a charac
   expect((await hook(page, 'transform'))!.flip).toBe(false);
 });
 
-test('checkerboard, frame box, origin, joints and grid each change the stage, and not the frame', async ({ page }) => {
+test('checkerboard, frame box, origin, joints and grid each change the stage, and not the frame', { tag: '@display' }, async ({ page }) => {
   await openStudio(page);
   await pause(page);
   // 6× is the smallest zoom with a pixel grid, and keeps the frame whole in a small window.

@@ -20,7 +20,7 @@ async function showRun2(page: Page) {
 
 const cursor = async (page: Page) => (await hook(page, 'selection')).head;
 
-test('a click selects the topmost part with an opaque pixel there, and the cursor goes to its skeleton piece', async ({ page }) => {
+test('a click selects the topmost part with an opaque pixel there, and the cursor goes to its skeleton piece', { tag: '@display' }, async ({ page }) => {
   const { problems } = await openStudio(page);
   await pause(page);
   await setZoom(page, 6);
@@ -50,7 +50,7 @@ test('a click selects the topmost part with an opaque pixel there, and the curso
   expect(problems).toEqual([]);
 });
 
-test('in a frame the cursor goes to the frame\'s own piece for the joint, else to the skeleton\'s; the joint shows as a handle', async ({ page }) => {
+test('in a frame the cursor goes to the frame\'s own piece for the joint, else to the skeleton\'s; the joint shows as a handle', { tag: '@display' }, async ({ page }) => {
   await openStudio(page);
   await pause(page);
   await setZoom(page, 6);

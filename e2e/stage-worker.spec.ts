@@ -14,7 +14,7 @@ async function stagePicture(page: Page): Promise<number[]> {
   return stagePixels(await screenshot(page));
 }
 
-test('the stage is drawn by a worker, and where a worker cannot draw the page draws it the same, pixel for pixel', async ({ browser }) => {
+test('the stage is drawn by a worker, and where a worker cannot draw the page draws it the same, pixel for pixel', { tag: '@display' }, async ({ browser }) => {
   const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
   const byWorker = await context.newPage();
   const a = await openStudio(byWorker);

@@ -7,7 +7,7 @@ import {
   expectStageMatches, frameCounter, hook, openStudio, pause, pickAnimation, plainStage, screenshot, setZoom, settle, stage,
 } from './support/studio.ts';
 
-test('the stage shows the core\'s composed frame pixel for pixel at zoom 1 and 3', async ({ page }) => {
+test('the stage shows the core\'s composed frame pixel for pixel at zoom 1 and 3', { tag: '@display' }, async ({ page }) => {
   await openStudio(page);
   await pause(page);
   await pickAnimation(page, 'ANIM_RUN');
@@ -36,7 +36,7 @@ test('the stage shows the core\'s composed frame pixel for pixel at zoom 1 and 3
 for (const dpr of [1.25, 1.5]) {
   test.describe(`at devicePixelRatio ${dpr}`, () => {
     test.use({ deviceScaleFactor: dpr });
-    test('every frame pixel is a whole block of device pixels of one colour', async ({ page }) => {
+    test('every frame pixel is a whole block of device pixels of one colour', { tag: '@display' }, async ({ page }) => {
       await openStudio(page);
       await pause(page);
       await plainStage(page);
@@ -86,7 +86,7 @@ test('choosing an animation, a frame or a rest pose changes the stage', async ({
   await expect(page.getByRole('button', { name: 'Play', exact: true })).toBeDisabled();
 });
 
-test('typing that leaves the frame on stage as it was renders nothing; a change to it renders, pixel for pixel', async ({ page }) => {
+test('typing that leaves the frame on stage as it was renders nothing; a change to it renders, pixel for pixel', { tag: '@display' }, async ({ page }) => {
   await openStudio(page);
   await pause(page);
   await plainStage(page);
