@@ -12,9 +12,11 @@ import { h, icon, ICONS, setProp } from './dom.ts';
 import { installEditing } from './editing.ts';
 import { installHook } from './hook.ts';
 import { mountFiles } from './files/index.ts';
+import { mountHelp } from './help.ts';
 import { mountProblems } from './problems.ts';
 import { defaultView, viewOptions, withFrame } from './selection.ts';
 import { showLineOf } from './text-follow.ts';
+import { mountWrapToggle } from './wrap-toggle.ts';
 import { buildShell } from './shell.ts';
 import { mountSplit } from './split.ts';
 import { StageView } from './stage-view.ts';
@@ -62,6 +64,15 @@ export async function startApp(parent: HTMLElement): Promise<void> {
   const demoButton = h('button', { type: 'button', class: 'tool', title: 'Open the demo character again' }, icon(ICONS.demo), h('span', { text: 'Demo' }));
   demoButton.addEventListener('click', () => commands.run('open-demo'));
   shell.headerActions.append(newButton, demoButton);
+  // Help (the "Keyboard and mouse" sheet): the pan and zoom gestures are the stage view's own.
+  const help = mountHelp(shell.root, shell.headerActions, commands);
+  commands.describe(
+    { group: 'Stage', input: 'Mouse wheel', does: 'Zoom at the pointer' },
+    { group: 'Stage', input: 'Middle-drag or Space+drag', does: 'Pan the stage' },
+    { group: 'Text', input: 'Ctrl+Space', does: 'Complete a key, a joint or a skeleton name' },
+    { group: 'Text', input: 'Ctrl+F', does: 'Search the text' },
+    { group: 'Text', input: 'Ctrl+Shift+M', does: 'Quick fixes for the problem at the cursor' },
+  );
   // Drops, Open/Save, the Parts panel, exports and the autosaved session (src/app/files/).
   const files = mountFiles({ shell, ui, commands, editor: () => editor, refresh: () => refresh(), fit: () => stage.fit(), resolved: () => stage.resolved() });
   const sessionRead = files.prepare();
@@ -174,6 +185,7 @@ export async function startApp(parent: HTMLElement): Promise<void> {
     text = loaded.text;
     assets = { images: loaded.images, unreadable: loaded.unreadable, ready: true };
     setProp(shell.fileName, 'textContent', loaded.path.split('/').pop()!);
+    help.showTip(tools.hintRow);
   }
   // A drag on the stage is under way: the text has no focus and the pointer is the stage's.
   const shadow = editorShadowRoot(shell.editorHost, () => editor?.state.field(dragActive, false) === true && !editor.hasFocus);
@@ -213,5 +225,6 @@ export async function startApp(parent: HTMLElement): Promise<void> {
   installEditing({ shell, ui, stage, commands, editor, hovered: (part) => tools.hovered(part) });
   tools.attach(editor);
   installHook({ editor, ui, stage, commands });
+  mountWrapToggle(shell.source.querySelector('.pane-head')!, editor);
   files.start(assets, shell.fileName.textContent ?? 'untitled.properties');
 }

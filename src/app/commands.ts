@@ -9,10 +9,26 @@ export interface Command {
   scope?: 'stage' | 'global';
   run: () => void;
   enabled?: () => boolean;
+  /** Keys bound outside `keys` (e.g. Ctrl+Z), as shown to people, for the help sheet. */
+  keyText?: string[];
+}
+
+/** A mouse gesture or key that is not a command (drags, the wheel, nudges), for the help sheet. */
+export interface InputHelp {
+  /** As shown, e.g. "Alt+drag a part". */
+  input: string;
+  does: string;
+  group: 'Stage' | 'Editing' | 'Text' | 'Files';
+}
+
+/** How a KeyboardEvent.key value is written for people. */
+export function keyName(key: string): string {
+  return key === ' ' ? 'Space' : key.length === 1 ? key.toUpperCase() : key;
 }
 
 export class Commands {
   private readonly byId = new Map<string, Command>();
+  private readonly inputs: InputHelp[] = [];
 
   register(...commands: Command[]): void {
     for (const c of commands) this.byId.set(c.id, c);
@@ -26,6 +42,15 @@ export class Commands {
 
   list(): Command[] {
     return [...this.byId.values()];
+  }
+
+  /** Registers gestures and keys handled outside commands, next to the code that handles them. */
+  describe(...inputs: InputHelp[]): void {
+    this.inputs.push(...inputs);
+  }
+
+  described(): readonly InputHelp[] {
+    return this.inputs;
   }
 
   run(id: string): boolean {

@@ -203,11 +203,11 @@ export function registerEditCommands(commands: Commands, host: EditHost): EditCo
       },
     },
     {
-      id: 'undo', label: 'Undo', group: 'history', title: 'Undo the last edit (Ctrl+Z, on the stage too)',
+      id: 'undo', label: 'Undo', group: 'history', keyText: ['Ctrl+Z'], title: 'Undo the last edit (Ctrl+Z, on the stage too)',
       available: () => true, run: () => void undo(host.editor()),
     },
     {
-      id: 'redo', label: 'Redo', group: 'history', title: 'Redo (Ctrl+Shift+Z or Ctrl+Y, on the stage too)',
+      id: 'redo', label: 'Redo', group: 'history', keyText: ['Ctrl+Shift+Z', 'Ctrl+Y'], title: 'Redo (Ctrl+Shift+Z or Ctrl+Y, on the stage too)',
       available: () => true, run: () => void redo(host.editor()),
     },
   ];

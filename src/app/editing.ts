@@ -52,6 +52,16 @@ export function installEditing(app: EditingApp): StageEditor {
     if (s.picked !== prev.picked || s.selectedPart !== prev.selectedPart) updateBar();
   });
   listenForEditKeys(list, commands);
+  // Handled by the stage editor (stage-edit.ts), listed in the help sheet.
+  commands.describe(
+    { group: 'Stage', input: 'Click a part', does: 'Select it (the text jumps to what places it)' },
+    { group: 'Stage', input: 'Drag a part', does: 'Move it with the Drag moves tool: its joint, its anchor or the whole body' },
+    { group: 'Stage', input: 'Alt+drag a part', does: "Move the part's image against its joint (its BODYPARTS anchor)" },
+    { group: 'Stage', input: 'Shift+drag', does: "Move the whole body: the frame's ALL move, or every joint of a rest pose" },
+    { group: 'Stage', input: 'Escape', does: 'Cancel a drag (or clear the selection)' },
+    { group: 'Stage', input: 'Arrow keys', does: 'Nudge the selected joint by 1 pixel (Shift: 10)' },
+    { group: 'Stage', input: 'Alt+arrow keys', does: "Nudge the selected part's anchor" },
+  );
   updateBar();
   return stageEditor;
 }

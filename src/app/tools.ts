@@ -36,6 +36,8 @@ export interface Tools {
   hovered(part: string | null): void;
   /** The editor exists: Undo / Redo follow its history. */
   attach(editor: EditorView): void;
+  /** The row of the hint line (the first-visit tip sits at its end). */
+  readonly hintRow: HTMLElement;
 }
 
 /** The tool a drag uses now: the held one (Alt/Shift) or the chosen one. */
@@ -66,8 +68,9 @@ export function mountTools(host: ToolsHost): Tools {
   redoButton.addEventListener('click', () => commands.run('redo'));
   host.toolbar.prepend(group, h('div', { class: 'group' }, undoButton, redoButton));
 
-  const hint = h('div', { class: 'drag-hint', id: 'drag-hint' });
-  host.stage.before(hint);
+  const hint = h('span', { class: 'drag-hint', id: 'drag-hint' });
+  const hintRow = h('div', { class: 'hint-row' }, hint);
+  host.stage.before(hintRow);
   host.stage.setAttribute('aria-describedby', 'drag-hint');
   const labels = h('div', { class: 'joint-labels', 'aria-hidden': 'true' });
   host.stage.append(labels);
@@ -125,7 +128,13 @@ export function mountTools(host: ToolsHost): Tools {
       return el;
     }));
   };
+  commands.describe(
+    { group: 'Stage', input: 'Hold Alt', does: 'Drag moves the anchor while held (the Anchor tool)' },
+    { group: 'Stage', input: 'Hold Shift', does: 'Drag moves the whole body while held (the Whole body tool)' },
+  );
+
   const tools: Tools = {
+    hintRow,
     update(s) {
       const inEffect = toolInEffect(s);
       for (const { t, b } of radios) {

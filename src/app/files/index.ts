@@ -75,9 +75,9 @@ export function mountFiles(host: FilesHost): Files {
   mountDropTarget((source, target) => void onDrop(source, target));
 
   host.commands.register(
-    { id: 'file-open', label: 'Open', run: () => void saver.open() },
-    { id: 'file-save', label: 'Save', run: () => void saver.save() },
-    { id: 'file-save-as', label: 'Save as', run: () => void saver.saveAs() },
+    { id: 'file-open', label: 'Open', keyText: ['Ctrl+O'], run: () => void saver.open() },
+    { id: 'file-save', label: 'Save', keyText: ['Ctrl+S'], run: () => void saver.save() },
+    { id: 'file-save-as', label: 'Save as', keyText: ['Ctrl+Shift+S'], run: () => void saver.saveAs() },
     { id: 'file-import', label: 'Import files', run: () => document.getElementById('import-files')?.click() },
     {
       id: 'file-open-folder', label: 'Open folder',
