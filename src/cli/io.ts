@@ -1,4 +1,4 @@
-import { readFile } from 'node:fs/promises';
+import { readAdlArg } from './read.ts';
 
 /** Where the CLI writes; tests pass collectors. */
 export interface CliIo {
@@ -6,8 +6,11 @@ export interface CliIo {
   stderr: (s: string) => void;
 }
 
-/** Reads an ADL file as the game does: UTF-8, keeping a byte-order mark as a character. */
+/**
+ * Reads an ADL file (or `-`, standard input) as the game does, with the editor's checks: a
+ * regular file of at most 8 MiB, UTF-8 (UTF-16 and binary files are refused), a byte-order mark
+ * kept as a character. Throws an Error whose message says why not.
+ */
 export async function readAdlFile(path: string): Promise<string> {
-  const bytes = await readFile(path);
-  return new TextDecoder('utf-8', { ignoreBOM: true }).decode(bytes);
+  return readAdlArg(path);
 }
