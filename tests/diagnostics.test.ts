@@ -1,6 +1,7 @@
 // Every diagnostic of the core (ADL-ENGINE.md §6 errors, §7 warnings), with its exact range.
 import { describe, expect, it } from 'vitest';
 import { partImageDiagnostics } from '../src/adl/assets.ts';
+import { anchorDiagnostics } from '../src/adl/anchors.ts';
 import { DIAGNOSTIC_CODES, gameDiagnostics, loadAdl, type Diagnostic, type DiagnosticCode, type GameContext } from '../src/adl/index.ts';
 import { VALID, variant } from './support/adl.ts';
 
@@ -100,6 +101,10 @@ const WARNINGS: Row[] = [
   {
     bullet: 'parts', name: 'HEAD\'s image cannot be decoded', text: VALID, code: 'part-image-unreadable', marked: 'HEAD', after: 'BODYPARTS',
     run: (text) => partImageDiagnostics(loadAdl(text).model, [{ name: 'HEAD', path: 'mods/basegame/sprites/t/t_head.tga', status: 'unreadable', error: 'not a TGA' }]),
+  },
+  {
+    bullet: 'parts', name: 'HEAD 11,11 on an 8 × 8 head', text: VALID, code: 'anchor-outside-image', marked: '11,11', after: 'BODYPARTS',
+    run: (text) => anchorDiagnostics(loadAdl(text).model, (p) => (p.name === 'HEAD' ? { width: 8, height: 8 } : { width: 32, height: 32 })),
   },
   // the same key twice, or twice in different case
   { bullet: 'keys', name: 'ANIM_IDLE_2 twice', text: variant({}, 'ANIM_IDLE_2=TORSO 0,1'), code: 'duplicate-key', marked: 'ANIM_IDLE_2' },

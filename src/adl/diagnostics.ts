@@ -57,6 +57,7 @@ export const DIAGNOSTIC_CODES = {
   'joint-no-bodypart': 'info',
   'part-image-missing': 'warning',
   'part-image-unreadable': 'warning',
+  'anchor-outside-image': 'warning',
   'duplicate-key': 'warning',
   'duplicate-key-case': 'warning',
   'originx-fraction': 'warning',

@@ -10,6 +10,7 @@ import { adlOf, assetsField, deriveStudio, setAssets, studioOf, type AssetSet } 
 const FIXABLE = new Set<string>([
   'frame-missing', 'reserved-key-case', 'missing-reserved-key', 'empty-piece', 'space-after-semicolon',
   'space-in-vector', 'tab-in-piece', 'piece-extra-text', 'bodypart-case',
+  'anchor-outside-image',
 ]);
 /** Beyond this many diagnostics, fixes are not offered (each search scans the entries). */
 const FIX_LIMIT = 200;
@@ -37,8 +38,19 @@ function actionsFor(doc: AdlDocument, d: Diagnostic, assets?: AssetSet): Action[
 }
 
 function fixesFor(doc: AdlDocument, d: Diagnostic, assets?: AssetSet) {
+  if (d.code === 'anchor-outside-image') return quickFixes(doc, d, assets ? { partSizes: partImageSizes(doc, assets) } : {});
   const imageSizes = d.code === 'missing-reserved-key' && assets ? jointImageSizes(doc, assets) : undefined;
   return quickFixes(doc, d, imageSizes ? { imageSizes } : {});
+}
+
+/** The size of the image each part is drawn with (the artist's, else the file's), by BODYPARTS name. */
+export function partImageSizes(doc: AdlDocument, assets: AssetSet): ImageSizes {
+  const sizes = new Map<string, { width: number; height: number }>();
+  for (const p of doc.model.parts) {
+    const img = assets.byPart?.get(p.name) ?? assets.images.get(p.file);
+    if (img) sizes.set(p.name, { width: img.width, height: img.height });
+  }
+  return sizes;
 }
 
 /**

@@ -2,7 +2,7 @@
 // stays the single source of truth and undo covers everything that edits it.
 import { StateEffect, StateField, type ChangeSet, type EditorState, type Text } from '@codemirror/state';
 import {
-  editAdl, loadAdl, partImageDiagnostics, sortDiagnostics, type AdlDocument, type Diagnostic, type PartImageStatus, type RgbaImage, type TextSource,
+  anchorDiagnostics, editAdl, loadAdl, partImageDiagnostics, sortDiagnostics, type AdlDocument, type Diagnostic, type PartImageStatus, type RgbaImage, type TextSource,
 } from '../adl/index.ts';
 import type { PreviewExtras } from '../io/preview.ts';
 
@@ -196,6 +196,7 @@ export function deriveStudio(doc: AdlDocument, assets: AssetSet): Studio {
   }
   // Until images have loaded, a missing one is not yet known to be missing.
   const extra = assets.ready ? partImageDiagnostics(doc.model, statuses) : [];
+  extra.push(...anchorDiagnostics(doc.model, (p) => partImages.get(p.name)));
   const diagnostics = extra.length ? sortDiagnostics([...doc.diagnostics, ...extra]) : doc.diagnostics;
   lastStudio = { doc, assets, partImages, diagnostics, refused: doc.refused, version: ++versions };
   return lastStudio;

@@ -4,6 +4,7 @@ import { splitPieces, type Piece } from '../pieces.ts';
 import type { PropEntry } from '../properties.ts';
 import { normalizeChanges, type TextChange } from './changes.ts';
 import { bodypartsFixes, type ImageSizes, type QuickFix } from './bodyparts.ts';
+import { anchorInsideFix } from './anchor-fix.ts';
 import { pieceLayout } from './entry.ts';
 import { frameStyle, insertFrameLines } from './frames.ts';
 import { newAnimation } from './animations.ts';
@@ -11,6 +12,8 @@ import { newAnimation } from './animations.ts';
 export interface QuickFixOptions {
   /** Part image sizes by joint name, for generating BODYPARTS anchors at image centres. */
   imageSizes?: ImageSizes;
+  /** The image each part is drawn with, by BODYPARTS name (for an anchor outside its image). */
+  partSizes?: ImageSizes;
 }
 
 const same = (a: { from: number; to: number }, b: { from: number; to: number } | null) => !!b && a.from === b.from && a.to === b.to;
@@ -145,6 +148,7 @@ export function quickFixes(doc: AdlDocument, d: Diagnostic, options: QuickFixOpt
     // The core names the missing key only in its message.
     fixes = d.subject === 'BODYPARTS' ? bodypartsFixes(doc, options.imageSizes) : [];
   } else if (PLAYER_CODES.has(d.code)) fixes = playerAnimationFix(doc, d);
+  else if (d.code === 'anchor-outside-image') fixes = anchorInsideFix(doc, d, options.partSizes);
   else fixes = pieceFix(doc, d);
   return fixes.map((f) => ({ title: f.title, changes: normalizeChanges(f.changes) })).filter((f) => f.changes.length > 0);
 }
