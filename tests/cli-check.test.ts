@@ -5,7 +5,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { afterAll, describe, expect, it } from 'vitest';
-import { VALID, sample, variant } from './support/adl.ts';
+import { VALID, character, variant } from './support/adl.ts';
 
 const ADL = fileURLToPath(new URL('../bin/adl.mjs', import.meta.url));
 const dir = mkdtempSync(join(tmpdir(), 'adl-cli-'));
@@ -28,7 +28,7 @@ const warned = file('warned.properties', variant({ 2: 'CONFIG=SIZE 48,56;ORIGINX
 const bad = file('bad.properties', variant({ 3: 'BODYPARTS=HEAD 11,11;TORSO 10' }));
 const crlf = file('crlf.properties', variant({ 3: 'BODYPARTS=HEAD 11,11;TORSO 10' }).replace(/\n/g, '\r\n'));
 const escape = file('escape.properties', VALID + 'NOTE=\\u12\n');
-const furry = file('furry_sprite.properties', sample('furry_sprite.properties'));
+const refused = file('refused.properties', character('refused.properties'));
 
 describe('adl check', () => {
   it('prints nothing and exits 0 for a file the game loads cleanly', () => {
@@ -60,10 +60,10 @@ describe('adl check', () => {
     expect(r.stdout.split('\n').filter(Boolean).map((l) => l.split(':')[0])).toEqual([bad, warned]);
   });
 
-  it('puts the missing BODYPARTS of furry_sprite on line 18', () => {
-    const r = adl('check', furry);
+  it('puts the missing BODYPARTS of a refused file on the line where it belongs (11, after the comments)', () => {
+    const r = adl('check', refused);
     expect(r.status).toBe(1);
-    expect(r.stdout).toMatch(new RegExp(`^.*furry_sprite\\.properties:18:1: error: BODYPARTS is missing: .* \\[missing-reserved-key\\]\\n$`));
+    expect(r.stdout).toMatch(new RegExp(`^.*refused\\.properties:11:1: error: BODYPARTS is missing: .* \\[missing-reserved-key\\]\\n$`));
   });
 
   it('--json prints one object per file with 1-based positions', () => {

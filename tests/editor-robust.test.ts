@@ -1,6 +1,6 @@
 // The editor's language support never throws, whatever the text and wherever the cursor: on the
-// game's own sample files, on the demo, and on random ADL-like texts.
-import { readdirSync, readFileSync } from 'node:fs';
+// test characters (shaped like the game's files), on the demo, and on random ADL-like texts.
+import { readFileSync } from 'node:fs';
 import { CompletionContext } from '@codemirror/autocomplete';
 import { EditorState } from '@codemirror/state';
 import fc from 'fast-check';
@@ -10,15 +10,9 @@ import { adlDecorations } from '../src/editor/highlight.ts';
 import { jointInfo } from '../src/editor/hover.ts';
 import { adlLint } from '../src/editor/lint.ts';
 import { adlField, studioState } from '../src/editor/state.ts';
+import { character, characterNames } from './support/adl.ts';
 
-const SAMPLES = new URL('../../shared/samples/', import.meta.url);
-const files = (() => {
-  try {
-    return readdirSync(SAMPLES).filter((f) => f.endsWith('.properties')).map((f) => readFileSync(new URL(f, SAMPLES), 'utf8'));
-  } catch {
-    return [];
-  }
-})();
+const files = characterNames().map(character);
 files.push(readFileSync(new URL('../public/demo/kit.properties', import.meta.url), 'utf8'));
 
 function exercise(source: string, step = 1) {

@@ -1,7 +1,7 @@
 // Golden tests: characters exported through `adl export` and compared with a second,
 // deliberately naive implementation written from ADL-ENGINE.md §4–5 (per-pixel loops, no
 // compose.ts, no sheet.ts), fed with part images of our own making.
-import { existsSync, mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
@@ -12,6 +12,7 @@ import type { AdlModel } from '../src/adl/model.ts';
 import { runExport } from '../src/cli/export.ts';
 import { bigCharacter, partImage } from './fixtures/sheet/characters.ts';
 import { encodePart, ENCODINGS, put } from './fixtures/sheet/files.ts';
+import { character, characterNames } from './support/adl.ts';
 
 type Px = [number, number, number, number];
 type Picture = Px[][]; // rows of pixels, top row first
@@ -159,17 +160,14 @@ function plainOrder(model: AdlModel): string[] {
   return [...model.animations.values()].flatMap((a) => Array.from({ length: a.frameCount }, (_, i) => `${a.name}_${i + 1}`));
 }
 
-// ---- The samples ------------------------------------------------------------------------------
+// ---- Test characters shaped like the game's (tests/fixtures/characters) --------------------------
 
-const SAMPLES = join(import.meta.dirname, '..', '..', 'shared', 'samples');
-const sampleFiles = existsSync(SAMPLES) ? readdirSync(SAMPLES).filter((f) => f.endsWith('.properties')).sort() : [];
-
-describe.skipIf(sampleFiles.length === 0)('golden: the game\'s sample characters with generated parts', () => {
-  it.each(sampleFiles)('%s', async (name) => {
-    const text = readFileSync(join(SAMPLES, name), 'utf8');
+describe('golden: the test characters with generated parts', () => {
+  it.each(characterNames())('%s', async (name) => {
+    const text = character(name);
     const doc = loadAdl(text);
     if (doc.refused) {
-      expect(name).toBe('furry_sprite.properties'); // the only sample the engine refuses
+      expect(name).toBe('refused.properties'); // the only one the engine refuses
       const c = setUp(text);
       const r = await exportTo(c, 'sheet.tga');
       expect(r.code).toBe(1);

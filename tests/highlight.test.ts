@@ -6,7 +6,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { loadAdl } from '../src/adl/index.ts';
 import { decorationsFor, patchDecorations } from '../src/editor/highlight.ts';
-import { VALID, sample, sampleNames } from './support/adl.ts';
+import { VALID, character, characterNames } from './support/adl.ts';
 import { genModel, renderAdl } from './support/gen.ts';
 
 function list(set: RangeSet<Decoration>) {
@@ -24,7 +24,7 @@ const edit: fc.Arbitrary<Edit> = fc.record({
 
 const texts = fc.oneof(
   fc.tuple(genModel, fc.integer()).map(([m, seed]) => renderAdl(m, seed)),
-  fc.constantFrom(VALID, ...sampleNames().map(sample)),
+  fc.constantFrom(VALID, ...characterNames().map(character)),
 );
 
 describe('patchDecorations', () => {

@@ -1,5 +1,5 @@
 // loadAdl(text, previous) must be observably the same as loadAdl(text), whatever the previous
-// document was: random texts (valid, damaged, token soup, the game's samples) under random edits.
+// document was: random texts (valid, damaged, token soup, our test characters) under random edits.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
@@ -8,7 +8,7 @@ import {
 } from '../src/adl/index.ts';
 import { Entry } from '../src/adl/entry.ts';
 import { commonPrefix, commonSuffix } from '../src/adl/incremental.ts';
-import { VALID, sample, sampleNames } from './support/adl.ts';
+import { VALID, character, characterNames } from './support/adl.ts';
 import { bigAdl, genModel, renderAdl } from './support/gen.ts';
 
 const RUNS = 300;
@@ -184,8 +184,8 @@ describe('loadAdl(text, previous) is loadAdl(text)', () => {
     fc.assert(fc.property(soup, edits, peeks, checkChain), options);
   });
 
-  it('on the game\'s samples and a regular file under random edits', () => {
-    const starts = [...sampleNames().map(sample), VALID, bigAdl(3, 4, 5)];
+  it('on our test characters and a regular file under random edits', () => {
+    const starts = [...characterNames().map(character), VALID, bigAdl(3, 4, 5)];
     fc.assert(fc.property(fc.constantFrom(...starts), edits, peeks, checkChain), options);
   });
 
@@ -261,8 +261,8 @@ function checkOverwrites(start: string, steps: (Overwrite | Digit | Edit)[]) {
 describe('loadAdl(text, previous) after same-length edits of frame and skeleton values', () => {
   const steps = fc.array(fc.oneof({ weight: 4, arbitrary: overwrite }, { weight: 2, arbitrary: digit }, { weight: 1, arbitrary: edit }), { minLength: 1, maxLength: 6 });
 
-  it('is loadAdl(text): valid generated files, the game\'s samples, damaged files', () => {
-    const starts = [...sampleNames().map(sample), VALID, bigAdl(3, 4, 5)];
+  it('is loadAdl(text): valid generated files, our test characters, damaged files', () => {
+    const starts = [...characterNames().map(character), VALID, bigAdl(3, 4, 5)];
     fc.assert(fc.property(fc.oneof(valid, fc.constantFrom(...starts), damaged), steps, checkOverwrites), options);
   });
 

@@ -1,5 +1,5 @@
 import { execFileSync, spawnSync } from 'node:child_process';
-import { mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
+import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
@@ -8,6 +8,7 @@ import { loadAdl } from '../src/adl/load.ts';
 import type { AdlModel } from '../src/adl/model.ts';
 import { composeSheet, MAX_SHEET_SIDE, sheetFrameOrder, sheetProblem, sheetSize } from '../src/adl/sheet.ts';
 import { bigCharacter, pixel, solid } from './fixtures/sheet/characters.ts';
+import { character, characterNames } from './support/adl.ts';
 
 type Rgba = [number, number, number, number];
 const RED: Rgba = [255, 0, 0, 255];
@@ -139,14 +140,6 @@ describe('sheetProblem', () => {
   });
 });
 
-const SAMPLES = join(import.meta.dirname, '..', '..', 'shared', 'samples');
-const samples = (() => {
-  try {
-    return readdirSync(SAMPLES).filter((f) => f.endsWith('.properties'));
-  } catch {
-    return [];
-  }
-})();
 
 describe('sheetFrameOrder', () => {
   it('is the JVM\'s order for fofu', () => {
@@ -160,9 +153,9 @@ describe('sheetFrameOrder', () => {
   describe.skipIf(!hasJava)('against a live JVM replaying the engine\'s two maps', () => {
     const dir = mkdtempSync(join(tmpdir(), 'adl-sheetorder-'));
     afterAll(() => rmSync(dir, { recursive: true, force: true }));
-    it('matches for every loadable sample and a big character', () => {
+    it('matches for every loadable test character and a big character', () => {
       execFileSync('javac', ['-d', dir, join(import.meta.dirname, 'jvm', 'HashOrder.java')]);
-      const texts = samples.map((f) => readFileSync(join(SAMPLES, f), 'utf8'));
+      const texts = characterNames().map(character);
       texts.push(bigCharacter(26, 24, 5, 8));
       for (const text of texts) {
         const doc = loadAdl(text);

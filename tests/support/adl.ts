@@ -1,4 +1,4 @@
-// Shared test material: a small valid ADL text and the sample files from the game.
+// Shared test material: a small valid ADL text and our own test characters.
 import { readFileSync, readdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
@@ -27,13 +27,14 @@ export function variant(replace: Record<number, string | null>, ...extra: string
   return [...lines, ...extra].join('\n') + '\n';
 }
 
-export const SAMPLES_DIR = fileURLToPath(new URL('../../../shared/samples/', import.meta.url));
+/** Our own test characters (tests/fixtures/characters/README.md); the game's files are checked apart (npm run check:corpus). */
+export const CHARACTERS_DIR = fileURLToPath(new URL('../fixtures/characters/', import.meta.url));
 
-export function sampleNames(): string[] {
-  return readdirSync(SAMPLES_DIR).filter((f) => f.endsWith('.properties')).sort();
+export function characterNames(): string[] {
+  return readdirSync(CHARACTERS_DIR).filter((f) => f.endsWith('.properties')).sort();
 }
 
-/** A sample as the game reads it (UTF-8). */
-export function sample(name: string): string {
-  return readFileSync(SAMPLES_DIR + name, 'utf8');
+/** A test character as the game reads it (UTF-8). */
+export function character(name: string): string {
+  return readFileSync(CHARACTERS_DIR + name, 'utf8');
 }
