@@ -16,6 +16,15 @@ export const CSP = [
   "frame-ancestors 'none'",
 ].join('; ');
 
+// What every host should send with the app's files: public/_headers, vercel.json and the server
+// snippets in docs/hosting.md say the same (tests/hosting.test.ts keeps them in step).
+export const HEADERS: Record<string, string> = {
+  'Content-Security-Policy': CSP,
+  'X-Frame-Options': 'DENY',
+  'X-Content-Type-Options': 'nosniff',
+  'Referrer-Policy': 'no-referrer',
+};
+
 // frame-ancestors only works as a header; in a <meta> the browser ignores it and logs an error.
 const CSP_META = CSP.split('; ').filter((d) => !d.startsWith('frame-ancestors')).join('; ');
 
@@ -40,7 +49,7 @@ export default defineConfig({
   worker: { format: 'es' },
   // Found only when the worker loads: named here, the dev server does not reload the page for it.
   optimizeDeps: { include: ['pixi.js/webworker'] },
-  preview: { headers: { 'Content-Security-Policy': CSP } },
+  preview: { headers: HEADERS },
   test: {
     include: ['tests/**/*.test.ts'],
     environment: 'node',

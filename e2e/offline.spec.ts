@@ -40,3 +40,21 @@ test('after one visit the app loads offline, with the demo character', async ({ 
   expect((await files(page, 'autosave')).failures).toBe(0);
   await context.setOffline(false);
 });
+
+test('another page of the site opened while online never becomes the offline app', async ({ page, context, expectConsole }) => {
+  // The JSON page asks for /favicon.ico, which the site does not have.
+  expectConsole(/status of 404/);
+  await openStudio(page);
+  await page.waitForFunction(() => navigator.serviceWorker.controller !== null);
+  // Any other page of the same origin, opened through the service worker while online.
+  const json = await page.goto('./demo/demo.json');
+  expect(json?.headers()['content-type']).toContain('json');
+
+  await context.setOffline(true);
+  await page.goto('./');
+  // The app's own shell comes back, not the last page that was opened.
+  await page.waitForFunction(drawn);
+  await expect(page).toHaveTitle(/ADL Studio$/);
+  await expect(page.getByRole('region', { name: 'ADL source' }).locator('.cm-line').first()).toContainText('Kit');
+  await context.setOffline(false);
+});
