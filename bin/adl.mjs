@@ -1,12 +1,7 @@
 #!/usr/bin/env node
-// The `adl` command: runs the TypeScript CLI through tsx, so no build step is needed.
+// The `adl` command from the TypeScript sources, through tsx: what the tests spawn, so they run
+// the code as it is now with no build step. The package's bin is the built lib/adl.mjs.
 import { register } from 'tsx/esm/api';
-import { fileURLToPath } from 'node:url';
 
 register();
-const main = fileURLToPath(new URL('../src/cli/main.ts', import.meta.url));
-const { run } = await import(main);
-process.exitCode = await run(process.argv.slice(2), {
-  stdout: (s) => process.stdout.write(s),
-  stderr: (s) => process.stderr.write(s),
-});
+await import('../src/cli/bin.ts');

@@ -12,6 +12,7 @@ export * from './compose.ts';
 export * from './inspect.ts';
 export * from './sheet.ts';
 export * from './assets.ts';
+export * from './read-bytes.ts';
 export * from './anchors.ts';
 export * from './player.ts';
 export * from './portrait.ts';

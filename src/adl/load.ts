@@ -194,7 +194,9 @@ function readHeader(model: AdlModel, sink: DiagnosticSink) {
       'SIZE is too large: the game reads whole numbers only from -2147483648 to 2147483647 and fails to load this file.');
   } else if (size.x + 32 <= 0 || size.y + 16 <= 0 || (size.x + 32) * (size.y + 16) > 4096 * 4096) {
     sink.add('frame-size-invalid', size.inputSpan ?? size.span,
-      `SIZE ${size.x},${size.y} gives a ${size.x + 32} × ${size.y + 16} frame, which the game cannot build. Use a positive size of a sprite's scale.`);
+      size.x + 32 <= 0 || size.y + 16 <= 0
+        ? `SIZE ${size.x},${size.y} gives a ${size.x + 32} × ${size.y + 16} frame, which the game cannot build: a frame needs a positive width and height. Use a positive size of a sprite's scale.`
+        : `SIZE ${size.x},${size.y} gives a ${size.x + 32} × ${size.y + 16} frame, more than the limit of 4096 × 4096 (16777216) pixels a frame may have. Use a size of a sprite's scale.`);
   } else {
     model.sizeW = size.x;
     model.sizeH = size.y;

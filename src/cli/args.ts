@@ -48,7 +48,7 @@ function usageMessage(e: Error & { code?: string }): string {
   if (e.code === 'ERR_PARSE_ARGS_INVALID_OPTION_VALUE' && name) {
     if (/does not take an argument/.test(e.message)) return `${name} takes no value`;
     if (/ambiguous/.test(e.message)) return `${name} is followed by an option where its value should be`;
-    return `${name.split(',')[0]} needs a value`;
+    return `${name.split(/[, ]/)[0]} needs a value`;
   }
   return e.message.split('\n')[0]!;
 }

@@ -1,4 +1,7 @@
 import { runCheck, runInspect } from './check.ts';
+// A static import: in the bundle a dynamic one makes esbuild initialise modules lazily, and a
+// cycle in the core then runs code before its module is initialised.
+import { runExport } from './export.ts';
 import type { CliIo } from './io.ts';
 import { escapeControls } from './output.ts';
 import { packageVersion } from './version.ts';
@@ -33,10 +36,8 @@ export async function run(argv: string[], rawIo: CliIo): Promise<number> {
       return runCheck(rest, io);
     case 'inspect':
       return runInspect(rest, io);
-    case 'export': {
-      const { runExport } = await import('./export.ts');
+    case 'export':
       return runExport(rest, io);
-    }
     case '-v':
     case '--version':
       io.stdout(`${packageVersion()}\n`);
