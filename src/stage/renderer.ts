@@ -2,7 +2,7 @@
 // drawn in device pixels. Rendering happens on demand, never on a free-running ticker.
 import 'pixi.js/unsafe-eval';
 import {
-  autoDetectRenderer, BufferImageSource, Container, isWebGLSupported, Sprite, Texture, WebGLRenderer, type AutoDetectOptions, type Renderer,
+  autoDetectRenderer, BufferImageSource, Container, isWebGLSupported, RendererType, Sprite, Texture, WebGLRenderer, type AutoDetectOptions, type Renderer,
 } from 'pixi.js';
 import type { RgbaImage } from '../adl/image.ts';
 import type { FrameLayout } from '../adl/layout.ts';
@@ -37,15 +37,52 @@ const BORDER = 0x4a5366, BORDER_REFUSED = 0xe5534b, ACCENT = 0xffcf6e, JOINT = 0
 export const GRID_MIN_ZOOM = 6;
 
 /**
- * A WebGL renderer where WebGL works, else whichever PixiJS finds. WebGL is imported with this
- * module, not on demand as autoDetectRenderer would: the stage's first frame waited for that
- * chunk, and in the worker for the chunks it loads in turn.
+ * A WebGL renderer where WebGL works, else PixiJS's 2D canvas (not WebGPU: asking for an adapter
+ * where there is none logs a warning, and a browser without WebGL rarely has one). WebGL is
+ * imported with this module, not on demand as autoDetectRenderer would: the stage's first frame
+ * waited for that chunk, and in the worker for the chunks it loads in turn.
  */
 async function webglFirst(options: Partial<AutoDetectOptions>): Promise<Renderer> {
-  if (!isWebGLSupported(options.failIfMajorPerformanceCaveat)) return autoDetectRenderer({ ...options, preference: 'webgl' });
+  if (!isWebGLSupported(options.failIfMajorPerformanceCaveat)) return autoDetectRenderer({ ...options, preference: ['webgl', 'canvas'] });
   const renderer = new WebGLRenderer();
   await renderer.init(options);
   return renderer;
+}
+
+/**
+ * WebGL on a worker's canvas, or an error at once. A canvas handed over by the page takes one
+ * getContext call: PixiJS would ask it for 'webgl' after a refused 'webgl2' (Firefox then throws
+ * "Cannot update created context to different thread"), and without WebGL it would fall back to a
+ * 2D canvas. So the version is found on a canvas of our own, and the one context PixiJS gets is ours.
+ */
+export async function workerWebgl(canvas: OffscreenCanvas, options: Partial<AutoDetectOptions>): Promise<Renderer> {
+  const attributes: WebGLContextAttributes = {
+    alpha: false, premultipliedAlpha: true, antialias: false, stencil: true,
+    preserveDrawingBuffer: options.preserveDrawingBuffer ?? false, powerPreference: 'default',
+  };
+  const version = webglVersion(attributes);
+  if (!version) throw new Error('no WebGL in the stage worker');
+  const context = canvas.getContext(version, attributes) as WebGL2RenderingContext | WebGLRenderingContext | null;
+  if (!context) throw new Error(`the stage worker's canvas has no ${version} context`);
+  const renderer = new WebGLRenderer();
+  await renderer.init({ ...options, canvas, context: context as WebGL2RenderingContext });
+  return renderer;
+}
+
+/** Which WebGL a worker has, asked of a throwaway canvas (never the page's). */
+function webglVersion(attributes: WebGLContextAttributes): 'webgl2' | 'webgl' | null {
+  if (typeof OffscreenCanvas !== 'function') return null;
+  for (const version of ['webgl2', 'webgl'] as const) {
+    try {
+      const gl = new OffscreenCanvas(1, 1).getContext(version, attributes) as WebGLRenderingContext | null;
+      if (!gl) continue;
+      gl.getExtension('WEBGL_lose_context')?.loseContext();
+      return version;
+    } catch {
+      // A browser that throws instead of returning null: try the next one.
+    }
+  }
+  return null;
 }
 
 export class StageRenderer {
@@ -67,8 +104,7 @@ export class StageRenderer {
 
   /** With `canvas` (a worker's OffscreenCanvas), draws there; its page canvas is sized by the page. */
   static async create(width: number, height: number, dpr: number, canvas?: OffscreenCanvas): Promise<StageRenderer> {
-    const renderer = await webglFirst({
-      ...(canvas ? { canvas } : {}),
+    const options: Partial<AutoDetectOptions> = {
       width, height, resolution: dpr, autoDensity: !canvas,
       antialias: false, roundPixels: true, background: STAGE_BACKGROUND,
       // No preserved buffer: the compositor swaps instead of copying the canvas every frame.
@@ -76,7 +112,8 @@ export class StageRenderer {
       // The stage handles pointer input itself; PixiJS's own hit testing of the overlay sprites
       // on every pointer move cost several milliseconds per move while dragging.
       eventFeatures: { move: false, globalMove: false, click: false, wheel: false },
-    });
+    };
+    const renderer = canvas ? await workerWebgl(canvas, options) : await webglFirst(options);
     fewBatchTextures(renderer);
     const stage = new StageRenderer(renderer);
     // A restored context starts blank: the next draw must render.
@@ -131,7 +168,9 @@ export class StageRenderer {
 
   private upload(img: RgbaImage) {
     const s = this.source;
-    if (s && s.width === img.width && s.height === img.height) {
+    // PixiJS's 2D canvas (the page's fallback without WebGL) keeps its copy of a source's pixels
+    // until the source is replaced: updated in place, the stage kept its first picture.
+    if (s && s.width === img.width && s.height === img.height && this.renderer.type !== RendererType.CANVAS) {
       s.resource = img.data;
       s.update();
       return;
