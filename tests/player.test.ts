@@ -88,3 +88,14 @@ describe('the quick fix adds the animation', () => {
     expect(fix(t, null, 'player-run-missing').after).toBe(t + '\nANIM_RUN=DELAY 0.2;ROW 2;SKELETON SKELETON_STAND\nANIM_RUN_1=');
   });
 });
+
+describe('the files the editor starts from are player characters the game can walk', () => {
+  it('the demo Kit and the New template have ANIM_RUN and ANIM_IDLE', async () => {
+    const { readFileSync } = await import('node:fs');
+    const { NEW_TEMPLATE } = await import('../src/io/templates.ts');
+    const kit = readFileSync(new URL('../public/demo/kit.properties', import.meta.url), 'utf8');
+    expect(gameDiagnostics(loadAdl(kit).model, { fileName: 'kit.properties' })).toEqual([]);
+    expect(gameDiagnostics(loadAdl(NEW_TEMPLATE).model, { fileName: 'untitled.properties' })).toEqual([]);
+    expect(loadAdl(NEW_TEMPLATE).refused).toBe(false);
+  });
+});

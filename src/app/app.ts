@@ -14,6 +14,7 @@ import { installHook } from './hook.ts';
 import { mountFiles } from './files/index.ts';
 import { mountHelp } from './help.ts';
 import { mountProblems } from './problems.ts';
+import { mountLayerProblems } from './layer-problems.ts';
 import { defaultView, viewOptions, withFrame } from './selection.ts';
 import { showLineOf } from './text-follow.ts';
 import { mountWrapToggle } from './wrap-toggle.ts';
@@ -56,6 +57,7 @@ export async function startApp(parent: HTMLElement): Promise<void> {
     ui.set({ picked: opt.view, selectedPart: null, run: s.playing ? { startedAt: performance.now(), startFrame: 1 } : null });
   }, (view) => showLineOf(editor!, view));
   const updateProblems = mountProblems(shell.problems, () => editor!);
+  const updateLayerProblems = mountLayerProblems(shell.problems);
   const updateStatus = mountStatusBar(shell.status);
   mountSplit(shell.workspace, shell.splitter, () => undefined);
 
@@ -97,10 +99,14 @@ export async function startApp(parent: HTMLElement): Promise<void> {
     tools.update(s);
     updateTimeline(st, s, res);
     updateProblems(st.diagnostics, (pos) => editor!.state.doc.lineAt(Math.min(pos, editor!.state.doc.length)).number);
+    updateLayerProblems(st.siblingProblems);
     updateStatus(st, s);
     const errors = st.diagnostics.filter((d) => d.severity === 'error').length;
-    setProp(shell.loadState, 'className', `load-state ${st.refused ? 'refused' : 'ok'}`);
-    setProp(shell.loadState, 'textContent', st.refused ? `Game would refuse · ${errors} error${errors === 1 ? '' : 's'}` : 'Game loads this file');
+    // Refused by the loader, or loaded and crashing later (ADL-ENGINE.md §8): told apart.
+    const verdict = st.verdict;
+    setProp(shell.loadState, 'className', `load-state ${verdict.kind === 'refused' ? 'refused' : verdict.kind === 'crashes' ? 'crashes' : 'ok'}`);
+    setProp(shell.loadState, 'textContent', verdict.kind === 'refused' ? `Game would refuse · ${errors} error${errors === 1 ? '' : 's'}`
+      : verdict.kind === 'crashes' ? `Game loads this file, but crashes ${verdict.when}` : 'Game loads this file');
     const stale = stage.drawn?.stale ?? false;
     const notes: string[] = startupNote ? [startupNote] : [];
     if (st.refused) notes.push(`The game would refuse this file (${errors} error${errors === 1 ? '' : 's'}, see Problems). The stage shows what the text still defines.`);

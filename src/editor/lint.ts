@@ -12,6 +12,8 @@ const FIXABLE = new Set<string>([
   'space-in-vector', 'tab-in-piece', 'piece-extra-text', 'bodypart-case',
   'anchor-outside-image',
 ]);
+// ANIM_RUN or ANIM_IDLE missing (ADL-ENGINE.md §8): the fix adds the animation.
+for (const code of ['player-run-missing', 'player-idle-missing', 'layer-run-missing', 'layer-idle-missing']) FIXABLE.add(code);
 /** Beyond this many diagnostics, fixes are not offered (each search scans the entries). */
 const FIX_LIMIT = 200;
 

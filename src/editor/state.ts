@@ -2,7 +2,9 @@
 // stays the single source of truth and undo covers everything that edits it.
 import { StateEffect, StateField, type ChangeSet, type EditorState, type Text } from '@codemirror/state';
 import {
-  anchorDiagnostics, editAdl, loadAdl, partImageDiagnostics, sortDiagnostics, type AdlDocument, type Diagnostic, type PartImageStatus, type RgbaImage, type TextSource,
+  anchorDiagnostics, editAdl, gameDiagnostics, gameVerdict, loadAdl, partImageDiagnostics, portraitFile, positionDiagnostics, sortDiagnostics,
+  type AdlDocument, type AdlModel, type Diagnostic, type GameVerdict, type PartImageStatus, type PortraitImages, type PositionedDiagnostic,
+  type RgbaImage, type TextSource,
 } from '../adl/index.ts';
 import type { PreviewExtras } from '../io/preview.ts';
 
@@ -19,6 +21,27 @@ export interface AssetSet {
   unreadableByPart?: ReadonlyMap<string, string>;
   /** Drawn on stage beyond the document (equipment, sibling layers); never exported. */
   preview?: PreviewExtras | null;
+  /** The document's file name: a `_glow`/`_emsv` name makes it a layer file (ADL-ENGINE.md §8). */
+  fileName?: string | null;
+  /** Every glow/emissive sibling held beside the document (shown or not), to compare with it. */
+  siblings?: readonly SiblingSource[];
+}
+
+/** A sibling layer file as the editor holds it: its text, its reading and its images. */
+export interface SiblingSource {
+  kind: 'glow' | 'emsv';
+  fileName: string | null;
+  text: string;
+  model: AdlModel;
+  /** Images by BODYPARTS name. */
+  byPart: ReadonlyMap<string, RgbaImage>;
+}
+
+/** What the game says about a sibling layer file, where the editor does not show its text. */
+export interface SiblingProblems {
+  kind: 'glow' | 'emsv';
+  fileName: string;
+  diagnostics: PositionedDiagnostic[];
 }
 
 export const EMPTY_ASSETS: AssetSet = { images: new Map(), unreadable: new Map(), ready: false };
@@ -174,6 +197,12 @@ export interface Studio {
   diagnostics: Diagnostic[];
   /** The game would refuse this text. */
   refused: boolean;
+  /** Refused, loads but crashes (ADL-ENGINE.md §8), or loads. */
+  verdict: GameVerdict;
+  /** HEAD, HAIR and HAIR_FORE as the game's file lookup finds them, for the portrait. */
+  portraitImages: PortraitImages;
+  /** The §8 warnings of each held sibling layer against this document, in the layer's lines. */
+  siblingProblems: SiblingProblems[];
   /** Bumps on every new derivation (cheap change detection for views). */
   version: number;
 }
@@ -197,9 +226,32 @@ export function deriveStudio(doc: AdlDocument, assets: AssetSet): Studio {
   // Until images have loaded, a missing one is not yet known to be missing.
   const extra = assets.ready ? partImageDiagnostics(doc.model, statuses) : [];
   extra.push(...anchorDiagnostics(doc.model, (p) => partImages.get(p.name)));
+  const portraitImages = portraitLookup(doc.model, assets.byPart, assets.images);
+  extra.push(...gameDiagnostics(doc.model, { fileName: assets.fileName ?? null, images: assets.ready ? portraitImages : null }));
   const diagnostics = extra.length ? sortDiagnostics([...doc.diagnostics, ...extra]) : doc.diagnostics;
-  lastStudio = { doc, assets, partImages, diagnostics, refused: doc.refused, version: ++versions };
+  const siblingProblems = (assets.siblings ?? []).map((s) => siblingProblemsOf(s, doc.model, assets.images));
+  lastStudio = {
+    doc, assets, partImages, diagnostics, refused: doc.refused, verdict: gameVerdict(doc.refused, diagnostics), portraitImages, siblingProblems, version: ++versions,
+  };
   return lastStudio;
+}
+
+/** The portrait's images: the artist's image for the name, else the file the game would open. */
+export function portraitLookup(model: AdlModel, byPart: ReadonlyMap<string, RgbaImage> | undefined, images: ReadonlyMap<string, RgbaImage>): PortraitImages {
+  return (name) => byPart?.get(name) ?? images.get(portraitFile(model, name) ?? '');
+}
+
+const siblingMemo = new WeakMap<SiblingSource, { main: AdlModel; problems: SiblingProblems }>();
+
+/** A sibling's §8 diagnostics (its own ANIM_RUN/ANIM_IDLE, its drift from the document), positioned in its text. */
+function siblingProblemsOf(s: SiblingSource, main: AdlModel, images: ReadonlyMap<string, RgbaImage>): SiblingProblems {
+  const memo = siblingMemo.get(s);
+  if (memo && memo.main === main) return memo.problems;
+  const fileName = s.fileName ?? `untitled_${s.kind}.properties`;
+  const list = gameDiagnostics(s.model, { fileName: `x_${s.kind}.properties`, main, images: portraitLookup(s.model, s.byPart, images) });
+  const problems = { kind: s.kind, fileName, diagnostics: positionDiagnostics(s.text, sortDiagnostics(list)) };
+  siblingMemo.set(s, { main, problems });
+  return problems;
 }
 
 export const studioField = StateField.define<Studio>({

@@ -72,10 +72,30 @@ export function composePreview(model: AdlModel, view: View, images: PartImages, 
     if (image) blendOnto(frame, image, j.left, j.top);
   }
   for (const layer of extras!.layers ?? []) {
-    const over = composeFrame(layer.model, view, layer.images);
+    const own = layerView(model, view, layer.model);
+    const over = own && composeFrame(layer.model, own, layer.images);
     if (over) blendOnto(frame, over, 0, 0);
   }
   return frame;
+}
+
+/** A frame is held max(DELAY, 1/16) s in the game. */
+const heldFor = (delay: number | null): number => Math.max(delay ?? 0, 0.0625);
+
+/**
+ * What a layer shows while the body shows `view` (ADL-ENGINE.md §8, layers in step): the game
+ * tells both the same animation at the same moment and each counts its own frames with its own
+ * DELAY, so at the moment the body's frame n starts, the layer is at the frame its own timing
+ * gives for that time. A layer without the animation is not drawn (null), as in the game.
+ */
+export function layerView(model: AdlModel, view: View, layer: AdlModel): View | null {
+  if (view.kind === 'skeleton') return layer.skeletons.has(view.skeleton) ? view : null;
+  const body = model.animations.get(view.animation), own = layer.animations.get(view.animation);
+  if (!body || !own || own.frameCount < 1) return null;
+  const elapsed = (view.frame - 1) * heldFor(body.delay);
+  // The small allowance keeps 3 × 0.1 / 0.1 at 3 in floating point.
+  const steps = Math.floor(elapsed / heldFor(own.delay) + 1e-9);
+  return { kind: 'animation', animation: view.animation, frame: (steps % own.frameCount) + 1 };
 }
 
 /** Which slots the model's used skeletons have a joint for. */

@@ -3,7 +3,7 @@
 // into the editor's AssetSet, which lives outside undo history.
 import type { RgbaImage } from '../../adl/image.ts';
 import type { AdlModel } from '../../adl/model.ts';
-import type { AssetSet } from '../../editor/state.ts';
+import type { AssetSet, SiblingSource } from '../../editor/state.ts';
 import type { LayerKind } from '../../io/files.ts';
 import { emptyImageSet, type PartImageSet } from '../../io/importer.ts';
 import type { PartImageState } from '../../io/parts.ts';
@@ -48,7 +48,16 @@ export function emptyHeld(library: Library = EMPTY_LIBRARY): HeldImages {
 }
 
 /** The editor's asset set for these images (always ready: nothing is still loading). */
-export function toAssetSet(held: HeldImages): AssetSet {
+const siblingSources = new WeakMap<LayerDoc, SiblingSource>();
+
+/** A held layer as the studio compares it with the document (the same object while the layer is unchanged). */
+function siblingSource(l: LayerDoc): SiblingSource {
+  let s = siblingSources.get(l);
+  if (!s) siblingSources.set(l, (s = { kind: l.kind, fileName: l.fileName, text: l.text, model: l.model, byPart: l.images.images }));
+  return s;
+}
+
+export function toAssetSet(held: HeldImages, fileName: string | null = null): AssetSet {
   const unreadableByPart = new Map<string, string>();
   for (const [part, s] of held.parts.states) if (s.state === 'unreadable') unreadableByPart.set(part, s.error);
   const layers = held.layers.filter((l) => l.visible).map((l) => ({ kind: l.kind, model: l.model, images: l.images.images }));
@@ -59,7 +68,7 @@ export function toAssetSet(held: HeldImages): AssetSet {
   };
   return {
     images: held.library.images, unreadable: held.library.unreadable, ready: true,
-    byPart: held.parts.images, unreadableByPart, preview,
+    byPart: held.parts.images, unreadableByPart, preview, fileName, siblings: held.layers.map(siblingSource),
   };
 }
 

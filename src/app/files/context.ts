@@ -5,7 +5,7 @@ import { EditorState, Text, type Extension } from '@codemirror/state';
 import { EditorView } from '@codemirror/view';
 import type { AdlModel } from '../../adl/model.ts';
 import { lineEnding } from '../../adl/edit/index.ts';
-import { docText, setAssets, studioField, studioOf, type Studio } from '../../editor/state.ts';
+import { assetsField, docText, setAssets, studioField, studioOf, type Studio } from '../../editor/state.ts';
 import type { Commands } from '../commands.ts';
 import { setProp } from '../dom.ts';
 import { defaultView, type Resolved } from '../selection.ts';
@@ -115,7 +115,7 @@ export function createContext(host: FilesHost, notices: Notices, held: HeldImage
     displayName: () => ctx.doc.fileName ?? UNTITLED,
     setHeld(next) {
       ctx.held = next;
-      ctx.editor().dispatch({ effects: setAssets.of(toAssetSet(next)) });
+      ctx.editor().dispatch({ effects: setAssets.of(toAssetSet(next, ctx.displayName())) });
       ctx.changed();
     },
     openDocument(raw, id, next) {
@@ -130,7 +130,7 @@ export function createContext(host: FilesHost, notices: Notices, held: HeldImage
     installState(state, id, next) {
       ctx.held = next;
       ctx.doc = id;
-      ctx.editor().setState(state.update({ effects: setAssets.of(toAssetSet(next)) }).state);
+      ctx.editor().setState(state.update({ effects: setAssets.of(toAssetSet(next, ctx.displayName())) }).state);
       updateTitle();
       for (const l of studioListeners) l(ctx.studio());
       host.refresh();
@@ -164,6 +164,14 @@ export function createContext(host: FilesHost, notices: Notices, held: HeldImage
     setProp(host.shell.fileName, 'textContent', name);
     setProp(host.shell.fileName, 'title', ctx.doc.handle ? `${name} (Save writes back to this file)` : name);
     setProp(mark, 'hidden', !dirty);
+    // The name decides what the game asks of the file (a _glow/_emsv name is a layer): the
+    // diagnostics follow a Save as or an Open. After the current update (this may run inside one).
+    if (host.editor()?.state.field(assetsField).fileName !== name) {
+      queueMicrotask(() => {
+        const view = host.editor(), now = ctx.displayName();
+        if (view && view.state.field(assetsField).fileName !== now) view.dispatch({ effects: setAssets.of(toAssetSet(ctx.held, now)) });
+      });
+    }
     const title = `${dirty ? '● ' : ''}${name} — ADL Studio`;
     if (title !== lastTitle) document.title = lastTitle = title;
   }

@@ -9,6 +9,7 @@ import { h, putPixels, setProp } from '../dom.ts';
 import { partStates } from './assets.ts';
 import type { FilesContext } from './context.ts';
 import { PART_DROP_ATTR, SLOT_DROP_ATTR } from './drop.ts';
+import { mountPortrait } from './portrait-view.ts';
 
 const THUMB = 32;
 
@@ -74,6 +75,7 @@ export function mountPanels(ctx: FilesContext, parent: HTMLElement): { update(st
     slots, layerBox);
 
   parent.append(parts, preview);
+  const portrait = mountPortrait(preview);
   const rows = new Map<string, RowEls>();
   let order = '';
 
@@ -153,6 +155,7 @@ export function mountPanels(ctx: FilesContext, parent: HTMLElement): { update(st
         }
       }
       updateLayers();
+      portrait.update(studio);
     },
   };
 }
