@@ -47,7 +47,7 @@ const CASES: Case[] = [
 
 /** Brings the diagnostic into view by clicking it in the Problems panel (the editor gets the cursor). */
 async function goToProblem(page: Page, message: string) {
-  await page.getByRole('region', { name: 'Problems' }).getByRole('listitem').filter({ hasText: message }).getByRole('button').click();
+  await page.getByRole('region', { name: 'Problems' }).getByRole('listitem').filter({ hasText: message }).getByRole('button').first().click();
 }
 
 async function fixByMouse(page: Page, c: Case) {

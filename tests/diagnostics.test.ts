@@ -99,6 +99,11 @@ const WARNINGS: Row[] = [
     run: (text) => partImageDiagnostics(loadAdl(text).model, [{ name: 'TORSO', path: 'mods/basegame/sprites/t/t_torso.tga', status: 'missing' }]),
   },
   {
+    bullet: 'parts', name: 'HEADGEAR has no image (equipment fills it: an info)', text: variant({ 3: 'BODYPARTS=HEAD 11,11;TORSO 10,4;HEADGEAR 1,1' }),
+    code: 'equipment-slot-empty', marked: 'HEADGEAR',
+    run: (text) => partImageDiagnostics(loadAdl(text).model, [{ name: 'HEADGEAR', path: 'mods/basegame/sprites/t/t_headgear.tga', status: 'missing' }]),
+  },
+  {
     bullet: 'parts', name: 'HEAD\'s image cannot be decoded', text: VALID, code: 'part-image-unreadable', marked: 'HEAD', after: 'BODYPARTS',
     run: (text) => partImageDiagnostics(loadAdl(text).model, [{ name: 'HEAD', path: 'mods/basegame/sprites/t/t_head.tga', status: 'unreadable', error: 'not a TGA' }]),
   },

@@ -39,8 +39,13 @@ export function partImageRefs(model: AdlModel): PartImageRef[] {
   return model.parts.map((part) => ({ name: part.name, part, path: part.file, fallback: baseName(part.file) }));
 }
 
+/** Parts that equipment fills (a held item, headgear): an image of their own is optional. */
+export const EQUIPMENT_PARTS: ReadonlySet<string> = new Set(['HELD_ITEM', 'HEADGEAR']);
+
+export const isEquipmentSlot = (name: string): boolean => EQUIPMENT_PARTS.has(name);
+
 /**
- * Warnings for parts whose image is missing or unreadable, at the part's name in BODYPARTS:
+ * Warnings for parts whose image is missing or unreadable (an info for an empty equipment slot), at the part's name in BODYPARTS:
  * the game skips such parts, so the sheet lacks them.
  */
 export function partImageDiagnostics(model: AdlModel, statuses: readonly PartImageStatus[]): Diagnostic[] {
@@ -49,8 +54,11 @@ export function partImageDiagnostics(model: AdlModel, statuses: readonly PartIma
     if (s.status === 'loaded') continue;
     const part = model.partByName.get(s.name);
     const at = part ? part.piece.nameSpan : { from: 0, to: 0 };
-    const code = s.status === 'missing' ? 'part-image-missing' : 'part-image-unreadable';
-    const message = s.status === 'missing'
+    const slot = s.status === 'missing' && isEquipmentSlot(s.name);
+    const code = slot ? 'equipment-slot-empty' : s.status === 'missing' ? 'part-image-missing' : 'part-image-unreadable';
+    const message = slot
+      ? `${s.name}: no image at ${s.path}, which is normal for an equipment slot: the game draws the equipped item there, and nothing otherwise.`
+      : s.status === 'missing'
       ? `${s.name}: no image at ${s.path}; the game skips this part.`
       : `${s.name}: the image ${s.path} cannot be read (${s.error ?? 'unknown error'}); the game skips this part.`;
     out.push({ severity: DIAGNOSTIC_CODES[code], code, message, from: at.from, to: at.to });

@@ -56,6 +56,7 @@ export const DIAGNOSTIC_CODES = {
   'bodypart-duplicate': 'warning',
   'joint-no-bodypart': 'info',
   'part-image-missing': 'warning',
+  'equipment-slot-empty': 'info',
   'part-image-unreadable': 'warning',
   'anchor-outside-image': 'warning',
   'duplicate-key': 'warning',

@@ -3,7 +3,7 @@ import { composeFrame, type PartImages } from '../adl/compose.ts';
 import type { RgbaImage } from '../adl/image.ts';
 import { layoutFrame, type FrameLayout, type View } from '../adl/layout.ts';
 import type { AdlModel } from '../adl/model.ts';
-import { displayImage, ghost, GHOST_TINT, makeBackdrop, mirror, type BackdropOptions } from '../stage/composite.ts';
+import { displayImage, GHOST_TINT, makeBackdrop, mirror, outlineGhost, silhouette, type BackdropOptions } from '../stage/composite.ts';
 import { stepFrame } from '../stage/playback.ts';
 import { composePreview, type PreviewExtras } from '../io/preview.ts';
 
@@ -51,22 +51,28 @@ export interface Composed {
   layout: FrameLayout | null;
 }
 
-/** The ghost frames around frame n of an animation, farthest first. */
+/**
+ * The ghost frames around frame n of an animation: earlier frames as filled warm ghosts, then
+ * later ones as cool outlines over them (farthest first in each), so the two stay apart even
+ * where they are the same frame.
+ */
 function ghosts(model: AdlModel, view: View, images: PartImages, count: number, onion: OnionOptions): RgbaImage[] {
   if (view.kind !== 'animation' || count < 2) return [];
-  const out: RgbaImage[] = [];
+  const fills: RgbaImage[] = [], outlines: RgbaImage[] = [];
   for (let k = Math.min(onion.range, count - 1); k >= 1; k--) {
     const fade = onion.opacity * (1 - (k - 1) / (onion.range + 1));
-    for (const [dir, tint] of [[-1, GHOST_TINT.before], [1, GHOST_TINT.after]] as const) {
+    for (const dir of [-1, 1] as const) {
       const raw = view.frame + dir * k;
       if (!onion.loop && (raw < 1 || raw > count)) continue;
       const n = stepFrame(view.frame, dir * k, count);
       if (n === view.frame) continue;
       const f = composeFrame(model, { ...view, frame: n }, images);
-      if (f) out.push(ghost(f, tint, fade));
+      if (!f) continue;
+      if (dir < 0) fills.push(silhouette(f, GHOST_TINT.before, fade));
+      else outlines.push(outlineGhost(f, GHOST_TINT.after, fade));
     }
   }
-  return out;
+  return [...fills, ...outlines];
 }
 
 const imageIds = new WeakMap<RgbaImage, number>();

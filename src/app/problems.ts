@@ -2,10 +2,14 @@
 // editor's cursor on it.
 import type { EditorView } from '@codemirror/view';
 import type { Diagnostic } from '../adl/diagnostics.ts';
+import { applyFix, fixesOf } from '../editor/lint.ts';
+import { studioOf } from '../editor/state.ts';
 import { h, setProp } from './dom.ts';
 
 /** More than this many are summarised; a 5,000-line file should not build 5,000 list items. */
 const LIMIT = 400;
+/** Problems whose quick fixes get buttons (each is worked out from the text). */
+const FIX_ROWS = 100;
 const SEVERITY_LABEL = { error: 'Error', warning: 'Warning', info: 'Info' } as const;
 
 export function mountProblems(el: HTMLElement, editor: () => EditorView) {
@@ -27,8 +31,11 @@ export function mountProblems(el: HTMLElement, editor: () => EditorView) {
   return (diagnostics: readonly Diagnostic[], lineOf: (pos: number) => number) => {
     if (diagnostics === shown) return;
     shown = diagnostics;
-    const errors = diagnostics.filter((d) => d.severity === 'error').length;
-    const warnings = diagnostics.filter((d) => d.severity === 'warning').length;
+    let errors = 0, warnings = 0;
+    for (const d of diagnostics) {
+      if (d.severity === 'error') errors++;
+      else if (d.severity === 'warning') warnings++;
+    }
     const infos = diagnostics.length - errors - warnings;
     const listed = diagnostics.slice(0, LIMIT);
     const lines = listed.map((d) => lineOf(d.from));
@@ -36,6 +43,7 @@ export function mountProblems(el: HTMLElement, editor: () => EditorView) {
     const key = `${errors}|${warnings}|${infos}\n` + listed.map((d, i) => `${d.severity}|${lines[i]}|${d.code}|${d.message}`).join('\n');
     if (key === shownKey) return;
     shownKey = key;
+    const studio = studioOf(editor().state);
     setProp(count, 'textContent', diagnostics.length === 0 ? 'none'
       : [errors && `${errors} error${errors > 1 ? 's' : ''}`, warnings && `${warnings} warning${warnings > 1 ? 's' : ''}`, infos && `${infos} info`]
         .filter(Boolean).join(' · '));
@@ -55,9 +63,23 @@ export function mountProblems(el: HTMLElement, editor: () => EditorView) {
       );
       // The list outlives edits that keep its content: jump to where the problem is now.
       b.addEventListener('click', () => jump(shown?.[i] ?? d));
-      return h('li', { class: `problem-item sev-${d.severity}` }, b);
+      // Its quick fixes, as buttons named by the fix (the same the hover offers).
+      const fixes = i < FIX_ROWS ? fixesOf(studio.doc, d, studio.assets) : [];
+      if (fixes.length === 0) return h('li', { class: `problem-item sev-${d.severity}` }, b);
+      const row = h('div', { class: 'problem-fixes', role: 'group', 'aria-label': `Fixes for line ${line}` },
+        ...fixes.map((f) => {
+          const fb = h('button', { type: 'button', class: 'tool problem-fix', text: f.title });
+          fb.addEventListener('click', () => {
+            const view = editor();
+            if (applyFix(view, shown?.[i] ?? d, f.title)) view.focus();
+          });
+          return fb;
+        }));
+      return h('li', { class: `problem-item sev-${d.severity}` }, b, row);
     });
-    if (diagnostics.length > LIMIT) items.push(h('li', { class: 'problem-more', text: `…and ${diagnostics.length - LIMIT} more` }));
+    if (diagnostics.length > LIMIT) {
+      items.push(h('li', { class: 'problem-more', text: `Showing first ${LIMIT.toLocaleString('en-US')} of ${diagnostics.length.toLocaleString('en-US')}` }));
+    }
     list.replaceChildren(...items);
     setProp(empty, 'hidden', diagnostics.length > 0);
   };

@@ -76,3 +76,9 @@ export function resolveView(model: AdlModel, picked: View | null): Resolved {
 export function withFrame(v: View, frame: number): View {
   return v.kind === 'animation' ? { ...v, frame } : v;
 }
+
+/** Whether two views show the same frame or rest pose. */
+export function sameView(a: View, b: View): boolean {
+  return a.kind === 'animation' ? b.kind === 'animation' && a.animation === b.animation && a.frame === b.frame
+    : b.kind === 'skeleton' && a.skeleton === b.skeleton;
+}

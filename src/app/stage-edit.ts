@@ -11,6 +11,7 @@ import { deviceToFrame, type DevicePoint } from '../stage/coords.ts';
 import { IDLE, interact, pickJoint, type InteractionState, type InteractionStep } from '../stage/interaction/index.ts';
 import { toolFor } from './drag-hint.ts';
 import type { Notice } from './notice.ts';
+import { revealPiece } from './text-follow.ts';
 import type { StageInteraction, StageView } from './stage-view.ts';
 import type { Ui } from './ui.ts';
 
@@ -125,7 +126,10 @@ export class StageEditor implements StageInteraction {
     const piece = view ? definingPiece(this.host.studio().doc, view, joint) : null;
     const editor = this.host.editor();
     if (!piece || piece.span.from > editor.state.doc.length) return;
-    editor.dispatch({ selection: { anchor: piece.span.from }, scrollIntoView: true, userEvent: 'select.stage', annotations: fromStage.of(true) });
+    editor.dispatch({
+      selection: { anchor: piece.span.from }, effects: revealPiece(editor.state.doc, piece.span.from, piece.span.to),
+      userEvent: 'select.stage', annotations: fromStage.of(true),
+    });
   }
 
   private begin(target: DragTarget) {
@@ -187,9 +191,11 @@ export class StageEditor implements StageInteraction {
       return;
     }
     if (r.changes.length === 0) return;
-    this.host.editor().dispatch({
-      changes: r.changes, userEvent, scrollIntoView: true,
-      ...(r.selection !== undefined ? { selection: { anchor: r.selection } } : {}),
-    });
+    const editor = this.host.editor();
+    editor.dispatch({ changes: r.changes, userEvent, ...(r.selection !== undefined ? { selection: { anchor: r.selection } } : {}) });
+    // The nudged piece in view, and the start of its line with it where both fit.
+    const head = editor.state.selection.main.head, line = editor.state.doc.lineAt(head);
+    const end = line.text.slice(head - line.from).search(/;|$/) + head;
+    editor.dispatch({ effects: revealPiece(editor.state.doc, head, end) });
   }
 }

@@ -5,7 +5,7 @@ import type { FrameLayout } from '../adl/layout.ts';
 import type { Studio } from '../editor/state.ts';
 import { deviceBox, devicePixelStart, fitCamera, panBy, viewTransform, zoomAt, type Viewport } from '../stage/camera.ts';
 import { cssPoint, cssToDevice, devicePoint, deviceToFrame, type DevicePoint, type ViewTransform } from '../stage/coords.ts';
-import { IDLE, panStep, type PanEvent, type PanState } from '../stage/gestures.ts';
+import { IDLE, panStep, pinchCamera, type PanEvent, type PanState } from '../stage/gestures.ts';
 import { partAt } from '../stage/hit.ts';
 import type { StageRenderer, StageScene } from '../stage/renderer.ts';
 import { WorkerStageRenderer } from '../stage/worker-renderer.ts';
@@ -55,6 +55,9 @@ export class StageView {
   private pan: PanState = IDLE;
   private panStart: UiState['camera'] | null = null;
   private pointerDownAt: { x: number; y: number } | null = null;
+  /** Touch points on the stage by pointer id, and the pinch two of them make. */
+  private touches = new Map<number, DevicePoint>();
+  private pinch: { ids: [number, number]; from: [DevicePoint, DevicePoint]; camera: UiState['camera'] } | null = null;
   drawn: Drawn | null = null;
   /** Editing input; without it a click only selects. */
   interaction: StageInteraction | null = null;
@@ -257,6 +260,7 @@ export class StageView {
     canvas.addEventListener('pointerdown', (e) => {
       this.host.focus({ preventScroll: true });
       const at = this.devicePos(e, canvas);
+      if (e.pointerType === 'touch' && this.touchDown(e, at, canvas)) return;
       const out = this.step({ type: 'down', button: e.button, at });
       if (out.began) {
         canvas.setPointerCapture(e.pointerId);
@@ -270,18 +274,29 @@ export class StageView {
     });
     canvas.addEventListener('pointermove', (e) => {
       const at = this.devicePos(e, canvas);
+      if (this.touches.has(e.pointerId)) this.touches.set(e.pointerId, at);
+      if (this.pinch?.ids.includes(e.pointerId)) {
+        this.pinchMove();
+        return;
+      }
       this.step({ type: 'move', at });
       if (this.pan.kind !== 'panning') this.interaction?.move(e, at);
       if (this.drawn) this.ui.set({ pointer: deviceToFrame(at, this.drawn.transform) });
     });
     canvas.addEventListener('pointerup', (e) => {
+      if (this.touchUp(e)) return;
       this.step({ type: 'up' });
       this.interaction?.up(e, this.devicePos(e, canvas));
       const down = this.pointerDownAt;
       this.pointerDownAt = null;
       if (e.button === 0 && down && Math.hypot(e.clientX - down.x, e.clientY - down.y) < 4) this.select(this.devicePos(e, canvas));
     });
-    canvas.addEventListener('pointercancel', () => this.interaction?.cancel());
+    canvas.addEventListener('pointercancel', (e) => {
+      this.touchUp(e);
+      this.interaction?.cancel();
+    });
+    // A long press (touch, pen) or a right click opens no menu over the stage.
+    canvas.addEventListener('contextmenu', (e) => e.preventDefault());
     canvas.addEventListener('lostpointercapture', () => this.interaction?.cancel());
     canvas.addEventListener('pointerleave', () => {
       if (this.pan.kind !== 'panning') this.ui.set({ pointer: null });
@@ -293,6 +308,34 @@ export class StageView {
       const steps = Math.sign(e.deltaY);
       if (steps !== 0) this.zoomTo(this.ui.get().camera.level - steps, this.devicePos(e, canvas));
     }, { passive: false });
+  }
+
+  /** A finger down: a second one starts a pinch (zoom and pan), ending any edit the first began. */
+  private touchDown(e: PointerEvent, at: DevicePoint, canvas: HTMLCanvasElement): boolean {
+    this.touches.set(e.pointerId, at);
+    if (this.touches.size !== 2 || this.pinch) return this.pinch !== null;
+    this.interaction?.cancel();
+    this.pointerDownAt = null;
+    const [a, b] = [...this.touches.entries()] as [[number, DevicePoint], [number, DevicePoint]];
+    this.pinch = { ids: [a[0], b[0]], from: [a[1], b[1]], camera: this.ui.get().camera };
+    canvas.setPointerCapture(e.pointerId);
+    e.preventDefault();
+    return true;
+  }
+
+  private pinchMove() {
+    const p = this.pinch!;
+    const a = this.touches.get(p.ids[0]), b = this.touches.get(p.ids[1]);
+    if (!a || !b) return;
+    this.ui.set({ camera: pinchCamera(p.camera, p.from, [a, b], this.viewport), autoFit: false });
+  }
+
+  /** A finger up: true when it was part of a pinch (its release edits nothing). */
+  private touchUp(e: PointerEvent): boolean {
+    if (!this.touches.delete(e.pointerId)) return false;
+    const inPinch = this.pinch?.ids.includes(e.pointerId) ?? false;
+    if (inPinch && this.touches.size < 2) this.pinch = null;
+    return inPinch || this.touches.size > 0 && this.pinch !== null;
   }
 
   private listenHost() {

@@ -1,5 +1,6 @@
 // The status bar: frame and sheet size, the pixel under the pointer in ADL coordinates
 // (origin-relative, y up), the selected part, zoom, and whether the game would load the file.
+import { isKnownJoint } from '../editor/selection-sync.ts';
 import type { Studio } from '../editor/state.ts';
 import { deviceZoom } from '../stage/camera.ts';
 import { frameToAdl } from '../stage/coords.ts';
@@ -28,7 +29,8 @@ export function mountStatusBar(el: HTMLElement) {
       const p = frameToAdl(s.pointer, g);
       setProp(cursor, 'textContent', `${p.x}, ${p.y}`);
     } else cursor.textContent = '–';
-    setProp(part, 'textContent', s.selectedPart ?? 'none');
+    // Only a part the text defines: never a name half typed.
+    setProp(part, 'textContent', s.selectedPart && isKnownJoint(studio.doc, s.selectedPart) ? s.selectedPart : 'none');
     setProp(zoom, 'textContent', `${s.camera.level}× (${deviceZoom(s.camera.level, devicePixelRatio || 1)} device px)`);
     const m2 = studio.doc.model;
     setProp(counts, 'textContent', `${m2.animations.size} animation${m2.animations.size === 1 ? '' : 's'} · ${m2.skeletons.size} skeleton${m2.skeletons.size === 1 ? '' : 's'} · ${m2.parts.length} parts`);

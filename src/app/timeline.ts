@@ -1,6 +1,7 @@
 // The timeline: which animation (or rest pose), play/pause/step/loop/speed, the frame counter,
 // and a strip of frame thumbnails (redrawn after the stage, off the keystroke path).
 import type { AdlModel } from '../adl/model.ts';
+import type { View } from '../adl/layout.ts';
 import { frameSeconds } from '../adl/layout.ts';
 import type { Studio } from '../editor/state.ts';
 import { SPEEDS } from '../stage/playback.ts';
@@ -15,7 +16,11 @@ const THUMB_HEIGHT = 60;
 /** Thumbnails drawn at most; a long animation gets a note for the rest. */
 const MAX_THUMBS = 48;
 
-export function mountTimeline(el: HTMLElement, ui: Ui, commands: Commands, onPick: (value: string, model: AdlModel) => void) {
+export function mountTimeline(
+  el: HTMLElement, ui: Ui, commands: Commands, onPick: (value: string, model: AdlModel) => void,
+  /** A thumbnail was clicked: the text follows (its cursor goes to that frame's line). */
+  onThumb?: (view: View) => void,
+) {
   const select = h('select', { id: 'anim-select', class: 'select select-wide' });
   let lastModel: AdlModel | null = null;
   select.addEventListener('change', () => lastModel && onPick(select.value, lastModel));
@@ -129,21 +134,35 @@ export function mountTimeline(el: HTMLElement, ui: Ui, commands: Commands, onPic
     for (let n = 1; n <= count; n++) {
       const c = compose(n);
       const canvas = h('canvas', { class: 'thumb', 'aria-hidden': 'true' });
+      // A frame that cannot be built keeps a thumbnail's size and says why it is empty.
+      const w = c ? c.display.width : Math.max(1, model.frameWidth), ht = c ? c.display.height : Math.max(1, model.frameHeight);
+      const scale = ht <= THUMB_HEIGHT ? Math.max(1, Math.floor(THUMB_HEIGHT / ht)) : THUMB_HEIGHT / ht;
+      const cssW = `${Math.min(w * scale, THUMB_HEIGHT * 3)}px`, cssH = `${Math.min(ht * scale, THUMB_HEIGHT)}px`;
+      let picture: HTMLElement = canvas;
       if (c) {
         canvas.width = c.display.width;
         canvas.height = c.display.height;
-        const scale = c.display.height <= THUMB_HEIGHT ? Math.max(1, Math.floor(THUMB_HEIGHT / c.display.height)) : THUMB_HEIGHT / c.display.height;
-        canvas.style.width = `${c.display.width * scale}px`;
-        canvas.style.height = `${c.display.height * scale}px`;
+        canvas.style.width = cssW;
+        canvas.style.height = cssH;
         putPixels(canvas, c.display);
+      } else {
+        canvas.width = canvas.height = 1;
+        canvas.hidden = true;
+        picture = h('span', { class: 'thumb thumb-empty', text: whyEmpty(model, view) });
+        picture.style.width = cssW;
+        picture.style.height = cssH;
       }
       const current = view.kind === 'animation' ? view.frame === n : true;
       // Named by its number only, so "Frame" labels exactly one element (the counter).
       const b = h('button', { type: 'button', class: 'thumb-button', title: `Show frame ${n}`, 'aria-pressed': String(current) },
-        canvas, h('span', { class: 'thumb-number', text: String(n) }));
+        canvas, ...(picture === canvas ? [] : [picture]), h('span', { class: 'thumb-number', text: String(n) }));
+      // A click leaves the focus where it was (the stage keeps its keys); Tab still reaches it.
+      b.addEventListener('mousedown', (e) => e.preventDefault());
       b.addEventListener('click', () => {
         const p = ui.get().picked;
-        if (p) ui.set({ picked: withFrame(p, n), playing: false, run: null });
+        if (!p) return;
+        ui.set({ picked: withFrame(p, n), playing: false, run: null });
+        onThumb?.(withFrame(p, n));
       });
       thumbs.push(b);
       items.push(b);
@@ -176,4 +195,15 @@ export function mountTimeline(el: HTMLElement, ui: Ui, commands: Commands, onPic
     updateOnion(s);
     fillStrip(studio, s, res);
   };
+}
+
+/** Why a frame of a view cannot be drawn, in a few words (for its empty thumbnail). */
+function whyEmpty(model: AdlModel, view: View): string {
+  if (model.frameWidth <= 0 || model.frameHeight <= 0) return 'No frame size';
+  if (view.kind === 'skeleton') return `No skeleton ${view.skeleton}`;
+  const anim = model.animations.get(view.animation);
+  if (anim?.skeleton && model.skeletons.has(anim.skeleton)) return 'Cannot be drawn';
+  // The model keeps no name it could not find: the SKELETON piece as written says it.
+  const named = model.table.get(view.animation)?.pieces.find((p) => p.name.toUpperCase() === 'SKELETON')?.input?.trim();
+  return named ? `No skeleton ${named}` : 'No SKELETON named';
 }

@@ -2,6 +2,7 @@
 import { hoverTooltip, type Tooltip } from '@codemirror/view';
 import { layoutFrame, type AdlDocument, type View } from '../adl/index.ts';
 import { entryAt, entryKind, pieceAt, piecesOf } from './context.ts';
+import { viewOfEntry } from './selection-sync.ts';
 import { adlField } from './state.ts';
 
 function viewName(view: View): string {
@@ -20,6 +21,8 @@ export function jointInfo(doc: AdlDocument, pos: number, view: View | null): { f
   if (name === 'ALL') return null;
   const { from, to } = piece.nameSpan;
   const lines: string[] = [];
+  // A frame's line is about its own frame, whatever frame the stage shows.
+  if (kind === 'frame') view = viewOfEntry(doc, entry) ?? view;
   const layout = view ? layoutFrame(doc.model, view) : null;
   const placed = layout?.joints.find((j) => j.joint === name);
   if (!view || !layout) {

@@ -4,18 +4,24 @@
 import { linter, setDiagnosticsEffect, type Action, type Diagnostic as LintDiagnostic } from '@codemirror/lint';
 import { EditorState, StateEffect, StateField, type ChangeSet, type Extension } from '@codemirror/state';
 import type { AdlDocument, Diagnostic } from '../adl/index.ts';
-import { quickFixes, type ImageSizes } from '../adl/edit/index.ts';
+import { quickFixes, type ImageSizes, type QuickFix } from '../adl/edit/index.ts';
+import type { EditorView } from '@codemirror/view';
 import { adlOf, assetsField, deriveStudio, setAssets, studioOf, type AssetSet } from './state.ts';
 
 const FIXABLE = new Set<string>([
   'frame-missing', 'reserved-key-case', 'missing-reserved-key', 'empty-piece', 'space-after-semicolon',
-  'space-in-vector', 'tab-in-piece', 'piece-extra-text', 'bodypart-case',
+  'space-in-vector', 'tab-in-piece', 'piece-extra-text', 'bodypart-case', 'frame-unknown-joint', 'skeleton-missing',
   'anchor-outside-image',
 ]);
 // ANIM_RUN or ANIM_IDLE missing (ADL-ENGINE.md §8): the fix adds the animation.
 for (const code of ['player-run-missing', 'player-idle-missing', 'layer-run-missing', 'layer-idle-missing']) FIXABLE.add(code);
 /** Beyond this many diagnostics, fixes are not offered (each search scans the entries). */
 const FIX_LIMIT = 200;
+/**
+ * Marks drawn at most (the first in the text): 100,000 marks made every keystroke take seconds,
+ * and no one reads past the first thousand. The Problems panel keeps the exact counts.
+ */
+export const MARK_LIMIT = 1000;
 
 /** The core's quick fixes as lint actions; each applies as one undoable transaction. */
 function actionsFor(doc: AdlDocument, d: Diagnostic, assets?: AssetSet): Action[] | undefined {
@@ -37,6 +43,24 @@ function actionsFor(doc: AdlDocument, d: Diagnostic, assets?: AssetSet): Action[
       if (fix) view.dispatch({ changes: fix.changes, userEvent: 'input.fix', scrollIntoView: true });
     },
   }));
+}
+
+/** The fixes offered for a diagnostic (none for codes without fixes), as the hover offers them. */
+export function fixesOf(doc: AdlDocument, d: Diagnostic, assets?: AssetSet): QuickFix[] {
+  return FIXABLE.has(d.code) ? fixesFor(doc, d, assets) : [];
+}
+
+/**
+ * Applies a fix by title to the problem `d` as it is in the text now (worked out again on the
+ * current text, so a fix offered before an edit elsewhere still applies where it belongs).
+ */
+export function applyFix(view: EditorView, d: Diagnostic, title: string): boolean {
+  const now = studioOf(view.state);
+  const same = now.diagnostics.find((x) => x.code === d.code && x.from === d.from && x.to === d.to && x.message === d.message);
+  const fix = same && fixesFor(now.doc, same, now.assets).find((g) => g.title === title);
+  if (!fix) return false;
+  view.dispatch({ changes: fix.changes, userEvent: 'input.fix', scrollIntoView: true });
+  return true;
 }
 
 function fixesFor(doc: AdlDocument, d: Diagnostic, assets?: AssetSet) {
@@ -127,8 +151,9 @@ const diagnosticsInTransaction = EditorState.transactionExtender.of((tr) => {
   const doc = adlOf(tr.newDoc, tr);
   const studio = deriveStudio(doc, assets);
   const before = tr.startState.field(shownField, false);
-  if (!assetsChanged && before && sameMarks(before, studio.diagnostics, tr.changes)) return null;
-  return { effects: [setDiagnosticsEffect.of(toLintDiagnostics(tr.newDoc.length, doc, studio.diagnostics, assets)), shown.of(studio.diagnostics)] };
+  const marked = studio.diagnostics.length > MARK_LIMIT ? studio.diagnostics.slice(0, MARK_LIMIT) : studio.diagnostics;
+  if (!assetsChanged && before && sameMarks(before, marked, tr.changes)) return null;
+  return { effects: [setDiagnosticsEffect.of(toLintDiagnostics(tr.newDoc.length, doc, marked, assets)), shown.of(marked)] };
 });
 
 /** The lint state (marks, hover, gutter data) without a lint source, fed by the extender. */

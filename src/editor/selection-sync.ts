@@ -4,8 +4,8 @@
 // selects it on stage.
 import { Annotation, type Extension } from '@codemirror/state';
 import { EditorView } from '@codemirror/view';
-import type { AdlDocument, Piece, View } from '../adl/index.ts';
-import { entryAt, entryKind, piecesOf } from './context.ts';
+import type { AdlDocument, Piece, PropEntry, View } from '../adl/index.ts';
+import { entryAt, entryKind, frameAnimation, piecesOf } from './context.ts';
 import { adlField } from './state.ts';
 
 /** Marks a cursor move made by the stage, which the editor → stage direction ignores. */
@@ -27,6 +27,29 @@ export function definingPiece(doc: AdlDocument, view: View, joint: string): Piec
   return skel?.joints.filter((j) => j.name === name).pop()?.piece ?? null;
 }
 
+/**
+ * The view a line of the text is about: an `ANIM_X_N` line frame N of ANIM_X (when that frame
+ * exists), a `SKELETON_…` line that rest pose; null for any other line.
+ */
+export function viewOfEntry(doc: AdlDocument, entry: PropEntry): View | null {
+  const kind = entryKind(doc, entry);
+  const m = doc.model;
+  if (kind === 'skeleton') {
+    const name = entry.key.toUpperCase();
+    return m.skeletons.has(name) ? { kind: 'skeleton', skeleton: name } : null;
+  }
+  if (kind !== 'frame') return null;
+  const anim = m.animations.get(frameAnimation(entry.key) ?? '');
+  const n = Number(entry.key.slice(entry.key.lastIndexOf('_') + 1));
+  return anim && n >= 1 && n <= anim.frameCount ? { kind: 'animation', animation: anim.name, frame: n } : null;
+}
+
+/** The view of the line the position is on (see viewOfEntry). */
+export function viewAtPosition(doc: AdlDocument, pos: number): View | null {
+  const entry = entryAt(doc, pos);
+  return entry ? viewOfEntry(doc, entry) : null;
+}
+
 /** Names in a value that are not joints. */
 const NOT_JOINTS = new Set(['ALL', 'SKELETON', 'DELAY', 'ROW', '']);
 
@@ -45,13 +68,40 @@ export function jointAtPosition(doc: AdlDocument, pos: number): string | null {
   return NOT_JOINTS.has(name.toUpperCase()) ? null : name;
 }
 
-/** Calls `select` with the joint under the cursor whenever the user moves the cursor onto one. */
+/** Whether a name is a BODYPARTS part or a joint of some skeleton (not text half typed). */
+export function isKnownJoint(doc: AdlDocument, name: string): boolean {
+  const upper = name.toUpperCase();
+  if (doc.model.parts.some((p) => p.name === name)) return true;
+  let found = false;
+  doc.model.skeletons.forEach((s) => {
+    if (!found && s.joints.some((j) => j.name === upper)) found = true;
+  });
+  return found;
+}
+
+/**
+ * Calls `select` with the joint under the cursor whenever the user moves the cursor onto one.
+ * Typing moves the cursor too, but a name being typed (`AL`, `LEG_RIHGT`) is not a selection.
+ */
 export function cursorSelectsJoint(select: (joint: string) => void): Extension {
   return EditorView.updateListener.of((u) => {
-    if (!u.selectionSet || u.transactions.some((t) => t.annotation(fromStage))) return;
+    if (!u.selectionSet || u.docChanged || u.transactions.some((t) => t.annotation(fromStage))) return;
     const sel = u.state.selection.main;
     if (!sel.empty) return;
-    const joint = jointAtPosition(u.state.field(adlField), sel.head);
-    if (joint) select(joint);
+    const doc = u.state.field(adlField);
+    const joint = jointAtPosition(doc, sel.head);
+    if (joint && isKnownJoint(doc, joint)) select(joint);
+  });
+}
+
+/**
+ * Calls `show` with the view of the line the user moved the cursor to (an `ANIM_X_N` line, a
+ * `SKELETON_…` line): the stage follows the text. Edits are followed by the app (followEdit).
+ */
+export function cursorShowsView(show: (view: View) => void): Extension {
+  return EditorView.updateListener.of((u) => {
+    if (!u.selectionSet || u.docChanged || u.transactions.some((t) => t.annotation(fromStage))) return;
+    const view = viewAtPosition(u.state.field(adlField), u.state.selection.main.head);
+    if (view) show(view);
   });
 }

@@ -1,5 +1,5 @@
 // The rows of the parts panel: one per BODYPARTS part, with what the game expects and what is loaded.
-import type { PartImageStatus } from '../adl/assets.ts';
+import { isEquipmentSlot, type PartImageStatus } from '../adl/assets.ts';
 import type { AdlModel } from '../adl/model.ts';
 import { expectedImage } from './match.ts';
 
@@ -17,8 +17,10 @@ export interface PartRow {
   image: 'loaded' | 'missing' | 'unreadable';
   /** A joint of some skeleton that an animation uses has this exact name. */
   used: boolean;
-  /** `loaded`, `missing`, `unreadable: why`, or `not used by any skeleton`. */
+  /** `loaded`, `missing`, `filled by equipment`, `unreadable: why`, or `not used by any skeleton`. */
   status: string;
+  /** An equipment slot (HEADGEAR, HELD_ITEM) without an image of its own: equipment fills it. */
+  equipment?: boolean;
   /** The loaded or refused file, and any naming warning from matching. */
   path?: string;
   warning?: string;
@@ -39,8 +41,12 @@ export function partRows(model: Pick<AdlModel, 'parts' | 'skeletons'>, images: R
     const image = held ? held.state : 'missing';
     let status: string = image;
     if (held?.state === 'unreadable') status = `unreadable: ${held.error}`;
+    // Equipment fills HEADGEAR and HELD_ITEM in the game: no image of their own is normal.
+    const equipment = image === 'missing' && isEquipmentSlot(part.name);
+    if (equipment) status = 'filled by equipment';
     if (!used) status = 'not used by any skeleton';
     const row: PartRow = { name: part.name, expectedPath: path, expectedFile: base, image, used, status };
+    if (equipment) row.equipment = true;
     if (held) row.path = held.path;
     if (held?.state === 'loaded' && held.warning) row.warning = held.warning;
     rows.push(row);

@@ -16,7 +16,7 @@ export const BACKDROP = {
   headroomDark: [38, 37, 54] as Rgb,
 };
 
-/** Onion-skin tints: earlier frames warm, later frames cool. */
+/** Onion-skin tints: earlier frames warm (filled), later frames cool (outlined). */
 export const GHOST_TINT = { before: [255, 110, 90] as Rgb, after: [80, 170, 255] as Rgb };
 
 export interface BackdropOptions {
@@ -55,6 +55,46 @@ export function makeBackdrop(width: number, height: number, options: BackdropOpt
 /** The engine adds 16 rows above and 16 columns each side of SIZE (frame = (w+32) × (h+16)). */
 export function isHeadroom(col: number, row: number, frameWidth: number): boolean {
   return row < 16 || col < 16 || col >= frameWidth - 16;
+}
+
+/**
+ * An outline ghost: the frame's silhouette edge (opaque pixels beside a clear one) in the flat
+ * tint, at up to twice the opacity. Drawn over filled ghosts, a next frame identical to the
+ * previous one still reads as its own colour instead of blending both tints to grey.
+ */
+export function outlineGhost(frame: RgbaImage, tint: Rgb, opacity: number): RgbaImage {
+  const w = frame.width, h = frame.height;
+  const out = blankImage(w, h);
+  const s = frame.data, d = out.data;
+  const alpha = Math.round(255 * Math.min(1, Math.max(0, opacity * 2)));
+  const clear = (c: number, r: number) => c < 0 || r < 0 || c >= w || r >= h || s[(r * w + c) * 4 + 3] === 0;
+  for (let r = 0; r < h; r++) {
+    for (let c = 0; c < w; c++) {
+      const i = (r * w + c) * 4;
+      if (s[i + 3] === 0 || !(clear(c - 1, r) || clear(c + 1, r) || clear(c, r - 1) || clear(c, r + 1))) continue;
+      d[i] = tint[0];
+      d[i + 1] = tint[1];
+      d[i + 2] = tint[2];
+      d[i + 3] = alpha;
+    }
+  }
+  return out;
+}
+
+/** A filled ghost: the frame's silhouette in the flat tint, alpha scaled by opacity (0–1). */
+export function silhouette(frame: RgbaImage, tint: Rgb, opacity: number): RgbaImage {
+  const out = blankImage(frame.width, frame.height);
+  const s = frame.data, d = out.data;
+  const k = Math.min(1, Math.max(0, opacity));
+  for (let i = 0; i < s.length; i += 4) {
+    const a = s[i + 3]!;
+    if (a === 0) continue;
+    d[i] = tint[0];
+    d[i + 1] = tint[1];
+    d[i + 2] = tint[2];
+    d[i + 3] = Math.round(a * k);
+  }
+  return out;
 }
 
 /** A ghost of a frame: colours pulled toward a tint, alpha scaled by opacity (0–1). */

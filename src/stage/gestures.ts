@@ -1,5 +1,6 @@
 // Panning as a small state machine: middle-drag, or Space held + drag. A Space press with no drag
 // is a tap (play/pause). Escape during a drag asks to restore the camera it started from.
+import { clampLevel, panBy, zoomAt, type Camera, type Viewport } from './camera.ts';
 import type { DevicePoint } from './coords.ts';
 
 export type PanState =
@@ -54,4 +55,17 @@ export function panStep(state: PanState, e: PanEvent): PanStep {
       if (state.kind !== 'panning') return { state };
       return { state: state.space ? { kind: 'spaceHeld', panned: true } : IDLE, restore: true };
   }
+}
+
+/**
+ * Two fingers on the stage: the camera the pinch began with, zoomed by how far the fingers spread
+ * (about where they began) and panned as far as their midpoint moved.
+ */
+export function pinchCamera(start: Camera, from: readonly [DevicePoint, DevicePoint], to: readonly [DevicePoint, DevicePoint], viewport: Viewport): Camera {
+  const dist = (p: readonly [DevicePoint, DevicePoint]) => Math.hypot(p[1].x - p[0].x, p[1].y - p[0].y);
+  const mid = (p: readonly [DevicePoint, DevicePoint]) => ({ x: (p[0].x + p[1].x) / 2, y: (p[0].y + p[1].y) / 2 }) as DevicePoint;
+  const d0 = dist(from), d1 = dist(to);
+  const level = d0 > 0 ? clampLevel(start.level * (d1 / d0)) : start.level;
+  const m0 = mid(from), m1 = mid(to);
+  return panBy(zoomAt(start, level, m0, viewport), m1.x - m0.x, m1.y - m0.y);
 }

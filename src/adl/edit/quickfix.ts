@@ -6,6 +6,7 @@ import { normalizeChanges, type TextChange } from './changes.ts';
 import { bodypartsFixes, type ImageSizes, type QuickFix } from './bodyparts.ts';
 import { anchorInsideFix } from './anchor-fix.ts';
 import { pieceLayout } from './entry.ts';
+import { nameFixes } from './fix-names.ts';
 import { frameStyle, insertFrameLines } from './frames.ts';
 import { newAnimation } from './animations.ts';
 
@@ -149,6 +150,7 @@ export function quickFixes(doc: AdlDocument, d: Diagnostic, options: QuickFixOpt
     fixes = d.subject === 'BODYPARTS' ? bodypartsFixes(doc, options.imageSizes) : [];
   } else if (PLAYER_CODES.has(d.code)) fixes = playerAnimationFix(doc, d);
   else if (d.code === 'anchor-outside-image') fixes = anchorInsideFix(doc, d, options.partSizes);
-  else fixes = pieceFix(doc, d);
+  // Name and separator slips first (fix-names.ts), then the piece fixes (the extra text's removal).
+  else fixes = [...nameFixes(doc, d), ...pieceFix(doc, d)];
   return fixes.map((f) => ({ title: f.title, changes: normalizeChanges(f.changes) })).filter((f) => f.changes.length > 0);
 }

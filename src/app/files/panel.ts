@@ -41,7 +41,7 @@ interface RowEls {
   image: RgbaImage | undefined | null;
 }
 
-const statusClass = (row: PartRow): string => (!row.used ? 'unused' : row.image);
+const statusClass = (row: PartRow): string => (!row.used ? 'unused' : row.equipment ? 'equipment' : row.image);
 
 export function mountPanels(ctx: FilesContext, parent: HTMLElement): { update(studio: Studio): void } {
   // Focusable, so the list scrolls from the keyboard too.
