@@ -41,20 +41,24 @@ test('after one visit the app loads offline, with the demo character', async ({ 
   await context.setOffline(false);
 });
 
-test('another page of the site opened while online never becomes the offline app', async ({ page, context, expectConsole }) => {
-  // The JSON page asks for /favicon.ico, which the site does not have.
-  expectConsole(/status of 404/);
-  await openStudio(page);
-  await page.waitForFunction(() => navigator.serviceWorker.controller !== null);
-  // Any other page of the same origin, opened through the service worker while online.
-  const json = await page.goto('./demo/demo.json');
-  expect(json?.headers()['content-type']).toContain('json');
+test.describe(() => {
+  // The JSON page may ask for /favicon.ico, which the site does not have (404 online, failed once
+  // offline). Anything the app itself failed to load would leave it undrawn, failing the test.
+  test.use({ allowConsole: [/status of 404|net::ERR_FAILED/] });
 
-  await context.setOffline(true);
-  await page.goto('./');
-  // The app's own shell comes back, not the last page that was opened.
-  await page.waitForFunction(drawn);
-  await expect(page).toHaveTitle(/ADL Studio$/);
-  await expect(page.getByRole('region', { name: 'ADL source' }).locator('.cm-line').first()).toContainText('Kit');
-  await context.setOffline(false);
+  test('another page of the site opened while online never becomes the offline app', async ({ page, context }) => {
+    await openStudio(page);
+    await page.waitForFunction(() => navigator.serviceWorker.controller !== null);
+    // Any other page of the same origin, opened through the service worker while online.
+    const json = await page.goto('./demo/demo.json');
+    expect(json?.headers()['content-type']).toContain('json');
+
+    await context.setOffline(true);
+    await page.goto('./');
+    // The app's own shell comes back, not the last page that was opened.
+    await page.waitForFunction(drawn);
+    await expect(page).toHaveTitle(/ADL Studio$/);
+    await expect(page.getByRole('region', { name: 'ADL source' }).locator('.cm-line').first()).toContainText('Kit');
+    await context.setOffline(false);
+  });
 });
