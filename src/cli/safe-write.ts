@@ -23,7 +23,7 @@ async function identity(path: string): Promise<{ real: string; dev: number; ino:
 
 /**
  * Why out must not be written, or null when it may: it is a symbolic link, a folder or other
- * non-regular file, a read-only file, in a folder that does not exist, or the same file (by real
+ * non-regular file, a read-only file, or the same file (by real
  * path, or by device and inode for a hard link) as one of the inputs.
  */
 export async function outputProblem(out: string, inputs: readonly InputFile[]): Promise<string | null> {
@@ -36,8 +36,8 @@ export async function outputProblem(out: string, inputs: readonly InputFile[]): 
     if (!writable) return 'it is read-only; adl does not replace a read-only file (make it writable, or choose another name)';
   }
   const dir = dirname(resolve(out));
-  const dirInfo = await stat(dir).catch(() => null);
-  if (!dirInfo?.isDirectory()) return `the folder ${dirname(out)} does not exist`;
+  // In a folder that does not exist nothing is read; the write itself then says so.
+  if (!(await stat(dir).catch(() => null))?.isDirectory()) return null;
   const target = info ? await identity(out) : { real: join(await realpath(dir), basename(out)), dev: -1, ino: -1 };
   for (const input of inputs) {
     const id = await identity(input.path);
@@ -57,6 +57,7 @@ function writeFailure(e: NodeJS.ErrnoException, out: string, tmp: string): strin
     case 'EROFS': return 'the file system is read-only';
     case 'EDQUOT': return 'the disk quota is used up';
     case 'EISDIR': return 'it is a folder';
+    case 'ENOENT': case 'ENOTDIR': return `the folder ${dirname(out)} does not exist`;
     default: return e.message.split(tmp).join(out);
   }
 }
