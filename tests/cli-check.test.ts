@@ -22,11 +22,13 @@ function adl(...args: string[]) {
   return { status: r.status, stdout: r.stdout, stderr: r.stderr };
 }
 
-const good = file('good.properties', VALID);
-const warned = file('warned.properties', variant({ 2: 'CONFIG=SIZE 48,56;ORIGINX 29.5' }));
+// A player character needs ANIM_RUN (ADL-ENGINE.md §8): without it `check` reports an error.
+const RUN = ['ANIM_RUN=DELAY 0.1;ROW 2;SKELETON SKELETON_STAND', 'ANIM_RUN_1='];
+const good = file('good.properties', variant({}, ...RUN));
+const warned = file('warned.properties', variant({ 2: 'CONFIG=SIZE 48,56;ORIGINX 29.5' }, ...RUN));
 // Line 4, column 28: the "10" of TORSO 10 (a position without y).
-const bad = file('bad.properties', variant({ 3: 'BODYPARTS=HEAD 11,11;TORSO 10' }));
-const crlf = file('crlf.properties', variant({ 3: 'BODYPARTS=HEAD 11,11;TORSO 10' }).replace(/\n/g, '\r\n'));
+const bad = file('bad.properties', variant({ 3: 'BODYPARTS=HEAD 11,11;TORSO 10' }, ...RUN));
+const crlf = file('crlf.properties', variant({ 3: 'BODYPARTS=HEAD 11,11;TORSO 10' }, ...RUN).replace(/\n/g, '\r\n'));
 const escape = file('escape.properties', VALID + 'NOTE=\\u12\n');
 const refused = file('refused.properties', character('refused.properties'));
 
@@ -99,11 +101,11 @@ describe('adl inspect --json', () => {
     expect(report.file).toBe(good);
     expect(report.properties).toMatchObject({ SPRITESHEET: 'mods/basegame/sprites/t/t_', ANIM_IDLE_1: '', ANIM_IDLE_2: 'HEAD 0,-1' });
     expect(report.model).toEqual({
-      frameWidth: 80, frameHeight: 72, originX: 29, rows: 1, cols: 2,
+      frameWidth: 80, frameHeight: 72, originX: 29, rows: 2, cols: 2,
       bodyparts: { HEAD: [11, 11], TORSO: [10, 4] },
       files: { HEAD: 'mods/basegame/sprites/t/t_head.tga', TORSO: 'mods/basegame/sprites/t/t_torso.tga' },
       skeletons: { SKELETON_STAND: [['HEAD', 0, 32], ['TORSO', 0, 22]] },
-      animations: { ANIM_IDLE: { delay: 2, row: 1, frames: 2, skeleton: 'SKELETON_STAND' } },
+      animations: { ANIM_IDLE: { delay: 2, row: 1, frames: 2, skeleton: 'SKELETON_STAND' }, ANIM_RUN: { delay: expect.closeTo(0.1, 6), row: 2, frames: 1, skeleton: 'SKELETON_STAND' } },
     });
     expect(report.diagnostics).toEqual([]);
   });
