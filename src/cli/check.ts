@@ -5,7 +5,10 @@ import {
   type AdlDocument, type AdlModel, type PositionedDiagnostic,
 } from '../adl/index.ts';
 import { loadPortraitImages } from './fsassets.ts';
+import { parseCommandArgs, UsageError, type OptionTable } from './args.ts';
 import { readAdlFile, type CliIo } from './io.ts';
+import { diagnosticLine } from './output.ts';
+import { displayName } from './read.ts';
 import { findSiblings } from './siblings.ts';
 
 interface FileReport {
@@ -24,31 +27,13 @@ async function readAll(files: string[], io: CliIo): Promise<FileReport[] | null>
     try {
       text = await readAdlFile(file);
     } catch (e) {
-      io.stderr(`adl: cannot read ${file}: ${(e as Error).message}\n`);
+      io.stderr(`adl: cannot read ${displayName(file)}: ${(e as Error).message}\n`);
       return null;
     }
     const doc = loadAdl(text);
-    reports.push({ file, doc, diagnostics: positionDiagnostics(text, doc.diagnostics), error: doc.refused });
+    reports.push({ file: displayName(file), doc, diagnostics: positionDiagnostics(text, doc.diagnostics), error: doc.refused });
   }
   return reports;
-}
-
-/** The value after `--assets` (or `--assets=DIR`), and the arguments without it; a string is a usage problem. */
-function takeAssets(args: string[]): { assets: string | null; rest: string[] } | string {
-  const rest: string[] = [];
-  let assets: string | null = null;
-  for (let i = 0; i < args.length; i++) {
-    const a = args[i]!;
-    if (a !== '--assets' && !a.startsWith('--assets=')) {
-      rest.push(a);
-      continue;
-    }
-    if (assets !== null) return '--assets is given twice';
-    const value = a === '--assets' ? args[++i] : a.slice('--assets='.length);
-    if (value === undefined || value === '') return '--assets needs a folder';
-    assets = value;
-  }
-  return { assets, rest };
 }
 
 /** Reads a sibling found beside a given file; null when it cannot be read (it was not asked for). */
@@ -97,36 +82,86 @@ async function addGameChecks(reports: FileReport[], assets: string | null): Prom
   reports.push(...extra);
 }
 
+export const CHECK_USAGE = 'usage: adl check [--json] [--assets DIR] FILE...\n';
+export const INSPECT_USAGE = 'usage: adl inspect --json FILE...\n';
+
+const CHECK_HELP = `${CHECK_USAGE}
+Reports what the game would refuse (errors) or find surprising (warnings, infos), one line each:
+FILE:LINE:COL: severity: message [code]. A FILE of - reads standard input.
+
+  --json         one JSON object per file instead: { file, diagnostics }
+  --assets DIR   the game's assets folder, to check what needs the images (the portrait)
+
+exit status: 0 no file has an error, 1 a file has one, 2 bad usage or unreadable files
+`;
+
+const INSPECT_HELP = `${INSPECT_USAGE}
+Prints, per file, the properties as the game's loader reads them, the model built from them and
+the diagnostics, as JSON. A FILE of - reads standard input.
+
+exit status: 0 no file has an error, 1 a file has one, 2 bad usage or unreadable files
+`;
+
+/** adl check's options: one line each. */
+export const CHECK_OPTIONS: OptionTable = {
+  help: { type: 'boolean', short: 'h' },
+  json: { type: 'boolean' },
+  assets: { type: 'string' },
+};
+
+/** adl inspect's options. */
+export const INSPECT_OPTIONS: OptionTable = {
+  help: { type: 'boolean', short: 'h' },
+  json: { type: 'boolean' },
+};
+
+const HELP = { check: CHECK_HELP, inspect: INSPECT_HELP };
+const USAGE = { check: CHECK_USAGE, inspect: INSPECT_USAGE };
+
+/** The parsed arguments, or the exit status after printing help (0) or a usage error (2). */
+function commandArgs(command: 'check' | 'inspect', args: string[], options: OptionTable, io: CliIo) {
+  try {
+    const parsed = parseCommandArgs(args, options);
+    if (parsed.values.help) {
+      io.stdout(HELP[command]);
+      return 0;
+    }
+    if (command === 'inspect' && !parsed.values.json) throw new UsageError('inspect prints JSON only: give --json');
+    if (parsed.positionals.length === 0) throw new UsageError('no ADL file given');
+    if (parsed.positionals.filter((f) => f === '-').length > 1) throw new UsageError('standard input (-) can be read once only');
+    return parsed;
+  } catch (e) {
+    if (!(e instanceof UsageError)) throw e;
+    io.stderr(`adl ${command}: ${e.message}\n${USAGE[command]}`);
+    return 2;
+  }
+}
+
 /**
  * `adl check [--json] [--assets DIR] FILE...`: 0 when no file has an error, 1 when any has, 2
  * for usage or I/O. Errors include what loads but crashes the game (ADL-ENGINE.md §8).
  */
 export async function runCheck(args: string[], io: CliIo): Promise<number> {
-  const taken = takeAssets(args);
-  const usage = 'usage: adl check [--json] [--assets DIR] FILE...\n';
-  if (typeof taken === 'string') {
-    io.stderr(`adl check: ${taken}\n${usage}`);
-    return 2;
-  }
-  const json = taken.rest.includes('--json');
-  const files = taken.rest.filter((a) => a !== '--json');
-  const bad = files.find((f) => f.startsWith('-') && f !== '-');
-  if (files.length === 0 || bad) {
-    io.stderr(bad ? `adl check: unknown option ${bad}\n` : usage);
-    return 2;
-  }
-  if (taken.assets !== null && !(await stat(taken.assets).catch(() => null))?.isDirectory()) {
-    io.stderr(`adl check: --assets ${taken.assets}: no such folder\n`);
-    return 2;
+  const parsed = commandArgs('check', args, CHECK_OPTIONS, io);
+  if (typeof parsed === 'number') return parsed;
+  const { values, positionals: files } = parsed;
+  const json = values.json === true;
+  const assets = typeof values.assets === 'string' ? values.assets : null;
+  if (assets !== null) {
+    const info = await stat(assets).catch(() => null);
+    if (!info?.isDirectory()) {
+      io.stderr(info ? `adl check: --assets ${assets} is a file; --assets names the game's assets folder\n` : `adl check: the assets folder ${assets} does not exist\n`);
+      return 2;
+    }
   }
   const reports = await readAll(files, io);
   if (!reports) return 2;
-  await addGameChecks(reports, taken.assets);
+  await addGameChecks(reports, assets);
   if (json) {
     io.stdout(JSON.stringify(reports.map((r) => ({ file: r.file, ...(r.besideOf ? { besideOf: r.besideOf } : {}), diagnostics: r.diagnostics })), null, 2) + '\n');
   } else {
     for (const r of reports) {
-      for (const d of r.diagnostics) io.stdout(`${r.file}:${d.line}:${d.column}: ${d.severity}: ${d.message} [${d.code}]\n`);
+      for (const d of r.diagnostics) io.stdout(diagnosticLine(r.file, d));
     }
   }
   return reports.some((r) => r.error) ? 1 : 0;
@@ -134,12 +169,9 @@ export async function runCheck(args: string[], io: CliIo): Promise<number> {
 
 /** `adl inspect --json FILE...`: the properties layer, the model and the diagnostics per file. */
 export async function runInspect(args: string[], io: CliIo): Promise<number> {
-  const files = args.filter((a) => a !== '--json');
-  const bad = files.find((f) => f.startsWith('-'));
-  if (!args.includes('--json') || files.length === 0 || bad) {
-    io.stderr(bad ? `adl inspect: unknown option ${bad}\n` : 'usage: adl inspect --json FILE...\n');
-    return 2;
-  }
+  const parsed = commandArgs('inspect', args, INSPECT_OPTIONS, io);
+  if (typeof parsed === 'number') return parsed;
+  const files = parsed.positionals;
   const reports = await readAll(files, io);
   if (!reports) return 2;
   const out = reports.map((r) => ({

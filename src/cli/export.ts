@@ -1,12 +1,12 @@
 // `adl export`: the sheet, one frame or a rest pose, composed exactly as the game builds it.
-import { rename, rm, stat, writeFile } from 'node:fs/promises';
-import { basename, dirname, join } from 'node:path';
-import { partImageDiagnostics } from '../adl/assets.ts';
+import { stat } from 'node:fs/promises';
+import { join } from 'node:path';
+import { baseName, partImageDiagnostics } from '../adl/assets.ts';
 import { encodePng, encodeTga } from '../adl/codecs/index.ts';
 import { composeFrame } from '../adl/compose.ts';
 import { sortDiagnostics, type Diagnostic } from '../adl/diagnostics.ts';
 import { gameDiagnostics } from '../adl/game.ts';
-import { buildPortrait, portraitFile } from '../adl/portrait.ts';
+import { buildPortrait, PORTRAIT_PARTS, portraitFile } from '../adl/portrait.ts';
 import type { RgbaImage } from '../adl/image.ts';
 import { positionDiagnostics } from '../adl/inspect.ts';
 import type { View } from '../adl/layout.ts';
@@ -14,7 +14,10 @@ import { loadAdl } from '../adl/load.ts';
 import type { AdlModel } from '../adl/model.ts';
 import { composeSheet, sheetProblem } from '../adl/sheet.ts';
 import { findAssetsDir, loadPartImages, loadPortraitImages } from './fsassets.ts';
+import { parseCommandArgs, UsageError, type OptionTable } from './args.ts';
 import { readAdlFile, type CliIo } from './io.ts';
+import { summarisedLines } from './output.ts';
+import { outputProblem, writeAtomically, WriteError, type InputFile } from './safe-write.ts';
 
 export const EXPORT_USAGE =
   'usage: adl export FILE -o OUT.tga|OUT.png [--assets DIR] [--anim NAME --frame N | --skeleton NAME | --portrait]\n';
@@ -46,45 +49,31 @@ interface ExportArgs {
   portrait: boolean;
 }
 
-class UsageError extends Error {}
-
-const VALUE_OPTIONS = new Set(['-o', '--out', '--assets', '--anim', '--frame', '--skeleton']);
+/** adl export's options: one line each. */
+export const EXPORT_OPTIONS: OptionTable = {
+  help: { type: 'boolean', short: 'h' },
+  out: { type: 'string', short: 'o' },
+  assets: { type: 'string' },
+  anim: { type: 'string' },
+  frame: { type: 'string' },
+  skeleton: { type: 'string' },
+  portrait: { type: 'boolean' },
+};
 
 function parseArgs(args: string[]): ExportArgs | 'help' {
-  const values = new Map<string, string>();
-  const files: string[] = [];
-  let portrait = false;
-  for (let i = 0; i < args.length; i++) {
-    const arg = args[i]!;
-    if (arg === '-h' || arg === '--help') return 'help';
-    if (arg === '--portrait') {
-      portrait = true;
-      continue;
-    }
-    if (arg === '--') {
-      files.push(...args.slice(i + 1));
-      break;
-    }
-    const eq = arg.startsWith('--') ? arg.indexOf('=') : -1;
-    const name = eq > 0 ? arg.slice(0, eq) : arg;
-    if (VALUE_OPTIONS.has(name)) {
-      const value = eq > 0 ? arg.slice(eq + 1) : args[++i];
-      if (value === undefined || value === '') throw new UsageError(`${name} needs a value`);
-      const key = name === '--out' ? '-o' : name;
-      if (values.has(key)) throw new UsageError(`${name} is given twice`);
-      values.set(key, value);
-    } else if (arg.startsWith('-') && arg !== '-') {
-      throw new UsageError(`unknown option ${arg}`);
-    } else files.push(arg);
-  }
+  const { values: v, positionals: files } = parseCommandArgs(args, EXPORT_OPTIONS);
+  if (v.help) return 'help';
+  const str = (name: string): string | null => (typeof v[name] === 'string' ? v[name] : null);
+  const portrait = v.portrait === true;
   if (files.length !== 1) throw new UsageError(files.length === 0 ? 'no ADL file given' : `one ADL file at a time, not ${files.length}`);
-  const out = values.get('-o');
+  if (files[0] === '-') throw new UsageError('export reads an ADL file, not standard input (its images are found from where it is)');
+  const out = str('out');
   if (!out) throw new UsageError('no output file given (-o OUT.tga or -o OUT.png)');
   const ext = /\.(tga|png)$/i.exec(out)?.[1]?.toLowerCase();
   if (ext !== 'tga' && ext !== 'png') throw new UsageError(`the output file must end in .tga or .png: ${out}`);
-  const anim = values.get('--anim') ?? null;
-  const frameText = values.get('--frame') ?? null;
-  const skeleton = values.get('--skeleton') ?? null;
+  const anim = str('anim');
+  const frameText = str('frame');
+  const skeleton = str('skeleton');
   if ((anim === null) !== (frameText === null)) throw new UsageError('--anim and --frame go together');
   if (skeleton !== null && anim !== null) throw new UsageError('--skeleton cannot be combined with --anim/--frame');
   if (portrait && (anim !== null || skeleton !== null)) throw new UsageError('--portrait cannot be combined with --anim/--frame or --skeleton');
@@ -93,14 +82,12 @@ function parseArgs(args: string[]): ExportArgs | 'help' {
     if (!/^[0-9]{1,9}$/.test(frameText)) throw new UsageError(`--frame needs a whole number from 1, not ${frameText}`);
     frame = Number(frameText);
   }
-  return { file: files[0]!, out, format: ext, assets: values.get('--assets') ?? null, anim, frame, skeleton, portrait };
+  return { file: files[0]!, out, format: ext, assets: str('assets'), anim, frame, skeleton, portrait };
 }
 
-/** Prints diagnostics as FILE:LINE:COL: severity: message [code], one line each. */
+/** Prints diagnostics as FILE:LINE:COL: severity: message [code], many of one code summed up. */
 function report(io: CliIo, file: string, text: string, list: Diagnostic[]): void {
-  for (const d of positionDiagnostics(text, list)) {
-    io.stderr(`${file}:${d.line}:${d.column}: ${d.severity}: ${d.message} [${d.code}]\n`);
-  }
+  io.stderr(summarisedLines(file, positionDiagnostics(text, list)));
 }
 
 /** The view --anim/--frame or --skeleton ask for, or a usage message. */
@@ -118,18 +105,6 @@ function pickView(model: AdlModel, a: ExportArgs): View | null | string {
     return { kind: 'skeleton', skeleton: name };
   }
   return null;
-}
-
-/** Writes via a temporary file beside OUT, so a failed write leaves no half-written picture. */
-async function writeAtomically(out: string, bytes: Uint8Array): Promise<void> {
-  const tmp = join(dirname(out), `.${basename(out)}.${process.pid}.tmp`);
-  try {
-    await writeFile(tmp, bytes);
-    await rename(tmp, out);
-  } catch (e) {
-    await rm(tmp, { force: true }).catch(() => undefined);
-    throw e;
-  }
 }
 
 /**
@@ -179,15 +154,30 @@ export async function runExport(args: string[], io: CliIo): Promise<number> {
   if (assets !== null) {
     const info = await stat(assets).catch(() => null);
     if (!info?.isDirectory()) {
-      io.stderr(`adl export: the assets folder ${assets} does not exist\n`);
+      io.stderr(info ? `adl export: --assets ${assets} is a file; --assets names the game's assets folder\n` : `adl export: the assets folder ${assets} does not exist\n`);
       return 2;
     }
   } else assets = await findAssetsDir(a.file, model);
 
-  const { images, statuses } = await loadPartImages(model, assets);
+  const { images, statuses, overBudget } = await loadPartImages(model, assets);
+  if (overBudget) {
+    io.stderr(`adl export: ${overBudget}; nothing written\n`);
+    return 2;
+  }
   const named = await loadPortraitImages(model, assets);
   // What loads but crashes the game is said, and the picture still written: the game builds it too.
   report(io, a.file, text, sortDiagnostics([...partImageDiagnostics(model, statuses), ...gameDiagnostics(model, { fileName: a.file, images: (n) => named.get(n) })]));
+  const inputs: InputFile[] = [{ path: a.file, role: 'the ADL file' }];
+  for (const st of statuses) if (st.status !== 'missing') inputs.push({ path: st.path, role: `the image of part ${st.name}` });
+  for (const name of PORTRAIT_PARTS) {
+    const rel = portraitFile(model, name);
+    if (rel !== null) for (const p of new Set([rel, baseName(rel)])) inputs.push({ path: join(assets, p), role: `the ${name} image` });
+  }
+  const refused = await outputProblem(a.out, inputs);
+  if (refused) {
+    io.stderr(`adl export: will not write ${a.out}: ${refused}; nothing written\n`);
+    return 2;
+  }
   let picture: RgbaImage | null;
   if (a.portrait) {
     const p = buildPortrait(model, (n) => named.get(n));
@@ -205,7 +195,8 @@ export async function runExport(args: string[], io: CliIo): Promise<number> {
   try {
     await writeAtomically(a.out, bytes);
   } catch (e) {
-    io.stderr(`adl export: cannot write ${a.out}: ${(e as Error).message}\n`);
+    if (!(e instanceof WriteError)) throw e;
+    io.stderr(`adl export: cannot write ${a.out}: ${e.message}\n`);
     return 2;
   }
   const what = a.portrait ? 'portrait' : view === null ? 'sheet' : view.kind === 'animation' ? `${view.animation} frame ${view.frame}` : `${view.skeleton} rest pose`;

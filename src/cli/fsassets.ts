@@ -1,20 +1,28 @@
 // Finding and decoding a character's part images on disk, for the CLI.
-import { readFile, stat } from 'node:fs/promises';
-import { dirname, join, resolve } from 'node:path';
+import { readdir, stat } from 'node:fs/promises';
+import { basename, dirname, join, resolve } from 'node:path';
 import { baseName, partImageRefs, spritesheetFolder, type PartImageStatus } from '../adl/assets.ts';
 import { decodeImage } from '../adl/codecs/index.ts';
 import type { RgbaImage } from '../adl/image.ts';
 import type { AdlModel } from '../adl/model.ts';
+import { formatBytes, MAX_IMAGE_BYTES } from '../adl/read-bytes.ts';
+import { ReadError, readRegularFile } from './read.ts';
 import { PORTRAIT_PARTS, portraitFile, type PortraitPart } from '../adl/portrait.ts';
 
-/** Larger files are not body-part images; refusing them keeps a stray video from filling memory. */
-export const MAX_PART_FILE_BYTES = 64 * 1024 * 1024;
+/**
+ * The decoded part images of one export together take at most this much memory (a real
+ * character's take well under 1 MiB; this is eight images at the decoder's 16 Mi pixel cap).
+ * Past it the export is refused with this figure, before the image that would pass it is decoded.
+ */
+export const MAX_DECODED_IMAGE_BYTES = 512 * 1024 * 1024;
 
 export interface LoadedParts {
   /** Decoded images by BODYPARTS name, for composeSheet / composeFrame. */
   images: Map<string, RgbaImage>;
   /** One entry per BODYPARTS part, in BODYPARTS order. */
   statuses: PartImageStatus[];
+  /** Set when the images would pass MAX_DECODED_IMAGE_BYTES: why nothing can be built. */
+  overBudget?: string;
 }
 
 async function isDirectory(path: string): Promise<boolean> {
@@ -41,22 +49,54 @@ export async function findAssetsDir(adlFile: string, model: AdlModel): Promise<s
 
 type ReadResult = { kind: 'absent' } | { kind: 'read'; bytes: Uint8Array } | { kind: 'error'; error: string };
 
-/** Reads a regular file of sane size; anything else is absent or an error, never a throw. */
+/** Reads a regular file of at most MAX_IMAGE_BYTES; anything else is absent or an error, never a throw. */
 async function readPartFile(path: string): Promise<ReadResult> {
   try {
-    // stat before open: opening a FIFO would wait for a writer forever.
-    const info = await stat(path);
-    if (info.isDirectory()) return { kind: 'error', error: 'it is a folder, not an image file' };
-    if (!info.isFile()) return { kind: 'error', error: 'it is not a regular file' };
-    if (info.size > MAX_PART_FILE_BYTES) {
-      return { kind: 'error', error: `the file is ${info.size} bytes, more than the ${MAX_PART_FILE_BYTES} a body-part image may have` };
-    }
-    return { kind: 'read', bytes: new Uint8Array(await readFile(path)) };
+    return { kind: 'read', bytes: await readRegularFile(path, MAX_IMAGE_BYTES, 'an image') };
   } catch (e) {
-    const code = (e as NodeJS.ErrnoException).code;
-    if (code === 'ENOENT' || code === 'ENOTDIR') return { kind: 'absent' };
-    return { kind: 'error', error: code === 'EACCES' ? 'permission denied' : (e as Error).message };
+    if (!(e instanceof ReadError)) throw e;
+    if (e.code === 'ENOENT' || e.code === 'ENOTDIR') return { kind: 'absent' };
+    return { kind: 'error', error: e.message };
   }
+}
+
+/**
+ * Which names each folder holds, listed once per folder: a file its folder does not list is
+ * absent without a look-up of its own (200,000 missing parts cost one listing, not 400,000
+ * look-ups). Names are compared without case and Unicode form, so a file system that ignores
+ * either still gets asked; a folder that cannot be listed is asked file by file.
+ */
+class FolderIndex {
+  private readonly folders = new Map<string, Promise<Set<string> | null | 'unknown'>>();
+
+  private static key(name: string): string {
+    return name.normalize('NFC').toLowerCase();
+  }
+
+  /** False only when the file surely does not exist. */
+  async mayExist(path: string): Promise<boolean> {
+    const dir = dirname(path);
+    let listing = this.folders.get(dir);
+    if (!listing) {
+      listing = readdir(dir).then(
+        (names) => new Set(names.map(FolderIndex.key)),
+        (e: NodeJS.ErrnoException) => (e.code === 'ENOENT' || e.code === 'ENOTDIR' ? null : 'unknown' as const),
+      );
+      this.folders.set(dir, listing);
+    }
+    const names = await listing;
+    return names === 'unknown' || (names !== null && names.has(FolderIndex.key(basename(path))));
+  }
+}
+
+/** An image's width and height from its header (PNG IHDR, TGA header), or null for neither. */
+function headerSize(b: Uint8Array): { width: number; height: number } | null {
+  if (b.length >= 24 && b[0] === 0x89 && b[1] === 0x50 && b[2] === 0x4e && b[3] === 0x47) {
+    const dv = new DataView(b.buffer, b.byteOffset, b.length);
+    return { width: dv.getUint32(16), height: dv.getUint32(20) };
+  }
+  if (b.length >= 18) return { width: b[12]! | (b[13]! << 8), height: b[14]! | (b[15]! << 8) };
+  return null;
 }
 
 /**
@@ -64,41 +104,55 @@ async function readPartFile(path: string): Promise<ReadResult> {
  * when that file is absent, the file of the same name directly in assetsDir. Missing and
  * undecodable images are reported in the statuses and left out, as the game skips them.
  */
-export async function loadPartImages(model: AdlModel, assetsDir: string): Promise<LoadedParts> {
+export async function loadPartImages(model: AdlModel, assetsDir: string, budget = MAX_DECODED_IMAGE_BYTES): Promise<LoadedParts> {
   const images = new Map<string, RgbaImage>();
   const statuses: PartImageStatus[] = [];
-  // HEAD and head open the same file: read it once.
-  const cache = new Map<string, Promise<{ path: string; result: ReadResult }>>();
-  const find = async (rel: string, fallback: string) => {
-    const primary = join(assetsDir, rel);
-    const first = await readPartFile(primary);
-    if (first.kind !== 'absent' || fallback === rel) return { path: primary, result: first };
-    const second = join(assetsDir, fallback);
-    const other = await readPartFile(second);
-    return other.kind === 'absent' ? { path: primary, result: first } : { path: second, result: other };
-  };
+  const index = new FolderIndex();
+  const lookUp = async (path: string): Promise<ReadResult> => ((await index.mayExist(path)) ? readPartFile(path) : { kind: 'absent' });
+  // Each distinct file is looked up, read and decoded once (HEAD and head share it); only the
+  // decoded image is kept, not the file's bytes.
+  type Outcome = { path: string; status: 'loaded'; image: RgbaImage } | { path: string; status: 'missing' } | { path: string; status: 'unreadable'; error: string };
+  const done = new Map<string, Outcome>();
+  let decodedBytes = 0;
   for (const ref of partImageRefs(model)) {
-    let pending = cache.get(ref.path);
-    if (!pending) {
-      pending = find(ref.path, ref.fallback);
-      cache.set(ref.path, pending);
-    }
-    const { path, result } = await pending;
-    if (result.kind === 'absent') {
-      statuses.push({ name: ref.name, path, status: 'missing' });
-    } else if (result.kind === 'error') {
-      statuses.push({ name: ref.name, path, status: 'unreadable', error: result.error });
-    } else {
-      const decoded = decodeImage(result.bytes, path);
-      if (decoded.ok) {
-        images.set(ref.name, decoded.image);
-        statuses.push({ name: ref.name, path, status: 'loaded' });
-      } else {
-        statuses.push({ name: ref.name, path, status: 'unreadable', error: decoded.error });
+    let outcome = done.get(ref.path);
+    if (!outcome) {
+      const primary = join(assetsDir, ref.path);
+      let path = primary;
+      let result = await lookUp(primary);
+      if (result.kind === 'absent' && ref.fallback !== ref.path) {
+        const second = join(assetsDir, ref.fallback);
+        const other = await lookUp(second);
+        if (other.kind !== 'absent') [path, result] = [second, other];
       }
+      if (result.kind === 'absent') outcome = { path, status: 'missing' };
+      else if (result.kind === 'error') outcome = { path, status: 'unreadable', error: result.error };
+      else {
+        const size = headerSize(result.bytes);
+        const need = size ? size.width * size.height * 4 : 0;
+        if (decodedBytes + need > budget) {
+          return { images, statuses, overBudget: budgetMessage(ref.name, path, size!, decodedBytes + need, budget) };
+        }
+        const decoded = decodeImage(result.bytes, path);
+        if (decoded.ok) {
+          decodedBytes += decoded.image.data.length;
+          outcome = { path, status: 'loaded', image: decoded.image };
+        } else outcome = { path, status: 'unreadable', error: decoded.error };
+      }
+      done.set(ref.path, outcome);
     }
+    if (outcome.status === 'loaded') {
+      images.set(ref.name, outcome.image);
+      statuses.push({ name: ref.name, path: outcome.path, status: 'loaded' });
+    } else if (outcome.status === 'missing') statuses.push({ name: ref.name, path: outcome.path, status: 'missing' });
+    else statuses.push({ name: ref.name, path: outcome.path, status: 'unreadable', error: outcome.error });
   }
   return { images, statuses };
+}
+
+function budgetMessage(part: string, path: string, size: { width: number; height: number }, total: number, budget: number): string {
+  return `the part images take more memory decoded than the ${formatBytes(budget)} an export may use ` +
+    `(${formatBytes(total)} with ${part}'s ${path}, ${size.width} × ${size.height})`;
 }
 
 /**
