@@ -1,14 +1,6 @@
-import { defineConfig } from '@playwright/test';
-import { existsSync } from 'node:fs';
+import { defineConfig, type Project } from '@playwright/test';
 import { fileURLToPath } from 'node:url';
-
-// Debian's Chromium (or CHROMIUM_PATH); else Playwright's own browser where one is installed.
-function chromiumPath(): string | undefined {
-  const fromEnv = process.env.CHROMIUM_PATH;
-  if (fromEnv && existsSync(fromEnv)) return fromEnv;
-  if (existsSync('/usr/bin/chromium')) return '/usr/bin/chromium';
-  return undefined;
-}
+import { CHROMIUM_ARGS, chromiumPath, FIREFOX_DISPLAY, FIREFOX_RELAY, firefoxPath } from './e2e/support/browsers.ts';
 
 // E2E_PORT and E2E_DIST let several test runs (each with its own build) share one machine.
 const PORT = Number(process.env.E2E_PORT ?? 4173);
@@ -24,6 +16,24 @@ const DISPLAYS = [
   { name: 'dpr-2', grep: DISPLAY, use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 2 } },
   { name: 'small-window', grep: DISPLAY, use: { viewport: { width: 1024, height: 700 }, deviceScaleFactor: 1 } },
 ];
+
+// Firefox, where it is installed (FIREFOX_PATH or Debian's firefox-esr): the desktop set-up, over
+// WebDriver BiDi through e2e/support/firefox-relay.mjs, on an X display for WebGL (.ci/run starts
+// Xvfb on FIREFOX_DISPLAY). Tests tagged '@chromium' need a Chromium-only means: not run here.
+const FIREFOX = firefoxPath();
+const FIREFOX_PROJECTS: Project[] = FIREFOX ? [{
+  name: 'firefox',
+  grepInvert: /@chromium/,
+  use: {
+    ...DISPLAYS[0]!.use,
+    browserName: 'firefox',
+    channel: 'moz-firefox',
+    launchOptions: {
+      executablePath: FIREFOX_RELAY,
+      env: { ...process.env, FIREFOX_PATH: FIREFOX, DISPLAY: process.env.DISPLAY ?? FIREFOX_DISPLAY },
+    },
+  },
+}] : [];
 
 export default defineConfig({
   testDir: 'e2e',
@@ -46,19 +56,10 @@ export default defineConfig({
     screenshot: 'only-on-failure',
     launchOptions: {
       executablePath: chromiumPath(),
-      args: [
-        '--no-sandbox',
-        '--disable-gpu',
-        '--disable-background-networking',
-        '--disable-component-update',
-        '--disable-sync',
-        '--no-first-run',
-        '--use-angle=swiftshader',
-        '--enable-unsafe-swiftshader',
-      ],
+      args: CHROMIUM_ARGS,
     },
   },
-  projects: DISPLAYS,
+  projects: [...DISPLAYS, ...FIREFOX_PROJECTS],
   webServer: {
     command: `npx vite preview --port ${PORT} --strictPort --host 127.0.0.1 --outDir ${DIST} --bypass-lock`,
     url: `http://127.0.0.1:${PORT}/`,

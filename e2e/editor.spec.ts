@@ -94,7 +94,8 @@ test('New opens a minimal template the game loads, and undo brings the demo back
   await expect(page.locator('.load-state')).toHaveText('Game loads this file');
   expect((await hook(page, 'diagnostics')).filter((d) => d.severity === 'error')).toEqual([]);
   // The template has ANIM_RUN: a player character without it crashes the game (ADL-ENGINE.md §8).
-  await expect(page.getByLabel('Animation').locator('option')).toHaveText(['ANIM_IDLE', 'ANIM_RUN', 'Rest pose: SKELETON_STAND']);
+  // A role locator: Firefox 153's content process crashed on getByLabel(...).locator('option').
+  await expect(page.getByRole('combobox', { name: 'Animation' }).getByRole('option')).toHaveText(['ANIM_IDLE', 'ANIM_RUN', 'Rest pose: SKELETON_STAND']);
   expect(await hook(page, 'frame')).not.toBeNull();
   await editorContent(page).click();
   await page.keyboard.press('Control+z');

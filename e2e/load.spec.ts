@@ -37,8 +37,9 @@ test('opens on a running character', async ({ page }) => {
 
 test('exposes the named controls the tests and screen readers rely on', async ({ page }) => {
   await openStudio(page);
-  const options = await page.getByLabel('Animation').locator('option').allTextContents();
-  expect(options).toEqual(['ANIM_IDLE', 'ANIM_WALK', 'ANIM_RUN', 'Rest pose: SKELETON_STAND']);
+  // Role locators: in Firefox 153 reading the options through getByLabel and then another
+  // getByLabel crashed the content process.
+  await expect(page.getByRole('combobox', { name: 'Animation' }).getByRole('option')).toHaveText(['ANIM_IDLE', 'ANIM_WALK', 'ANIM_RUN', 'Rest pose: SKELETON_STAND']);
   for (const name of ['Previous frame', 'Next frame']) await expect(page.getByRole('button', { name })).toBeVisible();
   await expect(page.getByLabel('Zoom', { exact: true })).toBeVisible();
   await expect(page.getByRole('region', { name: 'Problems' })).toBeVisible();

@@ -3,6 +3,7 @@
 import { expect, type Locator, type Page } from '@playwright/test';
 import { decode } from 'fast-png';
 import type { StudioHook } from '../../src/app/hook.ts';
+import { driverNoise } from './browsers.ts';
 
 export interface Opened {
   /** Console errors, page errors and CSP violations seen so far. */
@@ -15,9 +16,11 @@ export async function openStudio(page: Page): Promise<Opened> {
   page.on('console', (m) => {
     // Chromium's software GL reports its own stalls when a screenshot reads pixels back.
     if (m.type() === 'warning' && m.text().includes('GL Driver Message')) return;
-    if (m.type() === 'error' || m.type() === 'warning') problems.push(`${m.type()}: ${m.text()}`);
+    if ((m.type() === 'error' || m.type() === 'warning') && !driverNoise(m.text())) problems.push(`${m.type()}: ${m.text()}`);
   });
-  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('pageerror', (e) => {
+    if (!driverNoise(e.message)) problems.push(`pageerror: ${e.message}`);
+  });
   // CSP violations reach the console through the shared fixture's init script (support/test.ts).
   await page.goto('./');
   await page.waitForFunction(() => (window.__adlStudio?.draws() ?? 0) > 0 && window.__adlStudio?.frame() !== null);

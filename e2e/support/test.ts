@@ -8,6 +8,7 @@
 //   test.use({ allowConsole: [/regex/] })   tolerated in every test of the file or group;
 //   expectConsole(/regex/)                  (a fixture) this test must log it, at least once.
 import { test as base, expect, type BrowserContext } from '@playwright/test';
+import { driverNoise } from './browsers.ts';
 
 export type { Browser, BrowserContext, CDPSession, Dialog, Download, Locator, Page, Worker } from '@playwright/test';
 export { expect };
@@ -26,9 +27,11 @@ interface ConsoleFixtures {
 /** Listens on a context: every page it has or opens, its workers' page errors, CSP violations. */
 async function watch(context: BrowserContext, problems: string[]): Promise<void> {
   context.on('console', (m) => {
-    if (m.type() === 'error') problems.push(`console error: ${m.text()}`);
+    if (m.type() === 'error' && !driverNoise(m.text())) problems.push(`console error: ${m.text()}`);
   });
-  context.on('weberror', (e) => problems.push(`page error: ${e.error().message}`));
+  context.on('weberror', (e) => {
+    if (!driverNoise(e.error().message)) problems.push(`page error: ${e.error().message}`);
+  });
   // The page hears its CSP violations as an event; the console then carries them like any error.
   await context.addInitScript(() => {
     document.addEventListener('securitypolicyviolation', (e) => {
