@@ -100,8 +100,17 @@ console.log(JSON.stringify({ refused: doc.refused, parts: doc.model.parts.map((p
   try { libOut = JSON.parse(lib.stdout); } catch { /* reported below */ }
   expect(lib.status === 0 && libOut?.refused === false && libOut.parts.join() === 'HEAD' && libOut.w === 40 && libOut.h === 40 && libOut.tga > 40 * 40 * 4,
     `a .mjs file imports the library and loads a character ${lib.stderr.trim()}`);
-  const types = readFileSync(join(app, 'node_modules/adl-studio/lib/types/index.d.ts'), 'utf8');
-  expect(/from '\.\/load\.js'/.test(types), 'the types are there, their imports written as .js');
+  // The types, as a TypeScript user's project (nodenext, full lib check) sees them.
+  writeFileSync(join(app, 'use.ts'), `import { loadAdl, composeSheet, encodeTga, type AdlModel } from 'adl-studio';
+const model: AdlModel = loadAdl('A=1').model;
+const sheet = composeSheet(model, new Map());
+export const bytes: number = sheet ? encodeTga(sheet).length : 0;
+// @ts-expect-error loadAdl takes the text
+loadAdl(42);
+`);
+  writeFileSync(join(app, 'tsconfig.json'), JSON.stringify({ compilerOptions: { module: 'nodenext', moduleResolution: 'nodenext', strict: true, noEmit: true, skipLibCheck: false, types: [] }, files: ['use.ts'] }));
+  const tsc = spawnSync(process.execPath, [join(root, 'node_modules/typescript/bin/tsc'), '-p', app], { cwd: app, encoding: 'utf8', timeout: 300000 });
+  expect(tsc.status === 0, `a TypeScript file type-checks against the package's .d.ts ${tsc.stdout.trim()}`);
 
   // 5. Start-up: adl check on one small file against bare Node, best of 7 each.
   const best = (args) => {
