@@ -25,6 +25,8 @@ async function controlled(page: Page): Promise<void> {
 }
 
 test('dist/ served from a static host under /some/path/ runs the demo, its worker and its service worker', async ({ page }) => {
+  // Two loads of the app and an install of its worker.
+  test.slow();
   const server = await serveStatic({ root: DIST, base: '/some/path/', headers: HEADERS });
   try {
     const elsewhere: string[] = [];
