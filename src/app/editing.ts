@@ -8,6 +8,8 @@ import { sameView } from './selection.ts';
 import { studioOf } from '../editor/state.ts';
 import type { Commands } from './commands.ts';
 import { listenForEditKeys, registerEditCommands } from './edit-commands.ts';
+import { installAnimEdits } from './anim-edit.ts';
+import { createConfirmDialog } from './confirm-dialog.ts';
 import { mountEditToolbar } from './edit-toolbar.ts';
 import { mountNotice } from './notice.ts';
 import { createRenameDialog } from './rename-dialog.ts';
@@ -32,7 +34,16 @@ export function installEditing(app: EditingApp): StageEditor {
   const notice = mountNotice(shell.stage);
   const dialog = createRenameDialog(shell.root);
   const list = registerEditCommands(commands, { ui, editor: () => editor, studio, resolved: () => stage.resolved(), notice, dialog });
-  const updateBar = mountEditToolbar(shell.editorHost, list, commands);
+  // Delay, Delete animation, copy and paste a pose (anim-edit.ts), asked first where they remove things.
+  const confirm = createConfirmDialog(shell.root);
+  const animEdits = installAnimEdits({ ui, editor: () => editor, studio, resolved: () => stage.resolved(), notice, confirm, commands, timeline: shell.timeline, stage: shell.stage });
+  commands.register(...animEdits.commands);
+  list.push(...animEdits.commands);
+  const updateEditBar = mountEditToolbar(shell.editorHost, list, commands);
+  const updateBar = () => {
+    updateEditBar();
+    animEdits.update();
+  };
   const stageEditor = new StageEditor({ ui, stage, stageElement: shell.stage, editor: () => editor, studio, notice, ...(app.hovered ? { hovered: app.hovered } : {}) });
   stage.interaction = stageEditor;
   editor.dispatch({
@@ -61,6 +72,8 @@ export function installEditing(app: EditingApp): StageEditor {
     { group: 'Stage', input: 'Escape', does: 'Cancel a drag (or clear the selection)' },
     { group: 'Stage', input: 'Arrow keys', does: 'Nudge the selected joint by 1 pixel (Shift: 10)' },
     { group: 'Stage', input: 'Alt+arrow keys', does: "Nudge the selected part's anchor" },
+    { group: 'Stage', input: 'Ctrl+C', does: "Copy the shown frame's moves (or the selected part's move)" },
+    { group: 'Stage', input: 'Ctrl+V', does: 'Paste moves into the shown frame' },
   );
   updateBar();
   return stageEditor;

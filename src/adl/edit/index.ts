@@ -4,6 +4,7 @@ export * from './changes.ts';
 export * from './drag.ts';
 export * from './frames.ts';
 export * from './animations.ts';
+export * from './animation-edit.ts';
 export * from './rename.ts';
 export * from './bodyparts.ts';
 export * from './quickfix.ts';

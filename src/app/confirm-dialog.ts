@@ -1,0 +1,48 @@
+// A modal question before an edit that removes things: the action's button or Cancel (Escape).
+// The edit itself stays one undo step; the question only keeps a stray click from making it.
+import { h } from './dom.ts';
+import './edit.css';
+
+export interface ConfirmRequest {
+  title: string;
+  message: string;
+  /** The confirming button's text, e.g. "Delete". */
+  action: string;
+  run: () => void;
+}
+
+export type Confirm = (request: ConfirmRequest) => void;
+
+export function createConfirmDialog(parent: HTMLElement): Confirm {
+  const title = h('h2', { id: 'confirm-title' });
+  const message = h('p', { class: 'confirm-message' });
+  const cancel = h('button', { type: 'button', class: 'tool', text: 'Cancel' });
+  const ok = h('button', { type: 'button', class: 'tool primary' });
+  const dialog = h('dialog', { class: 'edit-dialog', 'aria-labelledby': 'confirm-title', 'aria-describedby': 'confirm-message' },
+    title, message, h('div', { class: 'dialog-buttons' }, cancel, ok));
+  message.id = 'confirm-message';
+  parent.append(dialog);
+  let pending: ConfirmRequest | null = null;
+  let returnFocus: HTMLElement | null = null;
+  cancel.addEventListener('click', () => dialog.close());
+  ok.addEventListener('click', () => {
+    const r = pending;
+    pending = null;
+    dialog.close();
+    r?.run();
+  });
+  dialog.addEventListener('close', () => {
+    pending = null;
+    returnFocus?.focus({ preventScroll: true });
+    returnFocus = null;
+  });
+  return (request) => {
+    pending = request;
+    title.textContent = request.title;
+    message.textContent = request.message;
+    ok.textContent = request.action;
+    returnFocus = document.activeElement instanceof HTMLElement ? document.activeElement : null;
+    dialog.showModal();
+    ok.focus();
+  };
+}
