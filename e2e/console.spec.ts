@@ -2,7 +2,7 @@
 // hit a Content-Security-Policy violation. These check that it does (each `test.fail` must fail),
 // and that the app's own surfaces set no inline style the strict style-src would refuse.
 import { expect, test } from './support/test.ts';
-import { editorContent, openStudio, pause, stage } from './support/studio.ts';
+import { editorContent, hook, openStudio, pause, stage } from './support/studio.ts';
 
 test.describe('the console guard fails a test', () => {
   test.fail();
@@ -59,6 +59,8 @@ test.describe('a file-wide allowance', () => {
 // build DOM (editor with its completion, search and hover tooltips, panels, dialogs, splitters,
 // toolbar, timeline, resizes); the page's own listener and the fixture both must hear nothing.
 test('the app sets no inline style the CSP refuses, on any of its surfaces', async ({ page }) => {
+  // Many surfaces in one test: on a loaded two-core machine it takes a while.
+  test.slow();
   await page.addInitScript(() => {
     const w = window as unknown as { styleRefused: string[] };
     w.styleRefused = [];
@@ -75,6 +77,21 @@ test('the app sets no inline style the CSP refuses, on any of its surfaces', asy
   await expect(page.locator('.cm-tooltip-autocomplete')).toBeVisible();
   await page.keyboard.press('Escape');
   await page.keyboard.press('Control+z');
+  // Typing over a selection across coloured spans and lines: Chromium's own editing would write
+  // style attributes there (the violations a session saw); the editor types it itself.
+  const before = await hook(page, 'text');
+  await text.locator('.cm-line').nth(3).click();
+  await page.keyboard.press('Shift+ArrowDown');
+  await page.keyboard.press('Shift+ArrowDown');
+  await page.keyboard.type('x');
+  // Two line breaks went with the selection, and the x is in.
+  await expect.poll(async () => (await hook(page, 'text')).split('\n').length).toBe(before.split('\n').length - 2);
+  await page.keyboard.press('Control+a');
+  await page.keyboard.type('y');
+  await expect.poll(() => hook(page, 'text')).toBe('y');
+  // Undo brings the demo back (the history may have joined the two typings into one step).
+  for (let i = 0; i < 4 && (await hook(page, 'text')) !== before; i++) await page.keyboard.press('Control+z');
+  expect(await hook(page, 'text')).toBe(before);
   await page.keyboard.press('Control+f');
   await expect(page.locator('.cm-search')).toBeVisible();
   await page.keyboard.press('Escape');

@@ -16,6 +16,7 @@ import { jointHover } from './hover.ts';
 import { adlLint } from './lint.ts';
 import { studioState } from './state.ts';
 import { adlTheme } from './theme.ts';
+import { typeOverSelection } from './typeover.ts';
 
 export { dragActive } from './drag-history.ts';
 export { editorShadowRoot } from './root.ts';
@@ -71,6 +72,7 @@ export function editorExtensions(options: EditorOptions): Extension {
     adlLanguage(options),
     adlTheme,
     EditorView.contentAttributes.of({ 'aria-label': options.label ?? 'ADL text', spellcheck: 'false', autocapitalize: 'off', autocorrect: 'off', tabindex: '0' }),
+    typeOverSelection,
     EditorView.updateListener.of((u) => options.onUpdate?.(u)),
     options.tooltipParent ? tooltips({ parent: options.tooltipParent }) : [],
   ];
