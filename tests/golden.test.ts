@@ -191,7 +191,9 @@ describe('golden: the test characters with generated parts', () => {
     const rest = await exportTo(c, 'rest.tga', '--skeleton', 'skeleton_stand');
     expect(rest.code).toBe(0);
     expect(Buffer.from(rest.bytes!).equals(Buffer.from(naiveTga(naiveFrame(c.model, 'SKELETON_STAND', [], c.images))))).toBe(true);
-  });
+    // Every frame goes through the exporter and the naive composer: tall's 96 x 114 frames take
+    // a minute on a loaded two-core machine.
+  }, 180000);
 });
 
 // ---- Characters of our own ----------------------------------------------------------------------
