@@ -131,16 +131,25 @@ test('a newly deployed build is announced ("A new version is ready") and Reload 
   }
 });
 
-test('opened from file:// the page says how to serve it', async ({ page, expectConsole }) => {
-  // Browsers refuse module scripts and CORS-mode stylesheets from file://: what this test is about.
-  expectConsole(/blocked by CORS policy/);
-  expectConsole(/net::ERR_FAILED/);
+test('opened from file:// the page says how to serve it where the browser does not run it', async ({ page, browserName, expectConsole }) => {
+  if (browserName === 'chromium') {
+    // Chromium refuses module scripts and CORS-mode stylesheets from file://: what this is about.
+    expectConsole(/blocked by CORS policy/);
+    expectConsole(/net::ERR_FAILED/);
+  }
   await page.goto(pathToFileURL(`${DIST}index.html`).href);
-  const message = page.getByRole('alert');
-  await expect(message).toContainText('ADL Studio must be served over http(s)');
-  await expect(message).toContainText('npx vite preview');
-  await expect(message).toBeVisible();
-  await expect(page.getByText('Loading ADL Studio…')).toHaveCount(0);
+  const message = page.getByRole('alert').filter({ hasText: 'must be served' });
+  if (browserName === 'chromium') {
+    await expect(message).toContainText('ADL Studio must be served over http(s)');
+    await expect(message).toContainText('npx vite preview');
+    await expect(message).toBeVisible();
+    await expect(page.getByText('Loading ADL Studio…')).toHaveCount(0);
+  } else {
+    // Firefox runs modules from file://: the app starts, and nothing claims it cannot.
+    await page.waitForFunction(drawn);
+    await page.waitForLoadState('load');
+    await expect(message).toHaveCount(0);
+  }
 });
 
 test('inside a frame of another site the app does not start and links to itself; opened directly it starts', async ({ page, context }) => {

@@ -4,6 +4,8 @@ import { startApp } from './app/app.ts';
 import { framedByOtherOrigin, showFramed } from './app/framing.ts';
 import { watchForUpdates } from './app/update.ts';
 
+// For public/boot.js: the app's code runs (opened from file://, some browsers never run it).
+document.documentElement.dataset.app = 'running';
 const root = document.getElementById('app');
 if (root && framedByOtherOrigin(window)) {
   showFramed(root);
