@@ -13,14 +13,17 @@ export interface ConfirmRequest {
 
 export type Confirm = (request: ConfirmRequest) => void;
 
+let made = 0;
+
 export function createConfirmDialog(parent: HTMLElement): Confirm {
-  const title = h('h2', { id: 'confirm-title' });
+  const id = `confirm-${++made}`;
+  const title = h('h2', { id: `${id}-title` });
   const message = h('p', { class: 'confirm-message' });
   const cancel = h('button', { type: 'button', class: 'tool', text: 'Cancel' });
   const ok = h('button', { type: 'button', class: 'tool primary' });
-  const dialog = h('dialog', { class: 'edit-dialog', 'aria-labelledby': 'confirm-title', 'aria-describedby': 'confirm-message' },
+  const dialog = h('dialog', { class: 'edit-dialog', 'aria-labelledby': `${id}-title`, 'aria-describedby': `${id}-message` },
     title, message, h('div', { class: 'dialog-buttons' }, cancel, ok));
-  message.id = 'confirm-message';
+  message.id = `${id}-message`;
   parent.append(dialog);
   let pending: ConfirmRequest | null = null;
   let returnFocus: HTMLElement | null = null;

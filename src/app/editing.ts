@@ -10,6 +10,7 @@ import type { Commands } from './commands.ts';
 import { listenForEditKeys, registerEditCommands } from './edit-commands.ts';
 import { installAnimEdits } from './anim-edit.ts';
 import { createConfirmDialog } from './confirm-dialog.ts';
+import { installPartEdits } from './part-edit.ts';
 import { mountEditToolbar } from './edit-toolbar.ts';
 import { mountNotice } from './notice.ts';
 import { createRenameDialog } from './rename-dialog.ts';
@@ -38,6 +39,7 @@ export function installEditing(app: EditingApp): StageEditor {
   const confirm = createConfirmDialog(shell.root);
   const animEdits = installAnimEdits({ ui, editor: () => editor, studio, resolved: () => stage.resolved(), notice, confirm, commands, timeline: shell.timeline, stage: shell.stage });
   commands.register(...animEdits.commands);
+  installPartEdits(shell.root, { ui, editor: () => editor, studio, notice, confirm });
   list.push(...animEdits.commands);
   const updateEditBar = mountEditToolbar(shell.editorHost, list, commands);
   const updateBar = () => {

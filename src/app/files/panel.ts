@@ -41,6 +41,9 @@ interface RowEls {
   image: RgbaImage | undefined | null;
 }
 
+/** Bubbles from a part row's Delete button with the part's name as detail. */
+export const DELETE_PART_EVENT = 'adl-delete-part';
+
 const statusClass = (row: PartRow): string => (!row.used ? 'unused' : row.equipment ? 'equipment' : row.image);
 
 export function mountPanels(ctx: FilesContext, parent: HTMLElement): { update(studio: Studio): void } {
@@ -86,10 +89,13 @@ export function mountPanels(ctx: FilesContext, parent: HTMLElement): { update(st
     const file = h('span', { class: 'part-file' });
     const status = h('span', { class: 'part-status' });
     const note = h('span', { class: 'part-note', hidden: true });
+    // Deleting is the editing layer's (src/app/part-edit.ts): the row only asks for it.
+    const del = h('button', { type: 'button', class: 'tool part-delete', 'aria-label': `Delete part ${name}`, title: `Delete ${name}: its BODYPARTS entry, its joint in every skeleton and its moves in every frame`, text: 'Delete' });
+    del.addEventListener('click', () => del.dispatchEvent(new CustomEvent(DELETE_PART_EVENT, { bubbles: true, detail: name })));
     const li = h('li', { class: 'part-row', [PART_DROP_ATTR]: name, 'data-part': name },
       h('div', { class: 'thumb-box' }, thumb),
       h('div', { class: 'part-text' }, h('span', { class: 'part-name', text: name }), file, note),
-      status);
+      status, del);
     r = { li, thumb, file, status, note, image: null };
     rows.set(name, r);
     return r;
