@@ -70,6 +70,7 @@ class FakeTx {
       get: (key: IDBValidKey) => op(() => structuredClone(store.get(key))),
       delete: (key: IDBValidKey) => { writable(); return op(() => { store.delete(key); }); },
       getAllKeys: () => op(() => [...store.keys()]),
+      getAll: () => op(() => [...store.values()].map((v) => structuredClone(v))),
     };
   }
   abort(): void {
@@ -167,6 +168,14 @@ const head = Uint8Array.from([1, 2, 3, 4]);
 const torso = Uint8Array.from([5, 6, 7]);
 
 describe('openSessionStore', () => {
+  it('lists every tab\'s record by key, with its text and no images read', async () => {
+    const store = openSessionStore({ factory: asFactory(new FakeFactory()) });
+    await store.save({ ...record('A=1', [{ part: 'HEAD', name: 'h', bytes: head }]), revision: 3 }, 'tab:a');
+    await store.save(record('B=2', []), 'tab:b');
+    const listed = await store.list();
+    expect(listed.ok && listed.value.map((s) => [s.key, s.text, s.revision, s.images])).toEqual([['tab:a', 'A=1', 3, 1], ['tab:b', 'B=2', 0, 0]]);
+  });
+
   it('loads nothing from a fresh database', async () => {
     expect(await openSessionStore({ factory: asFactory(new FakeFactory()) }).load()).toEqual({ ok: true, value: null });
   });

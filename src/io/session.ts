@@ -67,6 +67,8 @@ export interface SessionRecord {
    * stores real handles; the browser asks for write permission again on the first save).
    */
   fileHandle?: unknown;
+  /** Counts the session's changes (compared with the localStorage fallback's; the higher is newer). */
+  revision?: number;
 }
 
 /** Fields the UI fills in; version and savedAt are added here. */
@@ -134,6 +136,7 @@ export function parseSessionRecord(x: unknown): ParsedSession {
   if (isObj(view.pan) && isNum(view.pan.x) && isNum(view.pan.y)) record.view.pan = { x: view.pan.x, y: view.pan.y };
   if (typeof view.playing === 'boolean') record.view.playing = view.playing;
   if (typeof view.autoFit === 'boolean') record.view.autoFit = view.autoFit;
+  if (isNum(x.revision)) record.revision = x.revision;
   if (x.lineEnding === '\n' || x.lineEnding === '\r\n' || x.lineEnding === '\r') record.lineEnding = x.lineEnding;
   if (isObj(x.fileHandle) && x.fileHandle.kind === 'file' && isStr(x.fileHandle.name)) record.fileHandle = x.fileHandle;
   if (Array.isArray(x.equipment)) record.equipment = parseImages(x.equipment, 'slot');
@@ -171,4 +174,29 @@ export function needsRestorePrompt(record: SessionRecord | null, current?: { tex
 export function startupAction(record: SessionRecord | null): 'fresh' | 'restore' | 'prompt' {
   if (!record) return 'fresh';
   return needsRestorePrompt(record) ? 'prompt' : 'restore';
+}
+
+/** What the fallback store keeps of a record: the text and what it belongs to. */
+export interface TextCopy {
+  revision: number;
+  savedAt: number;
+  fileName: string | null;
+  text: string;
+  lastSavedText: string | null;
+  lineEnding?: string;
+}
+
+/**
+ * The record with the newer of its own text and a copy kept apart (the fallback), by revision;
+ * a copy alone (IndexedDB never written) makes a record without images. `newer` says the copy won.
+ */
+export function withTextCopy(record: SessionRecord | null, copy: TextCopy | null | undefined): { record: SessionRecord | null; newer: boolean } {
+  if (!copy || (record && (record.revision ?? 0) >= copy.revision)) return { record, newer: false };
+  const base: SessionRecord = record ?? {
+    version: SESSION_VERSION, savedAt: copy.savedAt, fileName: copy.fileName, text: copy.text, images: [], history: null,
+    view: { view: null, zoom: 1, autoFit: true }, lastSavedText: copy.lastSavedText,
+  };
+  const out: SessionRecord = { ...base, savedAt: copy.savedAt, fileName: copy.fileName, text: copy.text, lastSavedText: copy.lastSavedText, revision: copy.revision };
+  if (copy.lineEnding) out.lineEnding = copy.lineEnding;
+  return { record: out, newer: record !== null || copy.text.length > 0 };
 }

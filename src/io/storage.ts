@@ -17,9 +17,23 @@ export interface SessionStore {
   save(record: SessionRecord, key?: string): Promise<StorageResult<void>>;
   /** The record under key, null if none. */
   load(key?: string): Promise<StorageResult<SessionRecord | null>>;
+  /** Every stored record's key with its text and name (no images read), for telling tabs' sessions apart. */
+  list(): Promise<StorageResult<SessionSummary[]>>;
   /** Forgets the record under key and its images. */
   clear(key?: string): Promise<StorageResult<void>>;
   close(): void;
+}
+
+/** A stored record without its images or history. */
+export interface SessionSummary {
+  key: string;
+  fileName: string | null;
+  savedAt: number;
+  text: string;
+  lastSavedText: string | null;
+  revision: number;
+  /** How many part images it holds. */
+  images: number;
 }
 
 export interface StoreOptions {
@@ -250,6 +264,34 @@ export function openSessionStore(options: StoreOptions = {}): SessionStore {
           layers: Array.isArray(r.layers) ? r.layers.map((l) => ({ ...(l as object), images: withBytes(field(l, 'images')) })) : undefined,
         });
         return parsed.ok ? { ok: true, value: parsed.record } : fail('corrupt', parsed.reason);
+      });
+    },
+
+    list() {
+      return withDb(async (db) => {
+        const out = await inTransaction(db, 'readonly', (tx, guard) => {
+          const found: SessionSummary[] = [];
+          const sessions = tx.objectStore(SESSIONS);
+          const keys = sessions.getAllKeys();
+          const values = sessions.getAll();
+          // Both come back in key order; the second request answers last.
+          values.onsuccess = guard(() => {
+            keys.result.forEach((key, i) => {
+              const v = values.result[i] as Record<string, unknown> | null;
+              if (typeof key !== 'string' || !v || typeof v.text !== 'string') return;
+              found.push({
+                key, text: v.text,
+                fileName: typeof v.fileName === 'string' ? v.fileName : null,
+                savedAt: typeof v.savedAt === 'number' ? v.savedAt : 0,
+                lastSavedText: typeof v.lastSavedText === 'string' ? v.lastSavedText : null,
+                revision: typeof v.revision === 'number' ? v.revision : 0,
+                images: list(v.images).length,
+              });
+            });
+          });
+          return () => found;
+        });
+        return { ok: true, value: out };
       });
     },
 

@@ -11,13 +11,15 @@ import { docText, studioOf } from '../../editor/state.ts';
 import { createAutosaver, flushOnHide, type Autosaver } from '../../io/autosave.ts';
 import { decodeSessionImages } from '../../io/importer.ts';
 import { EQUIPMENT_SLOTS, type EquipmentSlot } from '../../io/preview.ts';
-import { buildSessionRecord, startupAction, type SessionRecord } from '../../io/session.ts';
-import { openSessionStore, type SessionStore, type StorageError } from '../../io/storage.ts';
+import { readFallbacks, removeFallback, writeFallback, type FallbackRecord } from '../../io/fallback.ts';
+import { buildSessionRecord, hasUnsavedWork, withTextCopy, type SessionRecord } from '../../io/session.ts';
+import { openSessionStore, type SessionStore, type SessionSummary, type StorageError } from '../../io/storage.ts';
+import { claimTab, idOfKey, liveTabIds, recordKey } from '../../io/tabs.ts';
 import { clampLevel } from '../../stage/camera.ts';
 import { defaultView } from '../selection.ts';
 import { sessionEquipment, sessionLayers, type EquipmentItem, type HeldImages, type Library } from './assets.ts';
 import { UNTITLED, type DocIdentity, type FilesContext } from './context.ts';
-import { confirmReplace } from './dialogs.ts';
+import { ask, confirmReplace } from './dialogs.ts';
 import type { FileHandle } from './fsa.ts';
 
 export interface SessionWiring {
@@ -35,7 +37,14 @@ function restoredState(record: SessionRecord, extensions: Extension): EditorStat
   if (record.history) {
     try {
       const state = EditorState.fromJSON(record.history, { extensions }, { history: historyField });
-      if (docText(state.doc) === record.text) return state;
+      const had = docText(state.doc);
+      if (had === record.text) return state;
+      // Newer text from the fallback: the history's own text plus one step to it, so undo still works.
+      let from = 0, end = 0;
+      const want = record.text;
+      while (from < had.length && from < want.length && had[from] === want[from]) from++;
+      while (end < had.length - from && end < want.length - from && had[had.length - 1 - end] === want[want.length - 1 - end]) end++;
+      return state.update({ changes: { from, to: had.length - end, insert: want.slice(from, want.length - end) } }).state;
     } catch {
       // An unreadable history: the text alone is restored.
     }
@@ -68,10 +77,32 @@ function identityFrom(record: SessionRecord): DocIdentity {
   return { fileName: record.fileName, handle, lastSavedText: record.lastSavedText, lineEnding: record.lineEnding ?? '\n' };
 }
 
-/** This page load is a reload (or back/forward) of the same tab. */
-function reloaded(): boolean {
-  const nav = performance.getEntriesByType?.('navigation')[0] as PerformanceNavigationTiming | undefined;
-  return nav?.type === 'reload' || nav?.type === 'back_forward';
+/** Another tab's session as listed: its newest text (IndexedDB or fallback) and whether its tab is open. */
+interface OtherSession {
+  key: string;
+  fileName: string | null;
+  savedAt: number;
+  unsaved: boolean;
+  live: boolean;
+  /** Its newest edits are only in the fallback: autosave had failed in that tab. */
+  unsavedEdits: boolean;
+}
+
+function otherSessions(listed: SessionSummary[], fallbacks: Map<string, FallbackRecord>, own: string, live: Set<string> | null): OtherSession[] {
+  const out = new Map<string, OtherSession>();
+  const add = (key: string, s: { fileName: string | null; savedAt: number; text: string; lastSavedText: string | null }, unsavedEdits: boolean) => {
+    if (key === own || key === 'previous') return;
+    const id = idOfKey(key);
+    const unsaved = s.lastSavedText === null ? s.text.length > 0 : s.text !== s.lastSavedText;
+    out.set(key, { key, fileName: s.fileName, savedAt: s.savedAt, unsaved, live: id !== null && live !== null && live.has(id), unsavedEdits });
+  };
+  for (const s of listed) {
+    const fb = fallbacks.get(s.key);
+    if (fb && fb.revision > s.revision) add(s.key, fb, fb.autosaveFailed);
+    else add(s.key, s, false);
+  }
+  for (const [key, fb] of fallbacks) if (!out.has(key)) add(key, fb, fb.autosaveFailed);
+  return [...out.values()].sort((a, b) => b.savedAt - a.savedAt);
 }
 
 function when(t: number): string {
@@ -85,6 +116,15 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
   const { notices, host } = ctx;
   let record: SessionRecord | null = null;
   let startup: 'fresh' | 'restore' | 'prompt' = 'fresh';
+  // This tab's record key, and other tabs' sessions found at start.
+  let key = recordKey('unclaimed');
+  let others: OtherSession[] = [];
+  /** Records taken over by this tab: forgotten once this tab's own record is written. */
+  const adopted: string[] = [];
+  /** The restored text came from the fallback because autosave had failed. */
+  let recoveredEdits = false;
+  // Counts changes; savedRevision is the one IndexedDB holds.
+  let revision = 0, savedRevision = -1, snapRevision = 0;
   let saver: Autosaver | null = null;
   let started = false;
   let saves = 0, failures = 0;
@@ -109,7 +149,9 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
   function snapshot(): SessionRecord {
     const state = ctx.editor().state;
     const s = host.ui.get();
+    snapRevision = revision;
     return buildSessionRecord({
+      revision,
       fileName: ctx.doc.fileName,
       text: docText(state.doc),
       images: ctx.held.parts.files,
@@ -137,8 +179,58 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
     if (v.autoFit) host.fit();
   }
 
-  async function restore(r: SessionRecord) {
+  /**
+   * The text as a last resort in localStorage, synchronously (a reload or a closed tab can cut an
+   * IndexedDB write off); dropped again when IndexedDB already holds this revision.
+   */
+  function keepText(failed: boolean) {
+    if (!started) return;
+    if (!failed && !lastError && savedRevision === revision) {
+      removeFallback(key);
+      return;
+    }
+    writeFallback({
+      key, revision, savedAt: Date.now(), fileName: ctx.doc.fileName, text: ctx.text(), lastSavedText: ctx.doc.lastSavedText,
+      lineEnding: ctx.doc.lineEnding, autosaveFailed: failed || lastError !== null,
+    });
+  }
+
+  /** A stored session with its newest text; null (and a notice) when it cannot be read. */
+  async function loadOther(k: string): Promise<SessionRecord | null> {
+    const r = await store.load(k);
+    if (!r.ok) {
+      storageProblem(r.error);
+      return null;
+    }
+    return withTextCopy(r.value, readFallbacks().get(k)).record;
+  }
+
+  async function restoreOther(choice: OtherSession) {
+    const r = await loadOther(choice.key);
+    if (r) await restore(r, choice.key);
+  }
+
+  async function offerChoice(offered: OtherSession[]) {
+    if (offered.length === 1) return restoreOther(offered[0]!);
+    const pick = await ask('Restore which session?', `${offered.length} closed tabs left work that was never saved to a file. Restore one here; the others are offered again in the next new tab.`,
+      offered.map((o, i) => ({ label: o.fileName ?? UNTITLED, detail: `changed ${when(o.savedAt)}`, value: o, primary: i === 0 })));
+    if (pick) await restoreOther(pick);
+  }
+
+  async function decline(offered: OtherSession[]) {
+    // The newest is kept aside as `previous`; the artist chose to start fresh.
+    const newest = await loadOther(offered[0]!.key);
+    if (newest) await store.save(newest, 'previous');
+    for (const o of offered) {
+      await store.clear(o.key);
+      removeFallback(o.key);
+    }
+  }
+
+  async function restore(r: SessionRecord, from?: string) {
     if (ctx.dirty() && !(await confirmReplace(ctx.displayName(), 'Restoring the previous session'))) return;
+    if (from) adopted.push(from);
+    revision = Math.max(revision, (r.revision ?? 0)) + 1;
     ctx.installState(restoredState(r, ctx.extensions ?? []), identityFrom(r), heldFrom(r, ctx.held.library));
     applyView(r);
     notices.show({ kind: 'ok', key: 'restore', title: `Restored ${r.fileName ?? UNTITLED}`, lines: [{ text: 'Text, images, undo history and view are as you left them; the text is not saved to a file yet.' }] });
@@ -146,16 +238,42 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
 
   return {
     async prepare() {
-      const r = await store.load();
-      if (!r.ok) {
+      const tab = await claimTab();
+      key = recordKey(tab.id);
+      const [own, listed, live] = await Promise.all([store.load(key), store.list(), liveTabIds()]);
+      const fallbacks = readFallbacks();
+      if (!own.ok) {
         // Keep working without a session; say why once the page is up.
-        queueMicrotask(() => storageProblem(r.error));
+        queueMicrotask(() => storageProblem(own.error));
+      }
+      const mine = withTextCopy(own.ok ? own.value : null, fallbacks.get(key));
+      recoveredEdits = mine.newer && fallbacks.get(key)?.autosaveFailed === true;
+      others = otherSessions(listed.ok ? listed.value : [], fallbacks, key, live);
+      record = mine.record;
+      // This tab's own session (a reload, or back after leaving) comes back as it was, unsaved work included.
+      if (record) {
+        startup = 'restore';
+        revision = record.revision ?? 0;
+        if (!mine.newer) savedRevision = revision;
         return;
       }
-      record = r.value;
-      startup = startupAction(record);
-      // A reload of this very tab is not a crash or a closed tab: it comes back as it was, unsaved work included.
-      if (startup === 'prompt' && reloaded()) startup = 'restore';
+      const abandoned = others.filter((o) => !o.live);
+      if (abandoned.some((o) => o.unsaved)) {
+        startup = 'prompt';
+        return;
+      }
+      // A closed tab's document saved to a file comes back silently, and this tab takes its record over.
+      const saved = abandoned[0];
+      if (saved) {
+        record = await loadOther(saved.key);
+        if (record && !hasUnsavedWork(record)) {
+          startup = 'restore';
+          revision = record.revision ?? 0;
+          adopted.push(saved.key);
+        } else {
+          record = null;
+        }
+      }
     },
 
     initialState(text, extensions) {
@@ -171,26 +289,51 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
         ctx.setHeld({ ...ctx.held, library });
       }
       ctx.updateTitle();
-      if (startup === 'prompt' && record) {
-        const previous = record;
-        // A copy that later autosaves cannot overwrite, whatever the artist answers.
-        void store.save(previous, 'previous');
+      if (recoveredEdits) {
+        notices.show({
+          kind: 'warning', key: 'recovered',
+          title: 'The latest edits were not in the saved session',
+          lines: [{ text: 'Autosave had failed (the browser\'s storage was full); the text was kept apart in this browser and is back. Save it to a file.' }],
+        });
+      }
+      const offered = others.filter((o) => !o.live && o.unsaved);
+      if (startup === 'prompt' && offered.length) {
         notices.show({
           kind: 'warning', key: 'restore', sticky: true,
-          title: 'Unsaved work from an earlier visit',
-          lines: [{ path: previous.fileName ?? UNTITLED, text: `changed ${when(previous.savedAt)} and never saved to a file.` }],
+          title: offered.length === 1 ? 'Unsaved work from an earlier visit' : `Unsaved work from ${offered.length} earlier visits`,
+          lines: offered.map((o) => ({
+            path: o.fileName ?? UNTITLED,
+            text: `changed ${when(o.savedAt)} and never saved to a file.${o.unsavedEdits ? ' The latest edits were not in the saved session (autosave had failed); they were kept apart and come back with it.' : ''}`,
+          })),
           actions: [
-            { label: 'Restore previous session', primary: true, run: () => void restore(previous) },
-            { label: 'Start fresh', run: () => undefined },
+            { label: 'Restore previous session', primary: true, run: () => void offerChoice(offered) },
+            { label: 'Start fresh', run: () => void decline(offered) },
           ],
         });
       }
-      saver = createAutosaver(store, {
+      const open = others.filter((o) => o.live);
+      if (open.length) {
+        notices.show({
+          kind: 'info', key: 'tabs',
+          title: open.length === 1 ? 'ADL Studio is open in another tab' : `ADL Studio is open in ${open.length} other tabs`,
+          lines: [
+            ...open.map((o) => ({ path: o.fileName ?? UNTITLED, text: o.unsaved ? 'open there with changes not saved to a file' : 'open there' })),
+            { text: 'Each tab keeps its own session: what you type here does not change the other tab, and each tab\'s reload brings back its own work.' },
+          ],
+        });
+      }
+      saver = createAutosaver({ save: (r) => store.save(r, key) }, {
         // Serialising the session mid-drag would cost the drag frames; it is written on release.
         busy: () => ctx.editor().state.field(dragActive, false) ?? false,
         onResult(result) {
           if (result.ok) {
             saves++;
+            savedRevision = snapRevision;
+            if (savedRevision === revision) removeFallback(key);
+            for (const k of adopted.splice(0)) {
+              void store.clear(k);
+              removeFallback(k);
+            }
             if (shownError) notices.dismiss('autosave');
             shownError = null;
             lastError = null;
@@ -198,12 +341,18 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
           } else {
             failures++;
             storageProblem(result.error);
+            keepText(true);
           }
         },
       });
+      // Before the flush: the synchronous copy is what survives a reload cutting the write off.
+      document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden') keepText(false); });
+      addEventListener('pagehide', () => keepText(false));
       flushOnHide(saver, { window, document });
       ctx.onChange(() => {
-        if (started) saver!.schedule(snapshot);
+        if (!started) return;
+        revision++;
+        saver!.schedule(snapshot);
       });
       host.ui.subscribe((s, prev) => {
         const view = s.picked !== prev.picked && (!s.playing || s.picked?.kind !== prev.picked?.kind ||
