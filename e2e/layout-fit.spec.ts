@@ -93,8 +93,10 @@ test('at 1024 × 700 an open notice leaves the Parts list its space', { tag: '@d
   await openStudio(page);
   const list = partsPanel(page).getByRole('list', { name: 'Body parts' });
   const before = (await list.boundingBox())!;
-  expect(before.height).toBeGreaterThan((await partRow(page, 'HEAD').boundingBox())!.height * 2);
-  await page.getByLabel('Import files', { exact: true }).setInputFiles([{ name: 'notes.txt', mimeType: 'text/plain', buffer: Buffer.from('x') }]);
+  // Three plain rows at least (it was 1.5 with a notice open).
+  const row = Math.min(...await list.getByRole('listitem').evaluateAll((els) => els.map((e) => e.getBoundingClientRect().height)));
+  expect(before.height).toBeGreaterThan(row * 3);
+  await page.getByLabel('Import files', { exact: true }).setInputFiles([{ name: 'stray.tga', mimeType: 'image/x-tga', buffer: Buffer.from('x') }]);
   await expect(page.locator('.file-notice')).toHaveCount(1);
   const after = (await list.boundingBox())!;
   expect(after.height).toBe(before.height);

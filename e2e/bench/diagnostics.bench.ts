@@ -1,0 +1,57 @@
+// Typing in a file with about 107,000 diagnostics (a 5 MB paste, issue 21.6): the time from a
+// keystroke's keydown to the end of the next frame after it, which covers the core's reading,
+// the lint marks, the Problems panel and the stage. Writes bench/diagnostics-LABEL.json; run by
+// scripts/bench-diagnostics.mjs against two builds in one run (a baseline and the change).
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { test } from '@playwright/test';
+import { stats } from '../support/bench.ts';
+import { demoText } from '../support/core.ts';
+import { editorContent, hook, openStudio, pause, swReady } from '../support/studio.ts';
+
+/** The demo, then 107,000 copies of one frame line: each copy is a duplicate-key warning. */
+export function manyProblems(): string {
+  const line = 'ANIM_RUN_2=HEAD 1,-1;LEG_FRONT 1,1;TAIL -1,3\n';
+  return demoText() + line.repeat(107_000);
+}
+
+const LABEL = process.env.BENCH_LABEL ?? 'current';
+const KEYS = Number(process.env.BENCH_KEYS ?? 40);
+
+test(`keystrokes in a 5 MB file with ~107,000 diagnostics (${LABEL})`, async ({ page, context }) => {
+  test.setTimeout(900_000);
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  await openStudio(page);
+  await swReady(page);
+  await pause(page);
+  const text = manyProblems();
+  await editorContent(page).click();
+  await page.keyboard.press('Control+a');
+  await page.evaluate((t) => navigator.clipboard.writeText(t), text);
+  const pasteStart = Date.now();
+  await page.keyboard.press('Control+v');
+  await page.waitForFunction((n) => window.__adlStudio!.diagnostics().length >= n, 100_000, { timeout: 600_000, polling: 1000 });
+  const pasteMs = Date.now() - pasteStart;
+  const diagnostics = (await hook(page, 'diagnostics')).length;
+  // The cursor at the end of the first line (a comment): every keystroke moves every mark after it.
+  await page.keyboard.press('Control+Home');
+  await page.keyboard.press('End');
+  await page.evaluate(() => {
+    const w = window as unknown as { __keyStart: number };
+    window.addEventListener('keydown', () => { w.__keyStart = performance.now(); }, { capture: true });
+  });
+  const ms: number[] = [];
+  for (let i = 0; i < KEYS; i++) {
+    await page.keyboard.press(i % 2 === 0 ? '1' : 'Backspace');
+    ms.push(await page.evaluate(() => new Promise<number>((resolve) => {
+      // Resolved in the frame after the keystroke's work: what the user waits for.
+      requestAnimationFrame(() => setTimeout(() => resolve(performance.now() - (window as unknown as { __keyStart: number }).__keyStart), 0));
+    })));
+  }
+  const shownMarks = await editorContent(page).evaluate(() => document.querySelectorAll('.cm-lintRange').length);
+  const summary = await page.getByRole('region', { name: 'Problems' }).locator('.problem-more').textContent().catch(() => null);
+  const count = await page.getByRole('region', { name: 'Problems' }).locator('.count').textContent();
+  const result = { label: LABEL, date: new Date().toISOString(), bytes: text.length, diagnostics, pasteMs, keystrokeMs: stats(ms), all: ms.map((v) => Math.round(v * 10) / 10), shownMarks, problemsCount: count, problemsSummary: summary };
+  mkdirSync('bench', { recursive: true });
+  writeFileSync(`bench/diagnostics-${LABEL}.json`, JSON.stringify(result, null, 2) + '\n');
+  console.log(JSON.stringify({ ...result, all: undefined }));
+});
