@@ -5,7 +5,7 @@ import { expect, test, type Page } from './support/test.ts';
 import { buildPortrait, decodeImage, loadAdl, type RgbaImage } from '../src/adl/index.ts';
 import { demoText, partImages } from './support/core.ts';
 import { pasteText } from './support/drag.ts';
-import { dropFiles, partRow, publicFile } from './support/files.ts';
+import { dropFiles, dropTree, foxText, kitImages, partRow, publicFile } from './support/files.ts';
 import { openStudio, pause } from './support/studio.ts';
 
 const LABEL = 'Portrait, as the game\'s menus show it';
@@ -77,4 +77,26 @@ test('HEAD\'s image without a HEAD entry: the game crashes when the sprite is cr
   await pasteText(page, demo);
   await expect(preview.getByRole('img', { name: LABEL })).toHaveAttribute('data-state', 'shown');
   await expect(page.locator('.load-state')).toHaveText('Game loads this file');
+});
+
+test('a HAIR image opened with the file: without a HAIR entry the game crashes; with one, the portrait wears it', async ({ page }) => {
+  await openStudio(page);
+  await pause(page);
+  const hairBytes = publicFile('demo/kit/kit_wisp.tga');
+  await dropTree(page, [{ path: 'fox/fox.properties', bytes: foxText() }, ...kitImages('fox_', 'fox/'), { path: 'fox/fox_hair.tga', bytes: hairBytes }]);
+  await expect(page.locator('.file-name')).toHaveText('fox.properties');
+  await expect(page.locator('.load-state')).toHaveText('Game loads this file, but crashes when the player\'s sprite is created');
+  await expect(page.getByRole('region', { name: 'Problems' }).getByRole('listitem')
+    .filter({ hasText: 'HAIR has an image (sprites/fox/fox_hair.tga) but no BODYPARTS entry' })).toContainText('Error');
+  // With a HAIR entry the portrait has the hair, placed by its anchor against HEAD's.
+  const withHair = foxText().replace('BODYPARTS=HEAD 6,13;', 'BODYPARTS=HEAD 6,13;HAIR 9,11;');
+  await pasteText(page, withHair);
+  await expect(page.locator('.load-state')).toHaveText('Game loads this file');
+  const hair = decodeImage(new Uint8Array(hairBytes), 'fox_hair.tga');
+  if (!hair.ok) throw new Error(hair.error);
+  const head = partImages(demo).get('HEAD');
+  const p = buildPortrait(loadAdl(withHair).model, (n) => (n === 'HEAD' ? head : n === 'HAIR' ? hair.image : undefined));
+  if (!p.ok) throw new Error(p.reason);
+  expect(same(Array.from(p.image.data), expected(demo, head))).toBe(false);
+  await expect.poll(async () => same(await shownPortrait(page), p.image)).toBe(true);
 });

@@ -2,6 +2,7 @@
 // changed until what was read is usable: bad input leaves the text and the images as they were.
 import { loadAdl } from '../../adl/load.ts';
 import type { AdlModel } from '../../adl/model.ts';
+import { PORTRAIT_PARTS, portraitFile } from '../../adl/portrait.ts';
 import { baseName, IMAGE_EXTENSIONS, splitExtension, type AdlGroup, type Unmatched } from '../../io/files.ts';
 import {
   loadImages, mergeImages, planDrop, readAdlSource, readImageSource, retainImages, sourceOf,
@@ -89,7 +90,7 @@ export function createImporter(ctx: FilesContext): Importer {
     }
     if (ctx.dirty() && !(await confirmReplace(ctx.displayName(), options.what ?? `Opening ${name}`))) return;
     const model = loadAdl(read.text).model;
-    const loaded = await loadImages(model, images);
+    const loaded = await loadImages(withPortraitFiles(model), images);
     const { unmatched, ...set } = loaded;
     const parts: PartImageSet = mergeImages(retainImages(ctx.held.parts, model), set);
     const lines: NoticeLine[] = [];
@@ -114,7 +115,7 @@ export function createImporter(ctx: FilesContext): Importer {
 
   async function addImages(images: SourceFile[], other: Unmatched[], problems: Unmatched[]) {
     const model = ctx.model();
-    const loaded = await loadImages(model, images);
+    const loaded = await loadImages(withPortraitFiles(model), images);
     const { unmatched, ...set } = loaded;
     const before = ctx.held;
     const parts = mergeImages(before.parts, set);
@@ -214,6 +215,19 @@ export function createImporter(ctx: FilesContext): Importer {
 }
 
 /** BODYPARTS names, first of each. */
+/**
+ * The model's parts for matching image files, with HEAD, HAIR and HAIR_FORE added where
+ * BODYPARTS lacks them: the game's portrait opens their files all the same, and an image there
+ * without its entry crashes it (ADL-ENGINE.md §8), which the editor can only say when it holds
+ * the image. The added parts are for the file lookup only (name and file).
+ */
+function withPortraitFiles(model: AdlModel): Pick<AdlModel, 'parts' | 'spritesheet' | 'extension'> {
+  const first = model.parts[0];
+  if (!first) return model;
+  const extra = PORTRAIT_PARTS.filter((n) => !model.partByName.has(n)).map((name) => ({ ...first, name, file: portraitFile(model, name) ?? first.file }));
+  return extra.length ? { parts: [...model.parts, ...extra], spritesheet: model.spritesheet, extension: model.extension } : model;
+}
+
 function uniqueParts(model: AdlModel): string[] {
   return [...new Set(model.parts.map((p) => p.name))];
 }
