@@ -2,7 +2,7 @@
 // through a symbolic link or over a read-only file, and never leaving a half-written file behind
 // (nor the temporary one, even on Ctrl+C).
 import { constants, rmSync } from 'node:fs';
-import { access, lstat, open, realpath, rename, rm, stat } from 'node:fs/promises';
+import { access, lstat, open, realpath, rename, rm, stat, type FileHandle } from 'node:fs/promises';
 import { basename, dirname, join, resolve } from 'node:path';
 
 /** A file the export reads, and how to name it in a message. */
@@ -81,15 +81,17 @@ export async function writeAtomically(out: string, bytes: Uint8Array): Promise<v
     process.removeListener('SIGTERM', onSignal);
     process.kill(process.pid, signal);
   };
-  let handle;
-  try {
-    handle = await open(tmp, 'wx', 0o666);
-  } catch (e) {
-    throw new WriteError(writeFailure(e as NodeJS.ErrnoException, out, tmp));
-  }
+  // Listening before the file is created: a signal at any moment of the write finds a listener
+  // that removes the file (a signal's default action would end the process and leave it).
   process.on('SIGINT', onSignal);
   process.on('SIGTERM', onSignal);
+  let handle: FileHandle | null = null;
   try {
+    try {
+      handle = await open(tmp, 'wx', 0o666);
+    } catch (e) {
+      throw new WriteError(writeFailure(e as NodeJS.ErrnoException, out, tmp));
+    }
     for (let at = 0; at < bytes.length; at += CHUNK) {
       await handle.write(bytes, at, Math.min(CHUNK, bytes.length - at));
     }
@@ -97,6 +99,7 @@ export async function writeAtomically(out: string, bytes: Uint8Array): Promise<v
     handle = null;
     await rename(tmp, out);
   } catch (e) {
+    if (e instanceof WriteError) throw e;
     await handle?.close().catch(() => undefined);
     await rm(tmp, { force: true }).catch(() => undefined);
     throw new WriteError(writeFailure(e as NodeJS.ErrnoException, out, tmp));
