@@ -41,3 +41,36 @@ test('Delete on a part row asks, then removes the part from BODYPARTS, every ske
   await expect(partRow(page, 'TAIL')).toHaveCount(1);
   expect(problems).toEqual([]);
 });
+
+test('Hide and Solo leave parts off the stage only, marked on the stage and in the list, and Show all parts brings them back', { tag: '@display' }, async ({ page }) => {
+  const { problems } = await openStudio(page);
+  await pause(page);
+  const text = demoText();
+  await pickAnimation(page, 'ANIM_IDLE');
+  const view: View = { kind: 'animation', animation: 'ANIM_IDLE', frame: 1 };
+  const badge = page.getByRole('region', { name: 'Character stage' }).locator('.view-filter');
+  await expect(badge).toBeHidden();
+  const bodyparts = text.slice(text.indexOf('BODYPARTS='), text.indexOf('WISP 3,3') + 'WISP 3,3'.length);
+
+  const hide = partsPanel(page).getByRole('button', { name: 'Hide TAIL' });
+  await hide.click();
+  await expect(hide).toHaveAttribute('aria-pressed', 'true');
+  await expect(badge).toHaveText(/Hidden: TAIL/);
+  await expect(partRow(page, 'TAIL')).toHaveClass(/part-off-stage/);
+  // The stage draws the character as if TAIL had no image; the text is untouched.
+  await expectStageShows(page, text.replace('          TAIL 10,4;\\\n', ''), view);
+  await expectText(page, text);
+
+  const solo = partsPanel(page).getByRole('button', { name: 'Solo HEAD' });
+  await solo.click();
+  await expect(badge).toHaveText(/Solo: HEAD/);
+  await expectStageShows(page, text.replace(bodyparts, 'BODYPARTS=HEAD 6,13'), view);
+  await expectText(page, text);
+
+  await badge.getByRole('button', { name: 'Show all parts' }).click();
+  await expect(badge).toBeHidden();
+  await expect(hide).toHaveAttribute('aria-pressed', 'false');
+  await expect(solo).toHaveAttribute('aria-pressed', 'false');
+  await expectStageShows(page, text, view);
+  expect(problems).toEqual([]);
+});

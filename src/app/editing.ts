@@ -11,6 +11,7 @@ import { listenForEditKeys, registerEditCommands } from './edit-commands.ts';
 import { installAnimEdits } from './anim-edit.ts';
 import { createConfirmDialog } from './confirm-dialog.ts';
 import { installPartEdits } from './part-edit.ts';
+import { installPartVisibility } from './part-visibility.ts';
 import { mountEditToolbar } from './edit-toolbar.ts';
 import { mountNotice } from './notice.ts';
 import { createRenameDialog } from './rename-dialog.ts';
@@ -40,11 +41,13 @@ export function installEditing(app: EditingApp): StageEditor {
   const animEdits = installAnimEdits({ ui, editor: () => editor, studio, resolved: () => stage.resolved(), notice, confirm, commands, timeline: shell.timeline, stage: shell.stage });
   commands.register(...animEdits.commands);
   installPartEdits(shell.root, { ui, editor: () => editor, studio, notice, confirm });
+  const syncVisibility = installPartVisibility(shell.root, shell.stage, ui);
   list.push(...animEdits.commands);
   const updateEditBar = mountEditToolbar(shell.editorHost, list, commands);
   const updateBar = () => {
     updateEditBar();
     animEdits.update();
+    syncVisibility();
   };
   const stageEditor = new StageEditor({ ui, stage, stageElement: shell.stage, editor: () => editor, studio, notice, ...(app.hovered ? { hovered: app.hovered } : {}) });
   stage.interaction = stageEditor;

@@ -10,6 +10,7 @@ import { partAt } from '../stage/hit.ts';
 import type { StageRenderer, StageScene } from '../stage/renderer.ts';
 import { WorkerStageRenderer } from '../stage/worker-renderer.ts';
 import { composeForDisplay, geometryOf, type FrameGeometryFull } from './frames.ts';
+import { visibleImages } from './part-visibility.ts';
 import { resolveView, type Resolved } from './selection.ts';
 import type { Ui, UiState } from './ui.ts';
 
@@ -205,7 +206,7 @@ export class StageView {
     let composed = null;
     this.tooLarge = geometry !== null && geometry.frameWidth * geometry.frameHeight > MAX_LIVE_PIXELS;
     if (res.view && geometry && !this.tooLarge) {
-      composed = composeForDisplay(model, res.view, studio.partImages,
+      composed = composeForDisplay(model, res.view, visibleImages(studio.partImages, s),
         { checker: s.checker, headroom: s.frameBox, cell: Math.max(1, Math.round(12 / s.camera.level)) },
         { flip: s.flip, count: res.count, onion: s.onion ? { range: s.onionRange, opacity: s.onionOpacity, loop: s.loop } : null, extras: studio.assets.preview });
     }

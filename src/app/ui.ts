@@ -37,6 +37,10 @@ export interface UiState {
   heldTool: DragTool | null;
   /** Joint names drawn on the stage. */
   labels: boolean;
+  /** Parts left off the stage (view only: never the file, an export or the thumbnails). */
+  hiddenParts: readonly string[];
+  /** The one part shown alone on the stage, if any. */
+  soloPart: string | null;
 }
 
 /** Joint: the part's joint; anchor: its BODYPARTS anchor; all: the whole body (ALL / every joint). */
@@ -69,5 +73,7 @@ export function createUi(): Ui {
     tool: 'joint',
     heldTool: null,
     labels: false,
+    hiddenParts: [],
+    soloPart: null,
   });
 }

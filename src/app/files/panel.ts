@@ -43,6 +43,8 @@ interface RowEls {
 
 /** Bubbles from a part row's Delete button with the part's name as detail. */
 export const DELETE_PART_EVENT = 'adl-delete-part';
+/** Bubbles from a part row's Hide or Solo button: { part, kind: 'hide' | 'solo' }. */
+export const VIEW_PART_EVENT = 'adl-view-part';
 
 const statusClass = (row: PartRow): string => (!row.used ? 'unused' : row.equipment ? 'equipment' : row.image);
 
@@ -92,10 +94,18 @@ export function mountPanels(ctx: FilesContext, parent: HTMLElement): { update(st
     // Deleting is the editing layer's (src/app/part-edit.ts): the row only asks for it.
     const del = h('button', { type: 'button', class: 'tool part-delete', 'aria-label': `Delete part ${name}`, title: `Delete ${name}: its BODYPARTS entry, its joint in every skeleton and its moves in every frame`, text: 'Delete' });
     del.addEventListener('click', () => del.dispatchEvent(new CustomEvent(DELETE_PART_EVENT, { bubbles: true, detail: name })));
+    // Hide and Solo are view state, kept by part-visibility.ts, which also marks these buttons.
+    const view = (kind: 'hide' | 'solo', text: string, title: string) => {
+      const b = h('button', { type: 'button', class: 'toggle part-view', 'aria-pressed': 'false', 'aria-label': `${text} ${name}`, 'data-view-part': name, 'data-view': kind, title, text });
+      b.addEventListener('click', () => b.dispatchEvent(new CustomEvent(VIEW_PART_EVENT, { bubbles: true, detail: { part: name, kind } })));
+      return b;
+    };
+    const hide = view('hide', 'Hide', `Leave ${name} off the stage (not the file, nor an export)`);
+    const solo = view('solo', 'Solo', `Show ${name} alone on the stage (not the file, nor an export)`);
     const li = h('li', { class: 'part-row', [PART_DROP_ATTR]: name, 'data-part': name },
       h('div', { class: 'thumb-box' }, thumb),
       h('div', { class: 'part-text' }, h('span', { class: 'part-name', text: name }), file, note),
-      status, del);
+      status, h('span', { class: 'part-actions' }, hide, solo, del));
     r = { li, thumb, file, status, note, image: null };
     rows.set(name, r);
     return r;
