@@ -38,6 +38,9 @@ const FIREFOX_PROJECTS: Project[] = FIREFOX ? [{
 export default defineConfig({
   testDir: 'e2e',
   testMatch: '**/*.spec.ts',
+  // Runs that share the work tree (each with its own E2E_PORT) keep their traces apart: a run
+  // empties its output folder when it starts, which would take the files from under another.
+  outputDir: process.env.E2E_PORT ? `test-results-${PORT}` : 'test-results',
   fullyParallel: true,
   // One worker per core of the 2-core CI machine (each runs its own Chromium).
   workers: 2,
