@@ -8,7 +8,10 @@ test.use({ reducedMotion: 'reduce' });
 
 const drawn = () => (window.__adlStudio?.draws() ?? 0) > 0 && window.__adlStudio?.frame() !== null;
 
-test('after one visit the app loads offline, with the demo character', async ({ page, context }) => {
+// Chromium only: in Firefox over WebDriver BiDi (the firefox project), Playwright's offline
+// emulation leaves navigations served by the service worker hanging (seen with this worker and
+// with the one before it), so these cannot tell there whether the app works offline.
+test('after one visit the app loads offline, with the demo character', { tag: '@chromium' }, async ({ page, context }) => {
   await openStudio(page);
   // The service worker installs after the first load and takes the page over.
   await page.evaluate(() => navigator.serviceWorker.ready.then(() => undefined));
@@ -46,7 +49,7 @@ test.describe(() => {
   // offline). Anything the app itself failed to load would leave it undrawn, failing the test.
   test.use({ allowConsole: [/status of 404|net::ERR_FAILED/] });
 
-  test('another page of the site opened while online never becomes the offline app', async ({ page, context }) => {
+  test('another page of the site opened while online never becomes the offline app', { tag: '@chromium' }, async ({ page, context }) => {
     await openStudio(page);
     await page.waitForFunction(() => navigator.serviceWorker.controller !== null);
     // Any other page of the same origin, opened through the service worker while online.
