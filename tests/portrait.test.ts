@@ -168,10 +168,15 @@ describe('every fixture character\'s portrait matches the naive reference', () =
     const sheet = rawValue(text, 'SPRITESHEET'), ext = rawValue(text, 'EXTENSION');
     if (sheet === null || ext === null) return;
     const images = new Map<string, RgbaImage>();
-    for (const n of ['HEAD', 'HAIR', 'HAIR_FORE']) {
-      const img = findImage(file, sheet, ext, n.toLowerCase());
+    // The image files beside the character, else (fixtures whose parts the tests generate, as the
+    // golden tests do) a generated, partly translucent picture for each name BODYPARTS lists.
+    const generated = !['HEAD', 'HAIR', 'HAIR_FORE'].some((n) => findImage(file, sheet, ext, n.toLowerCase()));
+    ['HEAD', 'HAIR', 'HAIR_FORE'].forEach((n, i) => {
+      const img = generated
+        ? (text.includes(`${n} `) && doc.model.parts.some((x) => x.name === n) ? partImage(rel.length * 7 + i, 14 + 9 * i, 12 + 5 * i, { translucent: 0.4 }) : null)
+        : findImage(file, sheet, ext, n.toLowerCase());
       if (img) images.set(n, img);
-    }
+    });
     const p = buildPortrait(doc.model, (n) => images.get(n));
     const head = images.get('HEAD');
     const anchor = (n: string): [number, number] | null => {
