@@ -287,7 +287,9 @@ test('a joint without a part (HELD_ITEM) is grabbed by its handle when the Joint
   await expect(selectedPart(page)).not.toHaveText('HELD_ITEM');
 });
 
-test('while a drag is held the editor\'s root skips the selection read; after it, clicking the text places the cursor as before', async ({ page }) => {
+// @chromium: ShadowRoot.getSelection is Chromium's (Firefox has none); the test after this one
+// checks what Firefox users see, the click into the text after a drag.
+test('while a drag is held the editor\'s root skips the selection read; after it, clicking the text places the cursor as before', { tag: '@chromium' }, async ({ page }) => {
   await start(page);
   const text = demoText();
   // The text had focus first: the browser's selection is inside the editor when the drag begins.
@@ -318,6 +320,28 @@ test('while a drag is held the editor\'s root skips the selection read; after it
     return anchor === head && head >= lineStart && head <= lineStart + 2;
   }).toBe(true);
   expect(await domSelection()).toEqual({ type: 'Caret', inEditor: true });
+});
+
+test('after a drag that began with the text focused, clicking the text places the cursor where clicked', async ({ page }) => {
+  await start(page);
+  const text = demoText();
+  await editorContent(page).locator('.cm-line', { hasText: 'EXTENSION=' }).locator('span').first().click();
+  await pickAnimation(page, 'Rest pose: SKELETON_STAND');
+  const from = pixelOf(text, REST, 'HEAD');
+  await dragPixels(page, from, by(from, 1, 0));
+  const moved = swap(text, 'HEAD 0,17', 'HEAD 1,17');
+  await expectText(page, moved);
+  const line = editorContent(page).locator('.cm-line', { hasText: 'SKELETON_STAND=' });
+  await line.locator('span').first().click({ position: { x: 3, y: 5 } });
+  const lineStart = moved.indexOf('SKELETON_STAND=');
+  await expect.poll(async () => {
+    const { anchor, head } = await hook(page, 'selection');
+    return anchor === head && head >= lineStart && head <= lineStart + 2;
+  }).toBe(true);
+  // Typing goes where the cursor is.
+  const at = (await hook(page, 'selection')).head;
+  await page.keyboard.type('X');
+  await expectText(page, `${moved.slice(0, at)}X${moved.slice(at)}`);
 });
 
 test('the editor colours the moved numbers as numbers on every step of a drag, and the lines around as before', async ({ page }) => {

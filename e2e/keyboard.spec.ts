@@ -74,6 +74,9 @@ test('Tab reaches every control in turn, and each shows its focus', { tag: '@dis
   for (let i = 0; i < controls.length * 2 + 4; i++) {
     await page.keyboard.press('Tab');
     const stop = await focused(page);
+    // A stock Firefox moves the focus from the page's last control into its own toolbar (the
+    // browser's, not the page's): one round of the page is then over.
+    if (stop.index < 0 && reached.size > 0 && !(await page.evaluate(() => document.hasFocus()))) break;
     if (stop.index < 0) continue;
     if (reached.has(stop.index)) break; // round the page once
     reached.add(stop.index);

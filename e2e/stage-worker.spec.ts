@@ -51,7 +51,8 @@ test('the first frame needs two scripts: the page\'s and the stage worker\'s, wi
   expect(problems).toEqual([]);
 });
 
-test('when the worker stops, the stage goes on drawing on the page, and a drag still writes the text', async ({ page }) => {
+// @chromium: worker.evaluate (Playwright reaches a page's workers over CDP only).
+test('when the worker stops, the stage goes on drawing on the page, and a drag still writes the text', { tag: '@chromium' }, async ({ page }) => {
   const workers: import('./support/test.ts').Worker[] = [];
   page.on('worker', (w) => workers.push(w));
   const { problems } = await openStudio(page);
@@ -107,7 +108,30 @@ test('a worker that never starts gives way to the page after 10 s, and the stage
   expect(problems).toEqual(["warning: The stage's worker did not start within 10 s; the stage draws on the page."]);
 });
 
-test('a worker that hangs gives way to the page once a scene has waited 10 s for it', async ({ page }) => {
+test('when the worker falls over in any browser (its script throws after a few scenes), the page draws the stage on', async ({ page }) => {
+  // The worker's own script, made to throw once it has rendered three scenes: no worker.evaluate,
+  // so this runs in Firefox too.
+  await page.route('**/stage-worker*.js', async (route) => {
+    const response = await route.fetch();
+    const prefix = `{ let n = 0; self.addEventListener('message', (e) => {
+      if (e.data && e.data.type === 'draw' && ++n === 3) setTimeout(() => { throw new Error('the stage worker fell over'); });
+    }); }\n`;
+    await route.fulfill({ response, body: prefix + await response.text() });
+  });
+  const { problems } = await openStudio(page);
+  await pause(page);
+  await showFrame(page, 'ANIM_RUN', 2);
+  await plainStage(page);
+  await expect.poll(async () => (await hook(page, 'stageThread')).by).toBe('page');
+  await showFrame(page, 'ANIM_RUN', 3);
+  await expectStageShows(page, demoText(), { kind: 'animation', animation: 'ANIM_RUN', frame: 3 });
+  await expectStageMatches(page, await screenshot(page));
+  expect(problems).toHaveLength(1);
+  expect(problems[0]).toContain("The stage's worker stopped");
+});
+
+// @chromium: worker.evaluate (Playwright reaches a page's workers over CDP only).
+test('a worker that hangs gives way to the page once a scene has waited 10 s for it', { tag: '@chromium' }, async ({ page }) => {
   const workers: import('./support/test.ts').Worker[] = [];
   page.on('worker', (w) => workers.push(w));
   const { problems } = await openStudio(page);
@@ -123,7 +147,8 @@ test('a worker that hangs gives way to the page once a scene has waited 10 s for
   expect(problems).toEqual(["warning: The stage's worker stopped (it rendered nothing for 10 s); the stage now draws on the page."]);
 });
 
-test('a busy worker is sent only the newest scene: it never falls behind the running character', async ({ page }) => {
+// @chromium: worker.evaluate (Playwright reaches a page's workers over CDP only).
+test('a busy worker is sent only the newest scene: it never falls behind the running character', { tag: '@chromium' }, async ({ page }) => {
   const workers: import('./support/test.ts').Worker[] = [];
   page.on('worker', (w) => workers.push(w));
   const { problems } = await openStudio(page);

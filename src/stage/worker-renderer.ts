@@ -50,7 +50,11 @@ export class WorkerStageRenderer {
       }
       events.drawn(now);
     });
-    worker.addEventListener('error', (e) => events.failed(e.message || 'the stage worker stopped'));
+    worker.addEventListener('error', (e) => {
+      // Handled here (the page takes over and says so): not also an uncaught error on the page.
+      e.preventDefault();
+      events.failed(e.message || 'the stage worker stopped');
+    });
   }
 
   /** Null where a worker cannot draw on a page canvas (no OffscreenCanvas, no module workers, no WebGL there). */
