@@ -1,5 +1,6 @@
 // From dropped or walked files to a document and decoded part images. Nothing here changes the
 // editor: each step returns what it found, and the UI applies it only when it is usable.
+import { spendBudget, type BudgetLedger } from './budget.ts';
 import { decodeImage } from '../adl/codecs/index.ts';
 import type { RgbaImage } from '../adl/image.ts';
 import type { AdlModel } from '../adl/model.ts';
@@ -73,7 +74,7 @@ export async function readAdlSource(src: SourceFile): Promise<{ ok: true; text: 
 export type ImageRead = { ok: true; image: RgbaImage; bytes: Uint8Array } | { ok: false; error: string };
 
 /** Reads and decodes one image (size checked before reading); for part replacement and equipment too. */
-export async function readImageSource(src: SourceFile): Promise<ImageRead> {
+export async function readImageSource(src: SourceFile, ledger?: BudgetLedger): Promise<ImageRead> {
   const tooBig = sizeProblem(src.size, MAX_IMAGE_BYTES, 'an image');
   if (tooBig) return { ok: false, error: tooBig };
   let bytes: Uint8Array;
@@ -82,12 +83,15 @@ export async function readImageSource(src: SourceFile): Promise<ImageRead> {
   } catch (e) {
     return { ok: false, error: readFailure(e) };
   }
-  return decodeBytes(bytes, src.path);
+  return decodeBytes(bytes, src.path, ledger);
 }
 
-function decodeBytes(bytes: Uint8Array, path: string): ImageRead {
+function decodeBytes(bytes: Uint8Array, path: string, ledger?: BudgetLedger): ImageRead {
   // The file may have grown since its size was checked.
   if (bytes.length > MAX_IMAGE_BYTES) return { ok: false, error: `too large: ${formatBytes(bytes.length)}` };
+  // Before decoding: the image that would pass the total budget is refused, not decoded.
+  const over = spendBudget(ledger, bytes);
+  if (over) return { ok: false, error: over };
   const r = decodeImage(bytes, path);
   return r.ok ? { ok: true, image: r.image, bytes } : { ok: false, error: r.error };
 }
@@ -101,14 +105,14 @@ export interface LoadedImages {
 }
 
 /** Matches image files to the model's parts, then reads and decodes each matched file once. */
-export async function loadImages(model: Pick<AdlModel, 'parts' | 'spritesheet' | 'extension'>, sources: readonly SourceFile[]): Promise<LoadedImages> {
+export async function loadImages(model: Pick<AdlModel, 'parts' | 'spritesheet' | 'extension'>, sources: readonly SourceFile[], ledger?: BudgetLedger): Promise<LoadedImages> {
   const { matches, unmatched } = matchImages(model, sources);
   const byPath = new Map(sources.map((s) => [s.path, s]));
   const reads = new Map<string, Promise<ImageRead>>();
   const out: LoadedImages = { images: new Map(), states: new Map(), files: [], unmatched };
   for (const m of matches) {
     let read = reads.get(m.path);
-    if (!read) reads.set(m.path, (read = readImageSource(byPath.get(m.path)!)));
+    if (!read) reads.set(m.path, (read = readImageSource(byPath.get(m.path)!, ledger)));
     const r = await read;
     if (r.ok) {
       out.images.set(m.part, r.image);
@@ -159,10 +163,10 @@ export function retainImages(current: PartImageSet, model: Pick<AdlModel, 'partB
 }
 
 /** Decodes the images a restored session holds, as loadImages would have. */
-export function decodeSessionImages(files: readonly SessionImage[]): PartImageSet {
+export function decodeSessionImages(files: readonly SessionImage[], ledger?: BudgetLedger): PartImageSet {
   const out = emptyImageSet();
   for (const f of files) {
-    const r = decodeBytes(f.bytes, f.name);
+    const r = decodeBytes(f.bytes, f.name, ledger);
     if (r.ok) {
       out.images.set(f.part, r.image);
       out.states.set(f.part, f.warning ? { state: 'loaded', path: f.name, warning: f.warning } : { state: 'loaded', path: f.name });

@@ -13,6 +13,8 @@ import { slotsInModel, type EquipmentSlot } from '../../io/preview.ts';
 import type { WalkResult } from '../../io/walk.ts';
 import type { HeldImages, LayerDoc } from './assets.ts';
 import type { FilesContext } from './context.ts';
+import type { BudgetLedger } from '../../io/budget.ts';
+import { ledgerFor } from './budget.ts';
 import { ask, confirmReplace } from './dialogs.ts';
 import type { FileHandle } from './fsa.ts';
 import type { NoticeKind, NoticeLine } from './notices.ts';
@@ -64,14 +66,14 @@ export function createImporter(ctx: FilesContext): Importer {
   const unmatchedLines = (list: readonly Unmatched[]): NoticeLine[] => list.map((u) => ({ path: u.path, text: u.reason }));
 
   /** Reads a sibling layer's text and its images; null (and a line) when it cannot be used. */
-  async function readLayer(kind: LayerDoc['kind'], src: SourceFile, images: SourceFile[], lines: NoticeLine[]): Promise<{ layer: LayerDoc; used: Set<string> } | null> {
+  async function readLayer(kind: LayerDoc['kind'], src: SourceFile, images: SourceFile[], lines: NoticeLine[], ledger?: BudgetLedger): Promise<{ layer: LayerDoc; used: Set<string> } | null> {
     const r = await readAdlSource(src);
     if (!r.ok) {
       lines.push({ path: src.path, text: `the ${LAYER_LABEL[kind]} layer could not be read: ${r.error}` });
       return null;
     }
     const doc = loadAdl(r.text);
-    const loaded = await loadImages(doc.model, images);
+    const loaded = await loadImages(doc.model, images, ledger);
     const used = new Set(loaded.files.map((f) => f.name));
     const { unmatched: _u, ...set } = loaded;
     return { layer: { kind, fileName: baseName(src.path), text: r.text, model: doc.model, images: set, visible: false }, used };
@@ -90,14 +92,16 @@ export function createImporter(ctx: FilesContext): Importer {
     }
     if (ctx.dirty() && !(await confirmReplace(ctx.displayName(), options.what ?? `Opening ${name}`))) return;
     const model = loadAdl(read.text).model;
-    const loaded = await loadImages(withPortraitFiles(model), images);
+    // The images kept from before count against the budget; the layers are replaced.
+    const ledger = ledgerFor({ ...ctx.held, parts: retainImages(ctx.held.parts, model), layers: [] });
+    const loaded = await loadImages(withPortraitFiles(model), images, ledger);
     const { unmatched, ...set } = loaded;
     const parts: PartImageSet = mergeImages(retainImages(ctx.held.parts, model), set);
     const lines: NoticeLine[] = [];
     const layers: LayerDoc[] = [];
     const usedByLayers = new Set<string>();
     for (const l of group.layers) {
-      const r = await readLayer(l.kind, byPath.get(l.path)!, images, lines);
+      const r = await readLayer(l.kind, byPath.get(l.path)!, images, lines, ledger);
       if (!r) continue;
       layers.push(r.layer);
       for (const p of r.used) usedByLayers.add(p);
@@ -115,7 +119,8 @@ export function createImporter(ctx: FilesContext): Importer {
 
   async function addImages(images: SourceFile[], other: Unmatched[], problems: Unmatched[]) {
     const model = ctx.model();
-    const loaded = await loadImages(withPortraitFiles(model), images);
+    const ledger = ledgerFor(ctx.held);
+    const loaded = await loadImages(withPortraitFiles(model), images, ledger);
     const { unmatched, ...set } = loaded;
     const before = ctx.held;
     const parts = mergeImages(before.parts, set);
@@ -123,7 +128,7 @@ export function createImporter(ctx: FilesContext): Importer {
     const layers: LayerDoc[] = [];
     let layersTouched = false;
     for (const l of before.layers) {
-      const r = await loadImages(l.model, images);
+      const r = await loadImages(l.model, images, ledger);
       const { unmatched: _u, ...layerSet } = r;
       const used = new Set(r.files.map((f) => f.name));
       leftover = leftover.filter((u) => !used.has(u.path));
@@ -169,7 +174,8 @@ export function createImporter(ctx: FilesContext): Importer {
     },
 
     async replacePart(part, file) {
-      const r = await readImageSource(sourceOf(file.name, file));
+      // The part's current image is let go, so it does not count.
+      const r = await readImageSource(sourceOf(file.name, file), ledgerFor(ctx.held, new Set([part])));
       if (!r.ok) {
         report('error', `${file.name} was not used for ${part}`, [{ path: file.name, text: r.error }, { text: `${part} keeps its image.` }]);
         return;
@@ -197,7 +203,7 @@ export function createImporter(ctx: FilesContext): Importer {
         report('error', `${file.name} cannot be previewed`, [{ path: file.name, text: 'only TGA and PNG images can be read' }]);
         return;
       }
-      const r = await readImageSource(sourceOf(file.name, file));
+      const r = await readImageSource(sourceOf(file.name, file), ledgerFor(ctx.held));
       if (!r.ok) {
         report('error', `${file.name} cannot be previewed`, [{ path: file.name, text: r.error }]);
         return;

@@ -9,7 +9,8 @@ import { loadAdl } from '../../adl/load.ts';
 import { dragActive } from '../../editor/drag-history.ts';
 import { docText, studioOf } from '../../editor/state.ts';
 import { createAutosaver, flushOnHide, type Autosaver } from '../../io/autosave.ts';
-import { decodeSessionImages } from '../../io/importer.ts';
+import { formatMiB, spendBudget } from '../../io/budget.ts';
+import { decodeSessionImages, emptyImageSet } from '../../io/importer.ts';
 import { EQUIPMENT_SLOTS, type EquipmentSlot } from '../../io/preview.ts';
 import { readFallbacks, removeFallback, writeFallback, type FallbackRecord } from '../../io/fallback.ts';
 import { buildSessionRecord, hasUnsavedWork, withTextCopy, type SessionRecord } from '../../io/session.ts';
@@ -19,6 +20,7 @@ import { clampLevel } from '../../stage/camera.ts';
 import { defaultView } from '../selection.ts';
 import { sessionEquipment, sessionLayers, type EquipmentItem, type HeldImages, type Library } from './assets.ts';
 import { UNTITLED, type DocIdentity, type FilesContext } from './context.ts';
+import { ledgerFor } from './budget.ts';
 import { ask, confirmReplace } from './dialogs.ts';
 import type { FileHandle } from './fsa.ts';
 
@@ -52,17 +54,21 @@ function restoredState(record: SessionRecord, extensions: Extension): EditorStat
   return EditorState.create({ doc: record.text, extensions });
 }
 
-function heldFrom(record: SessionRecord, library: Library): HeldImages {
+/** The record's images decoded within the budget; without images (a restore that failed before) none are. */
+function heldFrom(record: SessionRecord, library: Library, withImages = true): HeldImages {
+  const ledger = ledgerFor(null);
+  if (!withImages) return { library, parts: emptyImageSet(), equipment: new Map(), layers: (record.layers ?? []).map((l) => ({ kind: l.kind, fileName: l.fileName, text: l.text, model: loadAdl(l.text).model, images: emptyImageSet(), visible: l.visible })) };
+  const parts = decodeSessionImages(record.images, ledger);
   const equipment = new Map<EquipmentSlot, EquipmentItem>();
   for (const e of record.equipment ?? []) {
-    if (!(EQUIPMENT_SLOTS as readonly string[]).includes(e.slot)) continue;
+    if (!(EQUIPMENT_SLOTS as readonly string[]).includes(e.slot) || spendBudget(ledger, e.bytes)) continue;
     const r = decodeImage(e.bytes, e.name);
     if (r.ok) equipment.set(e.slot as EquipmentSlot, { slot: e.slot as EquipmentSlot, name: e.name, image: r.image, bytes: e.bytes });
   }
   const layers = (record.layers ?? []).map((l) => ({
-    kind: l.kind, fileName: l.fileName, text: l.text, model: loadAdl(l.text).model, images: decodeSessionImages(l.images), visible: l.visible,
+    kind: l.kind, fileName: l.fileName, text: l.text, model: loadAdl(l.text).model, images: decodeSessionImages(l.images, ledger), visible: l.visible,
   }));
-  return { library, parts: decodeSessionImages(record.images), equipment, layers };
+  return { library, parts, equipment, layers };
 }
 
 /** A handle IndexedDB can keep: a real FileSystemFileHandle (stand-ins in tests cannot be stored). */
@@ -75,6 +81,19 @@ function identityFrom(record: SessionRecord): DocIdentity {
   const h = record.fileHandle as FileHandle | undefined;
   const handle = h && typeof h.createWritable === 'function' && h.name === record.fileName ? h : null;
   return { fileName: record.fileName, handle, lastSavedText: record.lastSavedText, lineEnding: record.lineEnding ?? '\n' };
+}
+
+const RESTORING_KEY = 'adl-studio-restoring';
+
+function restoringMark(): string | null {
+  try { return localStorage.getItem(RESTORING_KEY); } catch { return null; }
+}
+
+function setRestoringMark(value: string | null): void {
+  try {
+    if (value === null) localStorage.removeItem(RESTORING_KEY);
+    else localStorage.setItem(RESTORING_KEY, value);
+  } catch { /* no storage: no mark */ }
 }
 
 /** Another tab's session as listed: its newest text (IndexedDB or fallback) and whether its tab is open. */
@@ -125,6 +144,8 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
   let recoveredEdits = false;
   // Counts changes; savedRevision is the one IndexedDB holds.
   let revision = 0, savedRevision = -1, snapRevision = 0;
+  /** A record whose images were not restored (a restore failed before): kept in the session meanwhile. */
+  let kept: SessionRecord | null = null;
   let saver: Autosaver | null = null;
   let started = false;
   let saves = 0, failures = 0;
@@ -154,7 +175,8 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
       revision,
       fileName: ctx.doc.fileName,
       text: docText(state.doc),
-      images: ctx.held.parts.files,
+      // Images not restored yet (after a failed restore) stay in the session until the artist decides.
+      images: kept ? kept.images : ctx.held.parts.files,
       history: state.toJSON({ history: historyField }),
       view: { view: s.picked, zoom: s.camera.level, pan: { x: s.camera.panX, y: s.camera.panY }, playing: s.playing, autoFit: s.autoFit },
       lastSavedText: ctx.doc.lastSavedText,
@@ -227,13 +249,47 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
     }
   }
 
+  /**
+   * Decodes a record's images with a mark in localStorage that is cleared once the page has drawn
+   * them: a mark left over means that restore never finished (the tab ran out of memory), and the
+   * next start opens the text without the images and offers them.
+   */
+  function imagesFor(r: SessionRecord, from: string, library: Library): HeldImages {
+    const count = r.images.length + (r.equipment?.length ?? 0) + (r.layers ?? []).reduce((n, l) => n + l.images.length, 0);
+    if (count === 0) return heldFrom(r, library);
+    if (restoringMark() === from) {
+      kept = r;
+      notices.show({
+        kind: 'warning', key: 'restore-images', sticky: true,
+        title: 'The last start did not finish restoring this session',
+        lines: [
+          { text: `Its ${count} image${count === 1 ? '' : 's'} (${formatMiB(r.images.reduce((n, i) => n + i.bytes.length, 0))} of files) may take more memory than the page has. The text is back; the images are not loaded yet.` },
+        ],
+        actions: [
+          { label: 'Open without images', primary: true, run: () => { kept = null; setRestoringMark(null); ctx.changed(); } },
+          { label: 'Restore the images', run: () => { kept = null; ctx.setHeld(markedImages(r, from, ctx.held.library)); } },
+        ],
+      });
+      return heldFrom(r, library, false);
+    }
+    return markedImages(r, from, library);
+  }
+
+  function markedImages(r: SessionRecord, from: string, library: Library): HeldImages {
+    setRestoringMark(from);
+    const held = heldFrom(r, library);
+    // Two frames: the stage has taken the images and drawn with them.
+    requestAnimationFrame(() => requestAnimationFrame(() => { if (restoringMark() === from) setRestoringMark(null); }));
+    return held;
+  }
+
   async function restore(r: SessionRecord, from?: string) {
     if (ctx.dirty() && !(await confirmReplace(ctx.displayName(), 'Restoring the previous session'))) return;
     if (from) adopted.push(from);
     revision = Math.max(revision, (r.revision ?? 0)) + 1;
-    ctx.installState(restoredState(r, ctx.extensions ?? []), identityFrom(r), heldFrom(r, ctx.held.library));
+    ctx.installState(restoredState(r, ctx.extensions ?? []), identityFrom(r), imagesFor(r, from ?? key, ctx.held.library));
     applyView(r);
-    notices.show({ kind: 'ok', key: 'restore', title: `Restored ${r.fileName ?? UNTITLED}`, lines: [{ text: 'Text, images, undo history and view are as you left them; the text is not saved to a file yet.' }] });
+    notices.show({ kind: 'ok', key: 'restore', title: `Restored ${r.fileName ?? UNTITLED}`, lines: [{ text: kept ? 'Text, undo history and view are as you left them; the images wait for your answer. The text is not saved to a file yet.' : 'Text, images, undo history and view are as you left them; the text is not saved to a file yet.' }] });
   }
 
   return {
@@ -283,7 +339,7 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
     start(library) {
       if (startup === 'restore' && record) {
         ctx.doc = identityFrom(record);
-        ctx.setHeld(heldFrom(record, library));
+        ctx.setHeld(imagesFor(record, adopted[0] ?? key, library));
         applyView(record);
       } else {
         ctx.setHeld({ ...ctx.held, library });
