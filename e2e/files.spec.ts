@@ -3,7 +3,8 @@
 // otherwise; the file keeps its line ending; the header and title show the name and an unsaved
 // mark; leaving with unsaved changes asks first.
 import type { Page } from './support/test.ts';
-import { readFileSync } from 'node:fs';
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
 import { expect, files, foxText, kitImages, lastNotice, partRow, test } from './support/files.ts';
 import { editorContent, hook, openStudio } from './support/studio.ts';
 
@@ -92,7 +93,10 @@ test('Import files: a multiple-file input labelled by its own label', async ({ p
 test('without the File System Access API: Open reads a file, Save downloads it with its CRLF line endings', async ({ page }) => {
   await noPickers(page);
   await openStudio(page);
-  await expect(page.getByRole('button', { name: 'Open folder' })).toHaveCount(0);
+  // No folder picker: Open folder is the browser's directory input instead; saving downloads.
+  await expect(page.getByRole('button', { name: 'Open folder' })).toHaveCount(1);
+  await expect(page.getByRole('button', { name: 'Open folder' })).toHaveAttribute('webkitdirectory', '');
+  await expect(page.getByRole('button', { name: 'Save', exact: true })).toHaveAttribute('title', /^Download the file/);
   const chooser = page.waitForEvent('filechooser');
   await page.getByRole('button', { name: 'Open', exact: true }).click();
   await (await chooser).setFiles({ name: 'fox.properties', mimeType: 'text/plain', buffer: Buffer.from(crlf(foxText())) });
@@ -161,6 +165,22 @@ test('a new document saves through the save picker, named untitled.properties', 
   await expect(page.locator('.file-name')).toHaveText('copy.properties');
   const suggested = await page.evaluate(() => (window as unknown as { __fsa: { suggested: string[] } }).__fsa.suggested);
   expect(suggested).toEqual(['untitled.properties']);
+});
+
+test('without the File System Access API (Firefox), Open folder reads the folder chosen in the directory input', async ({ page }, info) => {
+  await noPickers(page);
+  await openStudio(page);
+  // A character's folder on disk: its ADL file, its images in sprites/fox, a hidden file.
+  const root = info.outputPath('fox');
+  mkdirSync(join(root, 'sprites', 'fox'), { recursive: true });
+  writeFileSync(join(root, 'fox.properties'), foxText());
+  writeFileSync(join(root, '.DS_Store'), 'x');
+  for (const f of kitImages('fox_', 'sprites/fox/')) writeFileSync(join(root, f.path), f.bytes as Uint8Array);
+  await page.getByLabel('Open folder').setInputFiles(root);
+  await expect(page.locator('.file-name')).toHaveText('fox.properties');
+  await expect(lastNotice(page)).toContainText('9 of 9 part images found');
+  await expect(partRow(page, 'WISP').locator('.part-status')).toHaveText('loaded');
+  expect(await hook(page, 'text')).toBe(foxText());
 });
 
 test('Open folder walks the picked folder (File System Access API)', async ({ page }) => {

@@ -257,3 +257,39 @@ export async function pickAndWalkFolder<F = File>(host: object = globalThis, opt
   }
   return walkHandle(root, options);
 }
+
+/** A File from a directory input (`<input webkitdirectory>`), as far as it is used here. */
+export interface RelativeFile extends NamedFile {
+  /** The path from the chosen folder, its own name first (`fofu/fofu_head.tga`). */
+  webkitRelativePath?: string;
+}
+
+/** True when the browser has a directory input (Firefox, Safari and Chromium alike). */
+export function canInputFolder(input: object = globalThis.HTMLInputElement?.prototype ?? {}): boolean {
+  return 'webkitdirectory' in input;
+}
+
+/**
+ * Walks the files a directory input gives (a flat list with their paths): the same result as a
+ * walk of the folder, hidden files and folders skipped and folders too deep reported. Never throws.
+ */
+export function walkInputFiles<F extends RelativeFile>(files: ArrayLike<F>, options: WalkOptions = {}): Promise<WalkResult<F>> {
+  return safe(run<F>(options, async (w) => {
+    const found = Array.from(files, (file) => ({ file, parts: (file.webkitRelativePath || file.name).split('/') }));
+    found.sort((a, b) => byName({ name: a.parts.join('/') }, { name: b.parts.join('/') }));
+    const tooDeep = new Set<string>();
+    for (const { file, parts } of found) {
+      if (parts.some(hidden)) continue;
+      // parts: the chosen folder, the folders below it, the file.
+      if (parts.length - 2 > w.maxDepth) {
+        const folder = parts.slice(0, w.maxDepth + 2).join('/');
+        if (!tooDeep.has(folder)) {
+          tooDeep.add(folder);
+          w.problems.push({ path: `${folder}/`, reason: `folder nested more than ${w.maxDepth} levels deep; not read` });
+        }
+        continue;
+      }
+      w.addFile(parts.join('/'), file);
+    }
+  }));
+}

@@ -4,7 +4,7 @@
 import './files.css';
 import type { EditorState, Extension } from '@codemirror/state';
 import type { DropSource } from '../../io/walk.ts';
-import { pickAndWalkFolder, walkDrop } from '../../io/walk.ts';
+import { canPickFolder, pickAndWalkFolder, walkDrop, walkInputFiles } from '../../io/walk.ts';
 import { IMAGE_EXTENSIONS, splitExtension } from '../../io/files.ts';
 import { EQUIPMENT_SLOTS, type EquipmentSlot } from '../../io/preview.ts';
 import { emptyHeld, type Library } from './assets.ts';
@@ -81,11 +81,17 @@ export function mountFiles(host: FilesHost): Files {
     { id: 'file-import', label: 'Import files', run: () => document.getElementById('import-files')?.click() },
     {
       id: 'file-open-folder', label: 'Open folder',
-      run: () => void pickAndWalkFolder<File>().then((walk) => walk && importer.importWalked(walk)),
+      run: () => (canPickFolder()
+        ? void pickAndWalkFolder<File>().then((walk) => walk && importer.importWalked(walk))
+        : document.getElementById('import-folder')?.click()),
     },
     ...EXPORTS.map((item) => ({ id: item.id, label: item.label, run: () => void runExport(ctx, item) })),
   );
-  mountMenu(host.shell.headerActions, host.commands, EXPORTS, { importFiles: (files) => void importFiles(files), openInput: saver.openInput });
+  mountMenu(host.shell.headerActions, host.commands, EXPORTS, {
+    importFiles: (files) => void importFiles(files),
+    importFolder: (files) => void walkInputFiles(files).then((walk) => importer.importWalked(walk)),
+    openInput: saver.openInput,
+  });
 
   addEventListener('keydown', (e) => {
     if (!(e.ctrlKey || e.metaKey) || e.altKey) return;

@@ -1,7 +1,8 @@
 // The header's file controls: Open, Save, Save as, Import files (a real multiple-file input whose
 // own label says so), Open folder where the browser can pick one, and the Export menu.
 import { ADL_EXTENSIONS, IMAGE_EXTENSIONS } from '../../io/files.ts';
-import { canPickFolder } from '../../io/walk.ts';
+import { canInputFolder, canPickFolder } from '../../io/walk.ts';
+import { canSaveFile } from './fsa.ts';
 import type { Commands } from '../commands.ts';
 import { h, icon } from '../dom.ts';
 import type { ExportItem } from './exports.ts';
@@ -17,6 +18,8 @@ const ICON = {
 
 export interface MenuHandlers {
   importFiles(files: File[]): void;
+  /** The files of a folder chosen with the directory input (where there is no folder picker). */
+  importFolder(files: File[]): void;
   openInput: HTMLInputElement;
 }
 
@@ -27,8 +30,10 @@ export function mountMenu(parent: HTMLElement, commands: Commands, exports: Expo
     return b;
   };
   const open = button('file-open', 'Open', 'Open an ADL file (Ctrl+O)', ICON.open);
-  const save = button('file-save', 'Save', 'Save to the file (Ctrl+S)', ICON.save);
-  const saveAs = button('file-save-as', 'Save as', 'Save to a new file (Ctrl+Shift+S)', ICON.saveAs);
+  // Without the File System Access API (Firefox, Safari) saving is a download: the titles say so.
+  const inPlace = canSaveFile();
+  const save = button('file-save', 'Save', inPlace ? 'Save to the file (Ctrl+S)' : 'Download the file (Ctrl+S): this browser cannot write to the file you opened', ICON.save);
+  const saveAs = button('file-save-as', 'Save as', inPlace ? 'Save to a new file (Ctrl+Shift+S)' : 'Download the file under a new name (Ctrl+Shift+S)', ICON.saveAs);
 
   // The label is the input's own: screen readers and getByLabel find the input by it.
   const input = h('input', {
@@ -45,6 +50,20 @@ export function mountMenu(parent: HTMLElement, commands: Commands, exports: Expo
 
   const group = h('div', { class: 'file-actions' }, open, save, saveAs, importLabel, input, handlers.openInput);
   if (canPickFolder()) group.append(button('file-open-folder', 'Open folder', 'Open a character\'s folder: its ADL files and images', ICON.folder));
+  else if (canInputFolder()) {
+    // No folder picker (Firefox, Safari): the browser's directory input, which reads the folder's
+    // files once (the browser asks to confirm the upload; nothing leaves the page).
+    const folder = h('input', { id: 'import-folder', type: 'file', class: 'visually-hidden' });
+    folder.webkitdirectory = true;
+    folder.addEventListener('change', () => {
+      const files = [...(folder.files ?? [])];
+      folder.value = '';
+      if (files.length) handlers.importFolder(files);
+    });
+    const label = h('label', { class: 'tool file-input-label', for: 'import-folder', title: 'Open a character\'s folder: its ADL files and images are read in (this browser reads a folder once; drop it again after changes)' },
+      icon(ICON.folder), h('span', { text: 'Open folder' }));
+    group.append(label, folder);
+  }
 
   const menu = h('details', { class: 'menu export-menu' });
   const summary = h('summary', { class: 'tool', title: 'Export the sheet, the frame or the animation' }, icon(ICON.export), h('span', { text: 'Export' }));
