@@ -43,7 +43,7 @@ test('dist/ served from a static host under /some/path/ runs the demo, its worke
     // Served by the worker now, from the sub-path as well.
     await page.reload();
     await started(page);
-    expect(await page.evaluate(() => performance.getEntriesByType('navigation').map((e) => (e as PerformanceNavigationTiming).workerStart > 0))).toEqual([true]);
+    expect(await page.evaluate(() => navigator.serviceWorker.controller?.scriptURL)).toBe(`${server.url}sw.js`);
     // Nothing was asked for outside the sub-path (an absolute '/assets/…' would be).
     expect(elsewhere).toEqual([]);
     await expect(page.getByText('A new version is ready')).toHaveCount(0);
