@@ -59,7 +59,8 @@ function changed(a: Shot, b: Shot, box: Stop['box'], dpr: number): number {
 }
 
 test('Tab reaches every control in turn, and each shows its focus', { tag: '@display' }, async ({ page }) => {
-  test.setTimeout(120000);
+  // One screenshot per control: the Parts rows alone hold three buttons each (Hide, Solo, Delete).
+  test.setTimeout(480000);
   await openStudio(page);
   await pause(page);
   await page.mouse.move(0, 0);
