@@ -119,5 +119,8 @@ test('the app sets no inline style the CSP refuses, on any of its surfaces', asy
   await page.setViewportSize({ width: 800, height: 560 });
   await page.setViewportSize({ width: 1280, height: 800 });
   await page.waitForTimeout(100);
-  expect(await page.evaluate(() => (window as unknown as { styleRefused: string[] }).styleRefused)).toEqual([]);
+  // Firefox holds the <style> Playwright adds before each screenshot (from evaluated code, which
+  // the app's CSP rules out for itself) to the page's CSP: that one is the driver's, not the app's.
+  const refused = await page.evaluate(() => (window as unknown as { styleRefused: string[] }).styleRefused);
+  expect(refused.filter((r) => !/^style-src-elem \S*%20%3E%20eval:/.test(r))).toEqual([]);
 });
