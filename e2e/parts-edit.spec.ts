@@ -74,3 +74,65 @@ test('Hide and Solo leave parts off the stage only, marked on the stage and in t
   await expectStageShows(page, text, view);
   expect(problems).toEqual([]);
 });
+
+// Draw order: the Parts list shows the top-most part first; the demo's SKELETON_STAND lists
+// WISP, ARM_FRONT, HELD_ITEM, HEAD, TORSO, LEG_FRONT, LEG_BACK, ARM_BACK, TAIL, SHADOW (first on top).
+const STAND = ['WISP 13,24', 'ARM_FRONT 2,15', 'HELD_ITEM 3,9', 'HEAD 0,17', 'TORSO 0,7', 'LEG_FRONT 1,7', 'LEG_BACK -1,7', 'ARM_BACK -2,15', 'TAIL -3,8', 'SHADOW 0,0'];
+const standText = (joints: string[]) => 'SKELETON_STAND=' + joints.join(';\\\n               ') + '\n';
+const listed = (page: import('@playwright/test').Page) => partsPanel(page).locator('li[data-part]').evaluateAll((els) => els.map((e) => (e as HTMLElement).dataset.part));
+
+test('Dragging a part row above another rewrites SKELETON_STAND in paint order as one undo step, and the stage paints it so', async ({ page }) => {
+  const { problems } = await openStudio(page);
+  await pause(page);
+  const text = demoText();
+  expect(text).toContain(standText(STAND));
+  await pickAnimation(page, 'ANIM_IDLE');
+  // Top-most first: the skeleton's order without HELD_ITEM (no BODYPARTS entry).
+  expect(await listed(page)).toEqual(['WISP', 'ARM_FRONT', 'HEAD', 'TORSO', 'LEG_FRONT', 'LEG_BACK', 'ARM_BACK', 'TAIL', 'SHADOW']);
+  const before = await undoSteps(page);
+  // Press on HEAD's name, drag up to the top half of ARM_FRONT's row, let go.
+  const from = await partRow(page, 'HEAD').locator('.part-name').boundingBox();
+  const to = await partRow(page, 'ARM_FRONT').boundingBox();
+  await page.mouse.move(from!.x + 5, from!.y + from!.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(from!.x + 5, from!.y - 20, { steps: 4 });
+  await page.mouse.move(to!.x + 20, to!.y + to!.height * 0.25, { steps: 6 });
+  await expect(partRow(page, 'ARM_FRONT')).toHaveClass(/drop-above/);
+  await expect(partRow(page, 'HEAD')).toHaveClass(/dragging/);
+  await page.mouse.up();
+  const want = text.replace(standText(STAND), standText(['WISP 13,24', 'HEAD 0,17', 'ARM_FRONT 2,15', 'HELD_ITEM 3,9', 'TORSO 0,7', 'LEG_FRONT 1,7', 'LEG_BACK -1,7', 'ARM_BACK -2,15', 'TAIL -3,8', 'SHADOW 0,0']));
+  expect(want).not.toBe(text);
+  await expectText(page, want);
+  expect(await undoSteps(page)).toBe(before + 1);
+  expect(await listed(page)).toEqual(['WISP', 'HEAD', 'ARM_FRONT', 'TORSO', 'LEG_FRONT', 'LEG_BACK', 'ARM_BACK', 'TAIL', 'SHADOW']);
+  await expect(partsPanel(page).locator('.drop-above, .drop-below, .dragging')).toHaveCount(0);
+  const view: View = { kind: 'animation', animation: 'ANIM_IDLE', frame: 1 };
+  await expectStageShows(page, want, view);
+  // One Ctrl+Z puts the whole order back.
+  await page.keyboard.press('Control+z');
+  await expectText(page, text);
+  expect(await listed(page)).toEqual(['WISP', 'ARM_FRONT', 'HEAD', 'TORSO', 'LEG_FRONT', 'LEG_BACK', 'ARM_BACK', 'TAIL', 'SHADOW']);
+  expect(problems).toEqual([]);
+});
+
+test('Alt+ArrowUp and Alt+ArrowDown on a part row move it one place in the draw order, keeping the focus', async ({ page }) => {
+  const { problems } = await openStudio(page);
+  await pause(page);
+  const text = demoText();
+  const hide = partsPanel(page).getByRole('button', { name: 'Hide TAIL' });
+  await hide.focus();
+  await page.keyboard.press('Alt+ArrowUp');
+  const up = text.replace(standText(STAND), standText([...STAND.slice(0, 7), 'TAIL -3,8', 'ARM_BACK -2,15', 'SHADOW 0,0']));
+  await expectText(page, up);
+  await expect(hide).toBeFocused();
+  expect((await listed(page)).slice(-3)).toEqual(['TAIL', 'ARM_BACK', 'SHADOW']);
+  await page.keyboard.press('Alt+ArrowDown');
+  await page.keyboard.press('Alt+ArrowDown');
+  await expectText(page, text.replace(standText(STAND), standText([...STAND.slice(0, 8), 'SHADOW 0,0', 'TAIL -3,8'])));
+  expect((await listed(page)).slice(-2)).toEqual(['SHADOW', 'TAIL']);
+  // The bottom row goes no further.
+  await page.keyboard.press('Alt+ArrowDown');
+  await expect(hide).toBeFocused();
+  expect((await listed(page)).slice(-2)).toEqual(['SHADOW', 'TAIL']);
+  expect(problems).toEqual([]);
+});

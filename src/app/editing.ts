@@ -11,6 +11,7 @@ import { listenForEditKeys, registerEditCommands } from './edit-commands.ts';
 import { installAnimEdits } from './anim-edit.ts';
 import { createConfirmDialog } from './confirm-dialog.ts';
 import { installPartEdits } from './part-edit.ts';
+import { installPartReorder } from './part-reorder.ts';
 import { installPartVisibility } from './part-visibility.ts';
 import { mountEditToolbar } from './edit-toolbar.ts';
 import { mountNotice } from './notice.ts';
@@ -41,6 +42,7 @@ export function installEditing(app: EditingApp): StageEditor {
   const animEdits = installAnimEdits({ ui, editor: () => editor, studio, resolved: () => stage.resolved(), notice, confirm, commands, timeline: shell.timeline, stage: shell.stage });
   commands.register(...animEdits.commands);
   installPartEdits(shell.root, { ui, editor: () => editor, studio, notice, confirm });
+  installPartReorder(shell.root, { editor: () => editor, studio, notice, commands });
   const syncVisibility = installPartVisibility(shell.root, shell.stage, ui);
   list.push(...animEdits.commands);
   const updateEditBar = mountEditToolbar(shell.editorHost, list, commands);

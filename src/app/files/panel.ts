@@ -1,5 +1,6 @@
 // The Parts panel (one row per BODYPARTS part: thumbnail, the file the game opens, its status;
 // drop an image on a row to replace it) and the Preview panel (equipment slots and sibling layers).
+import { drawOrder, paintingSkeleton } from '../../adl/edit/index.ts';
 import type { RgbaImage } from '../../adl/image.ts';
 import type { Studio } from '../../editor/state.ts';
 import { baseName } from '../../io/files.ts';
@@ -133,7 +134,9 @@ export function mountPanels(ctx: FilesContext, parent: HTMLElement): { update(st
   return {
     update(studio) {
       const model = studio.doc.model;
-      const list2 = partRows(model, partStates(model, ctx.held));
+      // Top-most first, as painting programs list layers (part-reorder.ts drags them).
+      const rowsByName = new Map(partRows(model, partStates(model, ctx.held)).map((r) => [r.name, r]));
+      const list2 = drawOrder([...rowsByName.keys()], paintingSkeleton(model)).map((n) => rowsByName.get(n)!);
       const key = list2.map((r) => r.name).join('\n');
       if (key !== order) {
         order = key;
