@@ -134,5 +134,10 @@ test('Alt+ArrowUp and Alt+ArrowDown on a part row move it one place in the draw 
   await page.keyboard.press('Alt+ArrowDown');
   await expect(hide).toBeFocused();
   expect((await listed(page)).slice(-2)).toEqual(['SHADOW', 'TAIL']);
+  // The Help sheet names both ways.
+  await page.getByRole('button', { name: 'Help', exact: true }).click();
+  const sheet = page.getByRole('dialog', { name: 'Keyboard and mouse' });
+  await expect(sheet.getByRole('rowheader', { name: 'Alt+ArrowUp / Alt+ArrowDown on a part row', exact: true })).toBeVisible();
+  await expect(sheet.getByRole('rowheader', { name: 'Drag a part row', exact: true })).toBeVisible();
   expect(problems).toEqual([]);
 });
