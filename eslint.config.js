@@ -17,7 +17,7 @@ const noInsertAdjacentHtml = {
 };
 
 export default tseslint.config(
-  { ignores: ['dist/**', 'dist-*/**', 'lib/**', 'node_modules/**', 'test-results/**', 'playwright-report/**', 'bench/**'] },
+  { ignores: ['dist/**', 'dist-*/**', 'lib/**', 'node_modules/**', 'test-results/**', 'test-results-*/**', 'playwright-report/**', 'bench/**'] },
   js.configs.recommended,
   ...tseslint.configs.recommended,
   {

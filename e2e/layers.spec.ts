@@ -24,7 +24,7 @@ test('a glow layer drifting from the body: its warning names the file and line, 
   await expect(page.locator('.file-name')).toHaveText('fox.properties');
   await expect.poll(async () => (await files(page, 'layers')).length).toBe(1);
   // The warning is on the layer file, which the editor does not show: named with its line.
-  const layerProblems = page.getByRole('region', { name: 'Layer file problems' });
+  const layerProblems = page.getByRole('region', { name: 'Layer files' });
   const line = glow.split('\n').findIndex((l) => l.startsWith('ANIM_RUN=')) + 1;
   const item = layerProblems.getByRole('listitem', { name: `Warning, glow layer fox_glow.properties line ${line}` });
   await expect(item).toContainText('The glow layer\'s ANIM_RUN has DELAY 0.16, the body\'s 0.08: the glow lags behind');

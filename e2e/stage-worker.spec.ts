@@ -43,7 +43,8 @@ test('the first frame needs two scripts: the page\'s and the stage worker\'s, wi
   const scripts: string[] = [];
   page.on('request', (r) => {
     const name = new URL(r.url()).pathname.split('/').pop()!;
-    if (name.endsWith('.js') && name !== 'sw.js') scripts.push(name.replace(/-[\w-]{8}\.js$/, '.js'));
+    // sw.js is the offline worker; boot.js, the file:// note, returns at once over http.
+    if (name.endsWith('.js') && name !== 'sw.js' && name !== 'boot.js') scripts.push(name.replace(/-[\w-]{8}\.js$/, '.js'));
   });
   const { problems } = await openStudio(page);
   expect((await hook(page, 'stageThread')).by).toBe('worker');

@@ -9,7 +9,7 @@ const LAYER_LABEL = { glow: 'glow', emsv: 'emissive' } as const;
 
 export function mountLayerProblems(parent: HTMLElement): (list: readonly SiblingProblems[]) => void {
   const list = h('ul', { class: 'problem-list layer-problem-list' });
-  const section = h('section', { class: 'layer-problems', 'aria-label': 'Layer file problems', hidden: true },
+  const section = h('section', { class: 'layer-problems', 'aria-label': 'Layer files', hidden: true },
     h('h3', { class: 'layer-problems-head', text: 'Layer files' }), list);
   parent.append(section);
   let shown: readonly SiblingProblems[] | null = null;
