@@ -21,7 +21,9 @@ test('the stage is drawn by a worker, and where a worker cannot draw the page dr
   expect((await hook(byWorker, 'stageThread')).by).toBe('worker');
   const fromWorker = await stagePicture(byWorker);
 
-  const byPage = await context.newPage();
+  // A context of its own: a second tab of the same profile would say the first is open over the stage.
+  const pageContext = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const byPage = await pageContext.newPage();
   // A browser without OffscreenCanvas control of a page canvas.
   await byPage.addInitScript(() => {
     delete (HTMLCanvasElement.prototype as { transferControlToOffscreen?: unknown }).transferControlToOffscreen;
@@ -35,6 +37,7 @@ test('the stage is drawn by a worker, and where a worker cannot draw the page dr
   expect(fromPage.findIndex((v, i) => v !== fromWorker[i])).toBe(-1);
   expect([...a.problems, ...b.problems]).toEqual([]);
   await context.close();
+  await pageContext.close();
 });
 
 test('the first frame needs two scripts: the page\'s and the stage worker\'s, with its renderer in it', async ({ page }) => {
