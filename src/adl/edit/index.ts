@@ -7,6 +7,7 @@ export * from './animations.ts';
 export * from './animation-edit.ts';
 export * from './delete-part.ts';
 export * from './reorder.ts';
+export * from './add-part.ts';
 export * from './rename.ts';
 export * from './bodyparts.ts';
 export * from './quickfix.ts';
