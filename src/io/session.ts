@@ -13,6 +13,8 @@ export interface SessionImage {
   bytes: Uint8Array;
   /** Matching's naming warning, kept for the parts panel. */
   warning?: string;
+  /** Dropped by the user onto the part's row: opening another document must not lose it silently. */
+  dropped?: boolean;
 }
 
 /** An equipment preview image (HELD_ITEM, HEADGEAR): shown, never part of the document. */
@@ -98,6 +100,7 @@ function parseImages<T extends 'part' | 'slot'>(x: unknown, keyField: T): ({ [K 
     if (isObj(i) && isStr(i[keyField]) && isStr(i.name) && i.bytes instanceof Uint8Array) {
       const item = { [keyField]: i[keyField], name: i.name, bytes: i.bytes } as { [K in T]: string } & { name: string; bytes: Uint8Array; warning?: string };
       if (isStr(i.warning)) item.warning = i.warning;
+      if (i.dropped === true) (item as { dropped?: boolean }).dropped = true;
       out.push(item);
     }
   }

@@ -50,3 +50,29 @@ export async function confirmReplace(fileName: string, action: string): Promise<
     [{ label: 'Replace', value: true, primary: true }]);
   return r === true;
 }
+
+/** An image the user dropped on a part, which the next document would not keep. */
+export interface DroppedImage {
+  part: string;
+  name: string;
+}
+
+/**
+ * Asks before replacing the document when that loses unsaved text or images dropped on parts
+ * (the new document has no part of their name); true to go ahead, with no question when nothing is lost.
+ */
+export async function confirmLoss(unsavedName: string | null, action: string, lost: readonly DroppedImage[], go: string): Promise<boolean> {
+  if (unsavedName === null && lost.length === 0) return true;
+  if (lost.length === 0) return confirmReplace(unsavedName!, action);
+  const list = lost.map((l) => `the image ${l.name} you dropped on ${l.part}`);
+  const images = list.length === 1 ? list[0]! : `${list.slice(0, -1).join(', ')} and ${list[list.length - 1]}`;
+  const text = unsavedName === null ? '' : ` and the unsaved changes to ${unsavedName}`;
+  const r = await ask(lost.length === 1 ? 'Discard the dropped image?' : 'Discard the dropped images?', `${action} discards ${images}${text}.`,
+    [{ label: go, value: true, primary: true }]);
+  return r === true;
+}
+
+/** The images dropped on parts that the next document would not keep. */
+export function droppedLost<F extends { part: string; name: string; dropped?: boolean }>(files: readonly F[], keeps: (file: F) => boolean): DroppedImage[] {
+  return files.filter((f) => f.dropped && !keeps(f)).map((f) => ({ part: f.part, name: f.name }));
+}

@@ -15,7 +15,7 @@ import type { HeldImages, LayerDoc } from './assets.ts';
 import type { FilesContext } from './context.ts';
 import type { BudgetLedger } from '../../io/budget.ts';
 import { ledgerFor } from './budget.ts';
-import { ask, confirmReplace } from './dialogs.ts';
+import { ask, confirmLoss, droppedLost } from './dialogs.ts';
 import type { FileHandle } from './fsa.ts';
 import type { NoticeKind, NoticeLine } from './notices.ts';
 
@@ -90,8 +90,10 @@ export function createImporter(ctx: FilesContext): Importer {
       ]);
       return;
     }
-    if (ctx.dirty() && !(await confirmReplace(ctx.displayName(), options.what ?? `Opening ${name}`))) return;
     const model = loadAdl(read.text).model;
+    // Images dropped on parts are unsaved work: kept where the new document has the part, else named first.
+    const lost = droppedLost(ctx.held.parts.files, (f) => model.partByName.has(f.part));
+    if (!(await confirmLoss(ctx.dirty() ? ctx.displayName() : null, options.what ?? `Opening ${name}`, lost, 'Open anyway'))) return;
     // The images kept from before count against the budget; the layers are replaced.
     const ledger = ledgerFor({ ...ctx.held, parts: retainImages(ctx.held.parts, model), layers: [] });
     const loaded = await loadImages(withPortraitFiles(model), images, ledger);
@@ -192,7 +194,7 @@ export function createImporter(ctx: FilesContext): Importer {
       const images = new Map(held.parts.images);
       images.set(part, r.image);
       const files = held.parts.files.filter((f) => f.part !== part);
-      files.push(warning ? { part, name: file.name, bytes: r.bytes, warning } : { part, name: file.name, bytes: r.bytes });
+      files.push(warning ? { part, name: file.name, bytes: r.bytes, warning, dropped: true } : { part, name: file.name, bytes: r.bytes, dropped: true });
       ctx.setHeld({ ...held, parts: { images, states, files } });
       report(warning ? 'warning' : 'ok', `${part} now uses ${file.name}`, warning ? [{ path: file.name, text: warning }] : []);
     },

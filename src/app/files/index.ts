@@ -12,6 +12,7 @@ import { createContext, type FilesHost } from './context.ts';
 import { mountDropTarget, type DropTarget } from './drop.ts';
 import { EXPORTS, runExport } from './exports.ts';
 import { installFilesHook } from './hook.ts';
+import { droppedLost } from './dialogs.ts';
 import { createImporter } from './import.ts';
 import { mountMenu } from './menu.ts';
 import { mountNotices } from './notices.ts';
@@ -126,8 +127,22 @@ export function mountFiles(host: FilesHost): Files {
     },
     replaced(fileName) {
       ctx.doc = { fileName, handle: null, lastSavedText: ctx.text(), lineEnding: '\n' };
-      // The artist's images and layers belonged to the text that was replaced.
-      ctx.setHeld({ ...emptyHeld(ctx.held.library), equipment: ctx.held.equipment });
+      // The images and layers belonged to the text that was replaced; images the user dropped on parts
+      // stay where the new text has the part, and the others are named (undo brings the text back, not them).
+      const model = ctx.model();
+      const keep = new Set(ctx.held.parts.files.filter((f) => f.dropped && model.partByName.has(f.part)).map((f) => f.part));
+      const lost = droppedLost(ctx.held.parts.files, (f) => keep.has(f.part));
+      const old = ctx.held.parts;
+      const parts = {
+        images: new Map([...old.images].filter(([p]) => keep.has(p))),
+        states: new Map([...old.states].filter(([p]) => keep.has(p))),
+        files: old.files.filter((f) => keep.has(f.part)),
+      };
+      ctx.setHeld({ ...emptyHeld(ctx.held.library), parts, equipment: ctx.held.equipment });
+      if (lost.length) {
+        notices.show({ kind: 'warning', key: 'import', title: `${fileName} has no part for ${lost.length === 1 ? 'an image' : 'images'} you dropped`,
+          lines: lost.map((l) => ({ path: l.name, text: `dropped on ${l.part}, no longer held: drop it again to use it` })) });
+      }
       ctx.updateTitle();
     },
   };

@@ -21,7 +21,7 @@ import { defaultView } from '../selection.ts';
 import { sessionEquipment, sessionLayers, type EquipmentItem, type HeldImages, type Library } from './assets.ts';
 import { UNTITLED, type DocIdentity, type FilesContext } from './context.ts';
 import { ledgerFor } from './budget.ts';
-import { ask, confirmReplace } from './dialogs.ts';
+import { ask, confirmLoss, droppedLost } from './dialogs.ts';
 import type { FileHandle } from './fsa.ts';
 
 export interface SessionWiring {
@@ -284,7 +284,9 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
   }
 
   async function restore(r: SessionRecord, from?: string) {
-    if (ctx.dirty() && !(await confirmReplace(ctx.displayName(), 'Restoring the previous session'))) return;
+    // The restored images replace the held ones: an image dropped on a part is named unless the record has it too.
+    const lost = droppedLost(ctx.held.parts.files, (f) => r.images.some((i) => i.part === f.part && i.name === f.name));
+    if (!(await confirmLoss(ctx.dirty() ? ctx.displayName() : null, 'Restoring the previous session', lost, 'Restore anyway'))) return;
     if (from) adopted.push(from);
     revision = Math.max(revision, (r.revision ?? 0)) + 1;
     ctx.installState(restoredState(r, ctx.extensions ?? []), identityFrom(r), imagesFor(r, from ?? key, ctx.held.library));
