@@ -10,7 +10,7 @@ import { adlCompletions } from '../src/editor/complete.ts';
 import { adlDecorations } from '../src/editor/highlight.ts';
 import { jointInfo } from '../src/editor/hover.ts';
 import { adlLint } from '../src/editor/lint.ts';
-import { adlField, setAssets, studioField, studioState, type AssetSet } from '../src/editor/state.ts';
+import { adlField, mergeSorted, setAssets, studioField, studioState, type AssetSet } from '../src/editor/state.ts';
 import { blankImage } from '../src/adl/image.ts';
 
 const DEMO = readFileSync(new URL('../public/demo/kit.properties', import.meta.url), 'utf8');
@@ -316,3 +316,18 @@ describe('docText', () => {
   });
 });
 
+
+describe('mergeSorted', () => {
+  it('gives what sorting both lists together gives, ties included (fixed seed)', async () => {
+    const fc = (await import('fast-check')).default;
+    const { sortDiagnostics } = await import('../src/adl/index.ts');
+    const diag = fc.record({
+      severity: fc.constantFrom('error' as const, 'warning' as const, 'info' as const), code: fc.constantFrom('duplicate-key' as const, 'key-unused' as const),
+      message: fc.string({ maxLength: 3 }), from: fc.nat(6), to: fc.nat(9),
+    });
+    fc.assert(fc.property(fc.array(diag, { maxLength: 30 }), fc.array(diag, { maxLength: 8 }), (a, b) => {
+      const sa = sortDiagnostics(a.slice()), sb = sortDiagnostics(b.slice());
+      expect(mergeSorted(sa, sb)).toEqual(sortDiagnostics([...sa, ...sb]));
+    }), { seed: 216, numRuns: 300 });
+  });
+});

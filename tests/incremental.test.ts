@@ -8,6 +8,7 @@ import {
 } from '../src/adl/index.ts';
 import { Entry } from '../src/adl/entry.ts';
 import { commonPrefix, commonSuffix } from '../src/adl/incremental.ts';
+import { EditedDocument } from '../src/adl/frame-edit.ts';
 import { VALID, character, characterNames } from './support/adl.ts';
 import { bigAdl, genModel, renderAdl } from './support/gen.ts';
 
@@ -357,5 +358,90 @@ describe('incremental reading', () => {
     expect(after[10]).toBe(before[10]);
     expect(after.at(-1)!.shift).toBe(1);
     expect(snapshot(next)).toEqual(snapshot(loadAdl(edited)));
+  });
+});
+
+// Issue 21.6: edits that move entries without changing any (typing in a comment, blanks between
+// lines, a key's spaces) take a path that re-reads the model from its table and moves the
+// diagnostics; what comes out must be what a full read gives, and the path must be taken.
+describe('editAdl: edits that only move entries', () => {
+  const COMMENT_TOKENS = [' ', 'a', 'Z', '1', 'é', '#', '!', '=', ':', ';', '\t', '\\', '\\\\', 'x y', 'ANIM_RUN=', '\\u0041'];
+  type Small = { line: number; at: number; kind: number; token: string; del: number };
+  const small: fc.Arbitrary<Small> = fc.record({
+    line: fc.nat(), at: fc.nat(), kind: fc.nat(3), token: fc.constantFrom(...COMMENT_TOKENS), del: fc.integer({ min: 1, max: 3 }),
+  });
+  /** Documents with comments, blank lines and repeated keys among their lines. */
+  const withComments = fc.tuple(fc.oneof(valid, fc.constantFrom(VALID, bigAdl(3, 4, 5), ...characterNames().map(character))), fc.array(fc.tuple(fc.nat(), fc.constantFrom(
+    '# a comment', '! another', '   # indented', '', '   ', '#', 'ANIM_RUN_2=HEAD 1,-1', 'SKELETON_STAND=HEAD 0,1',
+  )), { maxLength: 12 })).map(([t, adds]) => {
+    const lines = t.split('\n');
+    for (const [at, l] of adds) lines.splice(at % (lines.length + 1), 0, l);
+    return lines.join('\n');
+  });
+
+  /** One small edit of the line `line` (mod the count): inside a comment after its marker, blanks, or a key's characters. */
+  function smallEdit(t: string, e: Small): { from: number; to: number; text: string } {
+    const starts = [0];
+    for (let i = 0; i < t.length; i++) if (t[i] === '\n') starts.push(i + 1);
+    // Mostly comment and blank lines (the edits this path is for); any line for a replaced character.
+    const quiet = starts.filter((a, i) => /^\s*([#!]|$)/.test(t.slice(a, i + 1 < starts.length ? starts[i + 1]! - 1 : t.length)));
+    const pool = e.kind === 3 || quiet.length === 0 ? starts : quiet;
+    const n = starts.indexOf(pool[e.line % pool.length]!);
+    const a = starts[n]!, b = n + 1 < starts.length ? starts[n + 1]! - 1 : t.length;
+    const line = t.slice(a, b);
+    const marker = line.search(/[#!]/);
+    const inComment = marker >= 0 && line.slice(0, marker).trim() === '';
+    const lo = inComment ? a + marker + 1 : a;
+    const at = lo + (e.at % (b - lo + 1));
+    if (e.kind === 0) return { from: at, to: Math.min(b, at + e.del), text: '' };
+    if (e.kind === 1) return { from: at, to: at, text: inComment ? e.token : ' ' };
+    if (e.kind === 2) return { from: at, to: at, text: e.token };
+    return { from: at, to: Math.min(b, at + 1), text: e.token };
+  }
+
+  it('read as a full read does, chained as the editor chains them (fixed seed)', () => {
+    let moved = 0, total = 0;
+    fc.assert(fc.property(withComments, fc.array(small, { minLength: 1, maxLength: 6 }), (start, steps) => {
+      let text = start;
+      let doc = loadAdl(text);
+      for (const step of steps) {
+        const { from, to, text: ins } = smallEdit(text, step);
+        const next = text.slice(0, from) + ins + text.slice(to);
+        const source = { length: next.length, slice: (x: number, y: number) => next.slice(x, y) };
+        const removed = step.kind % 2 === 0 ? text.slice(from, to) : undefined;
+        const edited = editAdl(doc, from, to, ins.length, source, () => next, removed);
+        const fresh = loadAdl(next);
+        expect(snapshot(edited)).toEqual(snapshot(fresh));
+        if (ins.length !== to - from) {
+          total++;
+          if (edited instanceof EditedDocument) moved++;
+        }
+        doc = edited;
+        text = next;
+      }
+    }), { seed: 2106, numRuns: 150 });
+    // Most of these edits change no entry: the path must be taken, not only be correct when it is.
+    expect(moved).toBeGreaterThan(total / 4);
+  });
+
+  it('moves the diagnostics of 2,000 repeated keys without checking them again when a comment grows', () => {
+    const text = '# top\n' + VALID + 'ANIM_RUN_2=HEAD 1,-1\n'.repeat(2000);
+    const doc = loadAdl(text);
+    const at = text.indexOf('\n');
+    const next = text.slice(0, at) + 'x' + text.slice(at);
+    const source = { length: next.length, slice: (x: number, y: number) => next.slice(x, y) };
+    let built = 0;
+    const edited = editAdl(doc, at, at, 1, source, () => {
+      built++;
+      return next;
+    }, '');
+    expect(built).toBe(0);
+    expect(edited.diagnostics.length).toBe(doc.diagnostics.length);
+    expect(edited.diagnostics.filter((d) => d.code === 'duplicate-key').length).toBe(1999);
+    expect(snapshot(edited)).toEqual(snapshot(loadAdl(next)));
+    // A line break added changes the line numbers the messages name: read in full.
+    const broken = text.slice(0, at) + '\n' + text.slice(at);
+    const source2 = { length: broken.length, slice: (x: number, y: number) => broken.slice(x, y) };
+    expect(snapshot(editAdl(doc, at, at, 1, source2, () => broken, ''))).toEqual(snapshot(loadAdl(broken)));
   });
 });

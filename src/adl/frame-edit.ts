@@ -17,7 +17,7 @@ const idOf = (code: string, from: number, to: number) => `${code}@${from}:${to}`
  * its own lines, and joining 5,000 of them on every step of a drag made most of what a step
  * allocated, all of it garbage for the old generation.
  */
-class EditedDocument implements AdlDocument {
+export class EditedDocument implements AdlDocument {
   private built: string | null = null;
 
   constructor(

@@ -157,6 +157,32 @@ export function reparseEdit(text: TextSource, prev: PropertiesResult, from: numb
 }
 
 /**
+ * Whether the entries after an edit of old [from, to) (`delta` characters longer) are the old
+ * ones with those read again unchanged but for their place: the same keys and values, every
+ * one of them wholly after the edit and moved by `delta`, the ones before it the same objects.
+ * Then everything read from the entries (model and diagnostics) only moves with them.
+ */
+export function movedOnly(olds: readonly Entry[], news: readonly Entry[], to: number, delta: number): boolean {
+  if (olds.length !== news.length) return false;
+  let i = 0;
+  while (i < news.length && news[i] === olds[i]) i++;
+  for (; i < news.length; i++) {
+    const e = news[i]!, o = olds[i]!;
+    const a = e.core, b = o.core, s = e.shift, t = o.shift + delta;
+    if (b.from + o.shift < to) return false;
+    if (a === b) {
+      if (s !== t) return false;
+      continue;
+    }
+    // A line read again: plain text only (no escapes or lexer errors, whose maps would need comparing).
+    if (a.key !== b.key || a.value !== b.value || a.errors || b.errors || a.keyMap || b.keyMap || a.valueMap || b.valueMap) return false;
+    if (a.from + s !== b.from + t || a.to + s !== b.to + t || a.keyFrom + s !== b.keyFrom + t || a.keyTo + s !== b.keyTo + t ||
+      a.valueFrom + s !== b.valueFrom + t || a.valueTo + s !== b.valueTo + t) return false;
+  }
+  return true;
+}
+
+/**
  * Whether `s` ends with a line break that ends a logical line: not after an odd run of
  * backslashes (a continuation, which a reading of the whole text would follow onto the next line).
  */

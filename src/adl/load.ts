@@ -1,14 +1,14 @@
 import { readAnimations, readUnusedSkeletons } from './animations.ts';
-import { DiagnosticSink, sortDiagnostics } from './diagnostics.ts';
+import { DiagnosticSink, sortDiagnostics, type Diagnostic } from './diagnostics.ts';
 import { RESERVED_KEYS, type AdlDocument, type AdlModel, type Part } from './model.ts';
 import { keyedOf, type Entry } from './entry.ts';
-import { reparseEdit, reparseProperties, type TextSource } from './incremental.ts';
+import { movedOnly, reparseEdit, reparseProperties, type TextSource } from './incremental.ts';
 import { floatToInt } from './pieces.ts';
 import { parseProperties, type PropEntry, type PropertiesResult } from './properties.ts';
 import type { Span } from './span.ts';
 import { checkVectorPiece, printable } from './vectors.ts';
 import { crossChecks } from './crosschecks.ts';
-import { valueEdit } from './frame-edit.ts';
+import { EditedDocument, valueEdit } from './frame-edit.ts';
 import { scanFrameKeys } from './frame-scan.ts';
 
 /**
@@ -29,11 +29,46 @@ export function loadAdl(text: string, previous?: AdlDocument): AdlDocument {
  * over reads only the lines it touched from `source`; the whole text is built only when the
  * document needs it (a full reading, or a caller asking for `text`).
  */
-export function editAdl(previous: AdlDocument, from: number, to: number, inserted: number, source: TextSource, whole: () => string): AdlDocument {
+export function editAdl(previous: AdlDocument, from: number, to: number, inserted: number, source: TextSource, whole: () => string, removed?: string): AdlDocument {
   const props = reparseEdit(source, previous.props, from, to, inserted);
   if (!props) return loadAdl(whole(), previous);
-  return valueEdit(source.length, whole, previous, props) ?? readDocument(whole(), props);
+  return valueEdit(source.length, whole, previous, props) ??
+    movedEdit(previous, props, from, to, inserted, source, whole, removed) ?? readDocument(whole(), props);
 }
+
+/**
+ * An edit that changed no entry but moved those after it (typing in a comment, spaces between
+ * lines): the model is read again from the table alone, whose winners stay the same, and the
+ * diagnostics move with the entries, without the per-entry checks (a file with 100,000 repeated
+ * keys spent seconds on them). Null when the edit may change anything else: an entry, the line
+ * numbers the messages name (a line break removed or added), or the first character (a BOM).
+ * `removed` is the old [from, to), read from `previous` when not given.
+ */
+function movedEdit(previous: AdlDocument, props: PropertiesResult, from: number, to: number, inserted: number, source: TextSource, whole: () => string, removed?: string): AdlDocument | null {
+  const delta = inserted - (to - from);
+  const olds = previous.props.entries as Entry[], news = props.entries as Entry[];
+  if (from === 0 || !movedOnly(olds, news, to, delta)) return null;
+  const gone = removed ?? previous.text.slice(from, to);
+  if (breaks(gone) || breaks(source.slice(from, from + inserted)) || source.slice(from - 1, from) === '\r') return null;
+  const table: AdlModel['table'] = new Map();
+  for (const [key, keyed] of previous.model.table) {
+    const e = news[keyed.entry.index]!;
+    table.set(key, e === keyed.entry ? keyed : keyedOf(e));
+  }
+  const model = { ...emptyModel(), table };
+  readModel(model, new DiagnosticSink());
+  const diagnostics = delta === 0 ? previous.diagnostics : previous.diagnostics.map((d) => (d.from >= to ? moved(d, delta) : d));
+  return new EditedDocument(source.length, whole, props, model, diagnostics, previous.refused);
+}
+
+/** A diagnostic `delta` further on (a literal of the sink's shape: spreading 100,000 of them took a second). */
+function moved(d: Diagnostic, delta: number): Diagnostic {
+  const m: Diagnostic = { severity: d.severity, code: d.code, message: d.message, from: d.from + delta, to: d.to + delta };
+  if (d.subject !== undefined) m.subject = d.subject;
+  return m;
+}
+
+const breaks = (s: string) => s.includes('\n') || s.includes('\r');
 
 /** The model and diagnostics of a text from its entries. */
 function readDocument(text: string, props: PropertiesResult): AdlDocument {
@@ -58,19 +93,24 @@ function readDocument(text: string, props: PropertiesResult): AdlDocument {
     readRepeatedKeys(props, table, sink, lineOf);
   }
   checkReserved(props.entries, distinct ? (name) => table.get(name)?.entry.key === name : (name) => props.map.has(name), sink, text);
-  readHeader(model, sink);
-  readBodyparts(model, sink);
-  readAnimations(model, scanFrameKeys(model, sink), sink);
-  readUnusedSkeletons(model);
-  crossChecks(model, sink);
+  readModel(model, sink);
   if (model.animations.size === 0) {
-    model.cols = -1; // as the engine: with no animation there is no sheet to size
     const first = props.entries[0];
     sink.add('no-animation', first ? first.keySpan : { from: 0, to: 0 },
       'This file has no animation (a key such as ANIM_IDLE=DELAY 1;ROW 1;SKELETON SKELETON_STAND), so the game cannot build the sprite.');
   }
   const diagnostics = sortDiagnostics(sink.list);
   return { text, props, model, diagnostics, refused: sink.hasError };
+}
+
+/** The model from its table, and the checks that come with reading it. */
+function readModel(model: AdlModel, sink: DiagnosticSink) {
+  readHeader(model, sink);
+  readBodyparts(model, sink);
+  readAnimations(model, scanFrameKeys(model, sink), sink);
+  readUnusedSkeletons(model);
+  crossChecks(model, sink);
+  if (model.animations.size === 0) model.cols = -1; // as the engine: with no animation there is no sheet to size
 }
 
 /**

@@ -163,7 +163,7 @@ export function adlOf(doc: Text, from?: DocUpdate): AdlDocument {
       // The thunk must not hold the transaction: its start state holds the reading before, whose
       // thunk holds the one before that, so a drag's every step (and model) would stay alive.
       // track() has noted how to build this text without them.
-      adl = editAdl(before, change.from, change.to, change.inserted, sourceOf(doc), () => docText(doc));
+      adl = editAdl(before, change.from, change.to, change.inserted, sourceOf(doc), () => docText(doc), from!.startState.doc.sliceString(change.from, change.to));
     } else adl = loadAdl(docText(doc, from), before ?? lastReading?.adl);
   }
   readings.set(doc, adl);
@@ -228,12 +228,32 @@ export function deriveStudio(doc: AdlDocument, assets: AssetSet): Studio {
   extra.push(...anchorDiagnostics(doc.model, (p) => partImages.get(p.name)));
   const portraitImages = portraitLookup(doc.model, assets.byPart, assets.images);
   extra.push(...gameDiagnostics(doc.model, { fileName: assets.fileName ?? null, images: assets.ready ? portraitImages : null }));
-  const diagnostics = extra.length ? sortDiagnostics([...doc.diagnostics, ...extra]) : doc.diagnostics;
+  const diagnostics = extra.length ? mergeSorted(doc.diagnostics, sortDiagnostics(extra)) : doc.diagnostics;
   const siblingProblems = (assets.siblings ?? []).map((s) => siblingProblemsOf(s, doc.model, assets.images));
   lastStudio = {
     doc, assets, partImages, diagnostics, refused: doc.refused, verdict: gameVerdict(doc.refused, diagnostics), portraitImages, siblingProblems, version: ++versions,
   };
   return lastStudio;
+}
+
+const RANK = { error: 0, warning: 1, info: 2 } as const;
+
+/**
+ * sortDiagnostics([...a, ...b]) for sorted a and b, in one pass: sorting 100,000 diagnostics
+ * again on every keystroke for the few the app adds took longer than the rest of the keystroke.
+ */
+export function mergeSorted(a: readonly Diagnostic[], b: readonly Diagnostic[]): Diagnostic[] {
+  const out: Diagnostic[] = new Array<Diagnostic>(a.length + b.length);
+  let i = 0, j = 0, k = 0;
+  while (i < a.length && j < b.length) {
+    const x = a[i]!, y = b[j]!;
+    // Ties keep a's first, as the stable sort of a's then b's does.
+    const c = x.from - y.from || RANK[x.severity] - RANK[y.severity] || x.to - y.to;
+    out[k++] = c <= 0 ? (i++, x) : (j++, y);
+  }
+  while (i < a.length) out[k++] = a[i++]!;
+  while (j < b.length) out[k++] = b[j++]!;
+  return out;
 }
 
 /** The portrait's images: the artist's image for the name, else the file the game would open. */
