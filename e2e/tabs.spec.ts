@@ -36,7 +36,7 @@ async function reload(page: Page): Promise<void> {
 
 const offer = (page: Page) => page.locator('.file-notice', { hasText: 'Unsaved work from' });
 
-test('two tabs keep their own sessions: each reload brings back its own text, and the second tab says the first is open', async ({ page: a, context }) => {
+test('two tabs keep their own sessions: each reload brings back its own text, and each tab says the other is open', async ({ page: a, context }) => {
   await openStudio(a);
   await typeAtEnd(a, '\n# typed in A');
   await files(a, 'flushAutosave');
@@ -47,6 +47,8 @@ test('two tabs keep their own sessions: each reload brings back its own text, an
   await expect(b.locator('.file-notice', { hasText: 'ADL Studio is open in another tab' })).toContainText('kit.properties');
   await expect(offer(b)).toHaveCount(0);
   expect(await hook(b, 'text')).not.toContain('# typed in A');
+  // And A, open first, is told of B (BroadcastChannel), naming B's file.
+  await expect(a.locator('.file-notice', { hasText: 'ADL Studio is also open in another tab' })).toContainText('kit.properties');
 
   await typeAtEnd(b, '\n# typed in B');
   await typeAtEnd(a, '\n# A again');

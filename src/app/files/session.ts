@@ -16,6 +16,7 @@ import { readFallbacks, removeFallback, writeFallback, type FallbackRecord } fro
 import { buildSessionRecord, hasUnsavedWork, withTextCopy, type SessionRecord } from '../../io/session.ts';
 import { openSessionStore, type SessionStore, type SessionSummary, type StorageError } from '../../io/storage.ts';
 import { claimTab, idOfKey, liveTabIds, recordKey } from '../../io/tabs.ts';
+import { announceTab } from './tab-channel.ts';
 import { clampLevel } from '../../stage/camera.ts';
 import { defaultView } from '../selection.ts';
 import { sessionEquipment, sessionLayers, type EquipmentItem, type HeldImages, type Library } from './assets.ts';
@@ -347,6 +348,7 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
         ctx.setHeld({ ...ctx.held, library });
       }
       ctx.updateTitle();
+      announceTab(idOfKey(key) ?? key, ctx.displayName(), notices);
       if (recoveredEdits) {
         notices.show({
           kind: 'warning', key: 'recovered',
