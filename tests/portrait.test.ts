@@ -6,7 +6,7 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import { decodeImage } from '../src/adl/codecs/index.ts';
 import type { RgbaImage } from '../src/adl/image.ts';
-import { buildPortrait, loadAdl, portraitDiagnostics, portraitFile, type PortraitPart } from '../src/adl/index.ts';
+import { buildPortrait, gameDiagnostics, loadAdl, portraitDiagnostics, portraitFile, withGameDiagnostics, type PortraitPart } from '../src/adl/index.ts';
 import { partImage, pixel, solid } from './fixtures/sheet/characters.ts';
 
 const adl = (bodyparts: string) => loadAdl([
@@ -89,6 +89,15 @@ describe('portraitDiagnostics', () => {
     expect(codes('HEAD 0,0;HAIR 0,0;HAIR_FORE 0,0', { HEAD: img })).toEqual([]);
     expect(codes('HEAD 0,0;hair 0,0', { HEAD: img, HAIR: img })).toEqual(['HAIR BODYPARTS']);
     expect(codes('TORSO 0,0', {})).toEqual([]);
+  });
+  it('a file the game refuses never gets a portrait: a broken HEAD piece is its own error, not a crash', () => {
+    const doc = adl('HEAD 6, 13');
+    expect(doc.refused).toBe(true);
+    const images = lookup({ HEAD: img });
+    expect(gameDiagnostics(doc.model, { fileName: 'c.properties', images }).map((d) => d.code)).toContain('portrait-part-missing');
+    expect(gameDiagnostics(doc.model, { fileName: 'c.properties', images, refused: true }).map((d) => d.code)).not.toContain('portrait-part-missing');
+    expect(withGameDiagnostics(doc, { fileName: 'c.properties', images }).map((d) => d.code)).not.toContain('portrait-part-missing');
+    expect(withGameDiagnostics(adl('TORSO 0,0'), { fileName: 'c.properties', images }).map((d) => d.code)).toContain('portrait-part-missing');
   });
   it('names the file the game opens', () => {
     expect(portraitFile(adl('HEAD 0,0').model, 'HAIR_FORE')).toBe('s/c_hair_fore.tga');

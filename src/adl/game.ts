@@ -13,20 +13,22 @@ export interface GameContext {
   images?: PortraitImages | null;
   /** For a layer file: the main file beside it, when known. */
   main?: AdlModel | null;
+  /** The loader refuses the file: the game never builds its portrait (a broken piece is its own error). */
+  refused?: boolean;
 }
 
 /** The §8 diagnostics of a model (positions in its own text), unsorted. */
 export function gameDiagnostics(model: AdlModel, context: GameContext): Diagnostic[] {
   const role = fileRole(context.fileName);
   const out = playerDiagnostics(model, role);
-  if (context.images) out.push(...portraitDiagnostics(model, context.images));
+  if (context.images && !context.refused) out.push(...portraitDiagnostics(model, context.images));
   if (role !== 'main' && context.main) out.push(...layerDriftDiagnostics(model, context.main, role));
   return out;
 }
 
 /** A document's diagnostics with the §8 ones added, sorted; the same list when there are none. */
 export function withGameDiagnostics(doc: AdlDocument, context: GameContext): Diagnostic[] {
-  const extra = gameDiagnostics(doc.model, context);
+  const extra = gameDiagnostics(doc.model, { ...context, refused: doc.refused });
   return extra.length ? sortDiagnostics([...doc.diagnostics, ...extra]) : doc.diagnostics;
 }
 

@@ -227,7 +227,7 @@ export function deriveStudio(doc: AdlDocument, assets: AssetSet): Studio {
   const extra = assets.ready ? partImageDiagnostics(doc.model, statuses) : [];
   extra.push(...anchorDiagnostics(doc.model, (p) => partImages.get(p.name)));
   const portraitImages = portraitLookup(doc.model, assets.byPart, assets.images);
-  extra.push(...gameDiagnostics(doc.model, { fileName: assets.fileName ?? null, images: assets.ready ? portraitImages : null }));
+  extra.push(...gameDiagnostics(doc.model, { fileName: assets.fileName ?? null, images: assets.ready ? portraitImages : null, refused: doc.refused }));
   const diagnostics = extra.length ? mergeSorted(doc.diagnostics, sortDiagnostics(extra)) : doc.diagnostics;
   const siblingProblems = (assets.siblings ?? []).map((s) => siblingProblemsOf(s, doc.model, assets.images));
   lastStudio = {
