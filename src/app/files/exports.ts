@@ -1,7 +1,9 @@
 // The export menu: the sheet (TGA as the engine writes it, or PNG), the frame on stage, and the
 // animation on stage as GIF or APNG, all built by the same core calls as `adl export`. The
 // equipment preview and sibling layers are never part of an export.
-import type { ExportRequest } from '../../io/exporter.ts';
+import type { ExportJob } from '../../io/export-job.ts';
+import type { ExportRequest, ExportResult } from '../../io/exporter.ts';
+import { h } from '../dom.ts';
 import type { FilesContext } from './context.ts';
 
 export interface ExportItem {
@@ -51,8 +53,12 @@ export async function runExport(ctx: FilesContext, item: ExportItem): Promise<bo
     return false;
   }
   // The encoders load on the first export, not with the page.
-  const { buildExport, downloadBytes } = await import('../../io/exporter.ts');
-  const r = buildExport(studio.doc.model, studio.partImages, ctx.displayName(), request);
+  const { downloadBytes } = await import('../../io/exporter.ts');
+  const r = await inWorker(ctx, item, { text: ctx.text(), images: new Map(studio.partImages), adlFileName: ctx.displayName(), request });
+  if (r === null) {
+    ctx.notices.show({ kind: 'ok', key: 'export', title: `${item.label}: cancelled`, lines: [{ text: 'Nothing was downloaded.' }] });
+    return false;
+  }
   if (!r.ok) {
     ctx.notices.show({ kind: 'error', key: 'export', title: `${item.label}: nothing exported`, lines: [{ text: r.error }] });
     return false;
@@ -60,4 +66,36 @@ export async function runExport(ctx: FilesContext, item: ExportItem): Promise<bo
   downloadBytes(r.bytes, r.name, r.mime);
   ctx.notices.show({ kind: 'ok', key: 'export', title: `Exported ${r.name}` });
   return true;
+}
+
+/**
+ * Runs the export in a worker (the page keeps drawing), with a progress line and Cancel, which
+ * ends the worker; null when cancelled. Without workers it runs here, as before.
+ */
+async function inWorker(ctx: FilesContext, item: ExportItem, job: ExportJob): Promise<ExportResult | null> {
+  if (typeof Worker !== 'function') {
+    const { runExportJob } = await import('../../io/export-job.ts');
+    return runExportJob(job);
+  }
+  const worker = new Worker(new URL('../../io/export-worker.ts', import.meta.url), { type: 'module', name: 'export' });
+  return new Promise((resolve) => {
+    const what = item.label.replace(/^Export /, '').replace(/ as .*$/, '');
+    const el = ctx.notices.show({
+      kind: 'info', key: 'export', sticky: true, title: `Exporting ${what}…`,
+      actions: [{ label: 'Cancel', run: () => finish(null) }],
+    });
+    // Indeterminate: the encoders report no steps; it says the export is running.
+    el.append(h('progress', { class: 'export-progress', 'aria-label': `Exporting ${what}` }));
+    function finish(r: ExportResult | null) {
+      worker.terminate();
+      ctx.notices.dismiss('export');
+      resolve(r);
+    }
+    worker.onmessage = (e: MessageEvent<ExportResult>) => finish(e.data);
+    worker.onerror = (e) => {
+      e.preventDefault();
+      finish({ ok: false, error: `The export failed: ${e.message || 'the export worker stopped'}.` });
+    };
+    worker.postMessage(job);
+  });
 }

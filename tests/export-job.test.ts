@@ -1,0 +1,77 @@
+// The export worker's job gives the bytes the core's direct encode gives, for every export kind;
+// the worker script's message handler is run here in Node with a stand-in `self`.
+import { afterEach, describe, expect, it } from 'vitest';
+import { loadAdl } from '../src/adl/index.ts';
+import type { RgbaImage } from '../src/adl/image.ts';
+import { runExportJob, type ExportJob } from '../src/io/export-job.ts';
+import { buildExport, type ExportRequest, type ExportResult } from '../src/io/exporter.ts';
+
+const ADL = `SPRITESHEET=mods/test/sprites/kit/kit_
+EXTENSION=.tga
+CONFIG=SIZE 8,4;ORIGINX 5
+BODYPARTS=BODY 0,0;HEAD 1,1;TAIL 0,0
+SKELETON_STAND=HEAD 0,3;BODY 0,0;TAIL -2,0
+ANIM_RUN=DELAY 0.1;ROW 1;SKELETON SKELETON_STAND
+ANIM_RUN_1=
+ANIM_RUN_2=ALL 1,0
+ANIM_RUN_3=ALL 2,0
+ANIM_IDLE=DELAY 1;ROW 2;SKELETON SKELETON_STAND
+ANIM_IDLE_1=HEAD 0,-1
+`;
+
+function picture(w: number, h: number, seed: number): RgbaImage {
+  const data = new Uint8Array(w * h * 4);
+  for (let i = 0; i < data.length; i++) data[i] = (Math.imul(i + seed, 2654435761) >>> 9) & 255;
+  return { width: w, height: h, data };
+}
+
+const images = new Map([['BODY', picture(4, 3, 1)], ['HEAD', picture(3, 3, 2)], ['TAIL', picture(2, 2, 3)]]);
+
+const REQUESTS: ExportRequest[] = [
+  { kind: 'sheet-tga' }, { kind: 'sheet-png' },
+  { kind: 'frame-png', view: { kind: 'animation', animation: 'ANIM_RUN', frame: 2 } },
+  { kind: 'animation-gif', animation: 'ANIM_RUN' }, { kind: 'animation-apng', animation: 'ANIM_RUN' },
+];
+
+const bytesOf = (r: ExportResult): Uint8Array => {
+  if (!r.ok) throw new Error(r.error);
+  return r.bytes;
+};
+
+describe('export job', () => {
+  for (const request of REQUESTS) {
+    it(`${request.kind}: the same bytes and name as the direct encode`, () => {
+      const direct = buildExport(loadAdl(ADL).model, images, 'kit.properties', request);
+      const job = runExportJob({ text: ADL, images, adlFileName: 'kit.properties', request });
+      expect(bytesOf(job)).toEqual(bytesOf(direct));
+      expect(job.ok && job.name).toBe(direct.ok && direct.name);
+      expect(bytesOf(direct).length).toBeGreaterThan(20);
+    });
+  }
+
+  it('says why when the file cannot be exported', () => {
+    const r = runExportJob({ text: ADL, images, adlFileName: null, request: { kind: 'animation-gif', animation: 'ANIM_NOPE' } });
+    expect(r.ok).toBe(false);
+  });
+});
+
+describe('export worker script', () => {
+  const g = globalThis as unknown as { self?: unknown };
+  afterEach(() => { delete g.self; });
+
+  it('answers a posted job with the direct encode\'s bytes, the buffer transferred', async () => {
+    const posted: { message: unknown; transfer: Transferable[] }[] = [];
+    const fake: { onmessage: ((e: { data: ExportJob }) => void) | null; postMessage(m: unknown, t: Transferable[]): void } = {
+      onmessage: null,
+      postMessage: (message, transfer) => posted.push({ message, transfer }),
+    };
+    g.self = fake;
+    await import('../src/io/export-worker.ts');
+    const request: ExportRequest = { kind: 'sheet-png' };
+    fake.onmessage!({ data: { text: ADL, images, adlFileName: 'kit.properties', request } });
+    expect(posted).toHaveLength(1);
+    const r = posted[0]!.message as ExportResult;
+    expect(bytesOf(r)).toEqual(bytesOf(buildExport(loadAdl(ADL).model, images, 'kit.properties', request)));
+    expect(posted[0]!.transfer).toEqual([bytesOf(r).buffer]);
+  });
+});
