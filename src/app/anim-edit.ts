@@ -55,7 +55,11 @@ export function installAnimEdits(host: AnimEditHost): { commands: EditCommand[];
   input.setAttribute('aria-describedby', 'delay-note');
   const group = h('div', { class: 'group delay-group' },
     h('label', { class: 'field', for: 'delay-input' }, h('span', { class: 'field-label', text: 'Delay' })), input, unit, note);
-  (host.timeline.querySelector('.timeline-bar') ?? host.timeline).append(group);
+  // Beside the animation it belongs to (a row of its own took the stage's room in small windows).
+  const bar = host.timeline.querySelector('.timeline-bar') ?? host.timeline;
+  const animSelect = bar.querySelector('select');
+  if (animSelect) animSelect.after(group);
+  else bar.append(group);
   // While the artist types, the field keeps what they typed; otherwise it shows the text's DELAY.
   let typing = false;
   let shownFor = '';
