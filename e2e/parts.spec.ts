@@ -42,8 +42,10 @@ test('one list item per BODYPARTS part with its thumbnail, expected file and sta
   const { problems } = await openStudio(page);
   const items = partsPanel(page).getByRole('listitem');
   await expect(items).toHaveCount(9);
-  await expect(items.locator('.part-name')).toHaveText(['HEAD', 'TORSO', 'ARM_FRONT', 'ARM_BACK', 'LEG_FRONT', 'LEG_BACK', 'TAIL', 'SHADOW', 'WISP']);
-  await expect(items.locator('.part-file')).toHaveText(KIT_PARTS.map((p) => `kit_${p}.tga`));
+  // Top-most first, as painting programs list layers: SKELETON_STAND's order (the engine paints it reversed).
+  const paintOrder = ['WISP', 'ARM_FRONT', 'HEAD', 'TORSO', 'LEG_FRONT', 'LEG_BACK', 'ARM_BACK', 'TAIL', 'SHADOW'];
+  await expect(items.locator('.part-name')).toHaveText(paintOrder);
+  await expect(items.locator('.part-file')).toHaveText(paintOrder.map((p) => `kit_${p.toLowerCase()}.tga`));
   await expect(items.locator('.part-status')).toHaveText(Array(9).fill('loaded'));
   // The thumbnail is the image itself, pixel for pixel.
   const head = kitImage('head');

@@ -60,6 +60,8 @@ test('thumbnails show every frame as composed, after a drag in one frame, a rest
   const rest = swap(dragged, 'HEAD 0,17', 'HEAD 1,15');
   await pasteText(page, rest);
   await expectText(page, rest);
+  // The click into the text put the cursor on a line, and the stage followed it: back to the run.
+  await showFrame(page, 'ANIM_RUN', 2);
   await expectThumbnails(page, rest, o);
 
   await setToggle(page, 'Flip', true);
