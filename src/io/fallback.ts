@@ -2,19 +2,14 @@
 // hidden or left (IndexedDB writes are asynchronous and a reload can cut them off), and whenever
 // autosave fails (storage full). On start, whichever of it and the IndexedDB record has the higher
 // revision wins. Images are not kept here: only what the artist typed.
+import type { TextCopy } from './session.ts';
 
 export const FALLBACK_PREFIX = 'adl-studio-fallback:';
 
-export interface FallbackRecord {
+/** The session's text copy (its revision: the higher of two copies is the newer), and whose it is. */
+export interface FallbackRecord extends TextCopy {
   /** The session record's key (`tab:<id>`). */
   key: string;
-  /** Counts the session's changes; the higher of two copies is the newer. */
-  revision: number;
-  savedAt: number;
-  fileName: string | null;
-  text: string;
-  lastSavedText: string | null;
-  lineEnding?: string;
   /** Autosave had failed when this was written: the edits are in no IndexedDB record. */
   autosaveFailed: boolean;
 }
