@@ -1,10 +1,19 @@
 import { defineConfig, type Project } from '@playwright/test';
+import { existsSync, readdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { CHROMIUM_ARGS, chromiumPath, FIREFOX_DISPLAY, FIREFOX_RELAY, firefoxPath } from './e2e/support/browsers.ts';
 
 // E2E_PORT and E2E_DIST let several test runs (each with its own build) share one machine.
 const PORT = Number(process.env.E2E_PORT ?? 4173);
 const DIST = process.env.E2E_DIST ?? 'dist';
+
+// The tests read the app through its test probe (src/app/test-probe.ts), which only a build with
+// `--mode e2e` has (npm run test:e2e builds so): a production build would fail every test late.
+const ASSETS = join(fileURLToPath(new URL('.', import.meta.url)), DIST, 'assets');
+if (existsSync(ASSETS) && !readdirSync(ASSETS).some((f) => f.endsWith('.js') && readFileSync(join(ASSETS, f), 'utf8').includes('__adlStudio'))) {
+  throw new Error(`${DIST} was built without the test probe: build it with \`npx vite build --mode e2e\` (npm run test:e2e does).`);
+}
 
 // Every browser test runs on a plain desktop; those tagged '@display' (pixels, device-pixel
 // rounding, layout at a small window, pointer geometry) also on high-density displays and in a

@@ -31,7 +31,7 @@ async function settle() {
 if (!args.has('--report-only')) {
   run('npx', ['vitest', 'bench', '--run', '--outputJson', 'bench/vitest.json']);
   if (!args.has('--skip-browser')) {
-    run('npx', ['vite', 'build', '--outDir', 'dist-bench', '--emptyOutDir']);
+    run('npx', ['vite', 'build', '--mode', 'e2e', '--outDir', 'dist-bench', '--emptyOutDir']);
     await settle();
     run('npx', ['playwright', 'test', '-c', 'e2e/bench/playwright.config.ts'], { E2E_DIST: 'dist-bench', E2E_PORT: '4190' });
   }

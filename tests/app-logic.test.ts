@@ -6,7 +6,7 @@ import { composeFrame, decodeImage, loadAdl, type RgbaImage } from '../src/adl/i
 import { registerActions } from '../src/app/actions.ts';
 import { Commands } from '../src/app/commands.ts';
 import { composeForDisplay, geometryOf } from '../src/app/frames.ts';
-import { defaultView, resolveView, sameViews, viewOptions } from '../src/app/selection.ts';
+import { defaultView, resolveView, sameViews, viewOptions } from '../src/app/view-choice.ts';
 import { createStore } from '../src/app/store.ts';
 import { createUi } from '../src/app/ui.ts';
 import { isSafeAssetPath } from '../src/io/demo.ts';

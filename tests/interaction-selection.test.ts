@@ -3,7 +3,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { loadAdl } from '../src/adl/index.ts';
-import { editCommandForKey, jointNames, type EditCommand } from '../src/app/edit-commands.ts';
+import { editCommandForKey, jointNames, type EditCommand } from '../src/app/editing/commands.ts';
 import { definingPiece, jointAtPosition } from '../src/editor/selection-sync.ts';
 
 const DEMO = readFileSync(new URL('../public/demo/kit.properties', import.meta.url), 'utf8');

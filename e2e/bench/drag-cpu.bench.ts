@@ -2,7 +2,7 @@
 // on the 5,000-line file (in a frame), traced, read by process and thread, and the page's main
 // thread by step. Not a frame rate (tracing slows everything): it says which thread a frame of
 // the drag waits for on this machine. Writes bench/drag-cpu.json.
-// Run: npx vite build && npx playwright test -c e2e/bench/playwright.config.ts drag-cpu
+// Run: npx vite build --mode e2e && npx playwright test -c e2e/bench/playwright.config.ts drag-cpu
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
 import { test } from '@playwright/test';

@@ -5,7 +5,7 @@
 // to handle (text edit, re-parse, compose, draw). Each page is measured twice: its first drag, and
 // a steady one after two more. Each runs five times on a fresh page and the median run is kept.
 // Writes bench/drag.json. Figures, not pass/fail: the goal is 60 fps with
-// no dropped frames. Run: npx vite build && npx playwright test -c e2e/bench/playwright.config.ts drag
+// no dropped frames. Run: npx vite build --mode e2e && npx playwright test -c e2e/bench/playwright.config.ts drag
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';
 import { test, type CDPSession, type Page } from '@playwright/test';

@@ -1,5 +1,5 @@
 // The editor benchmark: a separate Playwright run (not part of the test suite) against the built
-// app. Run: npx vite build && npx playwright test -c e2e/bench/playwright.config.ts
+// app. Run: npx vite build --mode e2e && npx playwright test -c e2e/bench/playwright.config.ts
 import { defineConfig } from '@playwright/test';
 import base from '../../playwright.config.ts';
 

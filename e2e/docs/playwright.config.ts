@@ -1,4 +1,4 @@
-// Takes the README screenshot from the built app: npx vite build && npx playwright test -c e2e/docs/playwright.config.ts
+// Takes the README screenshot from the built app: npx vite build --mode e2e && npx playwright test -c e2e/docs/playwright.config.ts
 import { defineConfig } from '@playwright/test';
 import base from '../../playwright.config.ts';
 

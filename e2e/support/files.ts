@@ -4,7 +4,7 @@
 import { test as base, expect, type Locator, type Page } from './test.ts';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import type { FilesHook } from '../../src/app/files/hook.ts';
+import type { FilesProbe } from '../../src/app/files/test-probe.ts';
 
 const PUBLIC = fileURLToPath(new URL('../../public/', import.meta.url));
 
@@ -124,8 +124,8 @@ export async function dropTree(page: Page, files: FakeFile[], options: { count?:
 }
 
 /** Calls one function of the file features' test hook (window.__adlFiles). */
-export function files<K extends keyof FilesHook>(page: Page, name: K): Promise<Awaited<ReturnType<FilesHook[K]>>> {
-  return page.evaluate((n) => (window.__adlFiles as unknown as Record<string, () => unknown>)[n]!(), name) as Promise<Awaited<ReturnType<FilesHook[K]>>>;
+export function files<K extends keyof FilesProbe>(page: Page, name: K): Promise<Awaited<ReturnType<FilesProbe[K]>>> {
+  return page.evaluate((n) => (window.__adlFiles as unknown as Record<string, () => unknown>)[n]!(), name) as Promise<Awaited<ReturnType<FilesProbe[K]>>>;
 }
 
 export function partsPanel(page: Page): Locator {

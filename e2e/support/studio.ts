@@ -2,7 +2,7 @@
 // stage's pixels from a real screenshot, and act on controls the way a user does.
 import { expect, type Locator, type Page } from '@playwright/test';
 import { decode } from 'fast-png';
-import type { StudioHook } from '../../src/app/hook.ts';
+import type { StudioProbe } from '../../src/app/test-probe.ts';
 import { driverNoise } from './browsers.ts';
 
 export interface Opened {
@@ -37,8 +37,8 @@ export async function swReady(page: Page): Promise<void> {
 }
 
 /** Calls one read-only function of the app's test hook (window.__adlStudio). */
-export function hook<K extends keyof StudioHook>(page: Page, name: K): Promise<ReturnType<StudioHook[K]>> {
-  return page.evaluate((n) => (window.__adlStudio as unknown as Record<string, () => unknown>)[n]!(), name) as Promise<ReturnType<StudioHook[K]>>;
+export function hook<K extends keyof StudioProbe>(page: Page, name: K): Promise<ReturnType<StudioProbe[K]>> {
+  return page.evaluate((n) => (window.__adlStudio as unknown as Record<string, () => unknown>)[n]!(), name) as Promise<ReturnType<StudioProbe[K]>>;
 }
 
 export function stage(page: Page): Locator {

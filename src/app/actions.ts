@@ -2,7 +2,7 @@
 import { clampLevel } from '../stage/camera.ts';
 import { SPEEDS, stepFrame } from '../stage/playback.ts';
 import { Commands } from './commands.ts';
-import { withFrame, type Resolved } from './selection.ts';
+import { withFrame, type Resolved } from './view-choice.ts';
 import { TOGGLES } from './toolbar.ts';
 import type { Ui } from './ui.ts';
 

@@ -10,9 +10,9 @@ import type { Studio } from '../editor/state.ts';
 import type { Commands } from './commands.ts';
 import type { Confirm } from './confirm-dialog.ts';
 import { h, setProp } from './dom.ts';
-import type { EditCommand } from './edit-commands.ts';
+import type { EditCommand } from './editing/commands.ts';
 import type { Notice } from './notice.ts';
-import type { Resolved } from './selection.ts';
+import type { Resolved } from './view-choice.ts';
 import type { Ui } from './ui.ts';
 import './anim-edit.css';
 

@@ -2,20 +2,20 @@
 // changes both end in refresh(), which redraws the stage synchronously and updates the panels.
 import { EditorView, type ViewUpdate } from '@codemirror/view';
 import { dragActive, editorExtensions, editorShadowRoot, setAssets, studioField, studioOf, type AssetSet } from '../editor/index.ts';
-import { entryAt, entryKind, frameAnimation } from '../editor/context.ts';
+import { entryAt, entryKind, frameAnimation } from '../editor/entry-at.ts';
 import { loadDemo, type Demo } from '../io/demo.ts';
 import { NEW_TEMPLATE } from '../io/templates.ts';
 import { frameAt } from '../stage/playback.ts';
 import { registerActions } from './actions.ts';
 import { isTextTarget } from './commands.ts';
 import { h, icon, ICONS, setProp } from './dom.ts';
-import { installEditing } from './editing.ts';
-import { installHook } from './hook.ts';
+import { installEditing } from './editing/index.ts';
+import { installTestProbe } from './test-probe.ts';
 import { mountFiles } from './files/index.ts';
 import { mountHelp } from './help.ts';
 import { mountProblems } from './problems.ts';
 import { mountLayerProblems } from './layer-problems.ts';
-import { defaultView, viewOptions, withFrame } from './selection.ts';
+import { defaultView, viewOptions, withFrame } from './view-choice.ts';
 import { showLineOf } from './text-follow.ts';
 import { mountWrapToggle } from './wrap-toggle.ts';
 import { buildShell } from './shell.ts';
@@ -227,10 +227,11 @@ export async function startApp(parent: HTMLElement): Promise<void> {
   ui.set({ picked: defaultView(studio().doc.model) });
   stage.refit(true);
   refresh();
-  // Direct manipulation on stage and the editing commands (src/app/editing.ts).
+  // Direct manipulation on stage and the editing commands (src/app/editing/).
   installEditing({ shell, ui, stage, commands, editor, hovered: (part) => tools.hovered(part) });
   tools.attach(editor);
-  installHook({ editor, ui, stage, commands });
+  // Tests and benchmarks read the app through this probe; a production build leaves it out.
+  if (import.meta.env.MODE === 'e2e' || import.meta.env.DEV) installTestProbe({ editor, ui, stage, commands });
   mountWrapToggle(shell.source.querySelector('.pane-head')!, editor);
   files.start(assets, shell.fileName.textContent ?? 'untitled.properties');
 }

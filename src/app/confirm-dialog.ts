@@ -1,7 +1,7 @@
 // A modal question before an edit that removes things: the action's button or Cancel (Escape).
 // The edit itself stays one undo step; the question only keeps a stray click from making it.
 import { h } from './dom.ts';
-import './edit.css';
+import './editing/toolbar.css';
 
 export interface ConfirmRequest {
   title: string;

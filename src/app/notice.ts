@@ -2,7 +2,7 @@
 // the image file too" (role=status). Shown over the bottom of the stage until the next edit says
 // something else, the user dismisses it, or a while has passed.
 import { h } from './dom.ts';
-import './edit.css';
+import './editing/toolbar.css';
 
 export interface Notice {
   /** A refused edit: nothing was written, and this is why. */

@@ -1,7 +1,7 @@
 // The rename dialog: a modal <dialog> with a labelled name field (and, for joints, which one),
 // Enter to rename, Escape or Cancel to leave. A refused name keeps it open with the reason.
 import { h } from './dom.ts';
-import './edit.css';
+import './editing/toolbar.css';
 
 export interface RenameRequest {
   title: string;

@@ -11,7 +11,7 @@ import type { StageRenderer, StageScene } from '../stage/renderer.ts';
 import { WorkerStageRenderer } from '../stage/worker-renderer.ts';
 import { composeForDisplay, geometryOf, type FrameGeometryFull } from './frames.ts';
 import { visibleImages } from './part-visibility.ts';
-import { resolveView, type Resolved } from './selection.ts';
+import { resolveView, type Resolved } from './view-choice.ts';
 import type { Ui, UiState } from './ui.ts';
 
 /** What was last drawn, for the test hook and for redrawing while the text cannot be built. */
@@ -27,7 +27,7 @@ export interface Drawn {
   textVersion: number;
 }
 
-/** Editing on the stage (stage-edit.ts): it sees primary-button input the pan gesture leaves alone. */
+/** Editing on the stage (editing/direct-manipulation.ts): it sees primary-button input the pan gesture leaves alone. */
 export interface StageInteraction {
   /** A press; true when it is taken (the pointer is then captured until release). */
   down(e: PointerEvent, at: DevicePoint): boolean;

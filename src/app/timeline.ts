@@ -8,7 +8,7 @@ import { SPEEDS } from '../stage/playback.ts';
 import type { Commands } from './commands.ts';
 import { h, icon, ICONS, putPixels, setAttr, setProp } from './dom.ts';
 import { composeForDisplay, pictureKey } from './frames.ts';
-import { sameViews, viewOptions, viewValue, withFrame, type Resolved, type ViewOption } from './selection.ts';
+import { sameViews, viewOptions, viewValue, withFrame, type Resolved, type ViewOption } from './view-choice.ts';
 import { mountOnion } from './toolbar.ts';
 import type { Ui, UiState } from './ui.ts';
 

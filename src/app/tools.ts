@@ -8,7 +8,7 @@ import type { Commands } from './commands.ts';
 import { isTextTarget } from './commands.ts';
 import { h, setAttr, setProp } from './dom.ts';
 import { dragHint } from './drag-hint.ts';
-import type { Resolved } from './selection.ts';
+import type { Resolved } from './view-choice.ts';
 import type { StageView } from './stage-view.ts';
 import type { DragTool, Ui, UiState } from './ui.ts';
 import './tools.css';

@@ -2,7 +2,7 @@
 // names after `SKELETON `, and inside a frame the joints of that animation's own skeleton.
 import type { Completion, CompletionContext, CompletionResult } from '@codemirror/autocomplete';
 import { RESERVED_KEYS, type AdlDocument } from '../adl/index.ts';
-import { entryAt, entryKind, frameAnimation, jointsForFrame, pieceAt, piecesOf } from './context.ts';
+import { entryAt, entryKind, frameAnimation, jointsForFrame, pieceAt, piecesOf } from './entry-at.ts';
 import { adlField } from './state.ts';
 
 const WORD = /[A-Za-z0-9_]*/;

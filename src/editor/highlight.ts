@@ -4,7 +4,7 @@ import { RangeSetBuilder, type ChangeSet, type Range, type Text } from '@codemir
 import { Decoration, ViewPlugin, type DecorationSet, type EditorView, type ViewUpdate } from '@codemirror/view';
 import type { AdlDocument, Piece, Span } from '../adl/index.ts';
 import { Entry } from '../adl/entry.ts';
-import { entryKind, firstEntryFrom, piecesOf, type EntryKind } from './context.ts';
+import { entryKind, firstEntryFrom, piecesOf, type EntryKind } from './entry-at.ts';
 import { adlField } from './state.ts';
 
 const mark = (cls: string) => Decoration.mark({ class: cls });

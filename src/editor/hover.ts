@@ -1,7 +1,7 @@
 // Hovering a joint name tells where that joint sits in the frame on stage right now.
 import { hoverTooltip, type Tooltip } from '@codemirror/view';
 import { layoutFrame, type AdlDocument, type View } from '../adl/index.ts';
-import { entryAt, entryKind, pieceAt, piecesOf } from './context.ts';
+import { entryAt, entryKind, pieceAt, piecesOf } from './entry-at.ts';
 import { viewOfEntry } from './selection-sync.ts';
 import { adlField } from './state.ts';
 

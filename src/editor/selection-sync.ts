@@ -5,7 +5,7 @@
 import { Annotation, type Extension } from '@codemirror/state';
 import { EditorView } from '@codemirror/view';
 import type { AdlDocument, Piece, PropEntry, View } from '../adl/index.ts';
-import { entryAt, entryKind, frameAnimation, piecesOf } from './context.ts';
+import { entryAt, entryKind, frameAnimation, piecesOf } from './entry-at.ts';
 import { adlField } from './state.ts';
 
 /** Marks a cursor move made by the stage, which the editor → stage direction ignores. */

@@ -8,7 +8,7 @@ import { lineEnding } from '../../adl/edit/index.ts';
 import { assetsField, docText, setAssets, studioField, studioOf, type Studio } from '../../editor/state.ts';
 import type { Commands } from '../commands.ts';
 import { setProp } from '../dom.ts';
-import { defaultView, type Resolved } from '../selection.ts';
+import { defaultView, type Resolved } from '../view-choice.ts';
 import type { Shell } from '../shell.ts';
 import type { Ui } from '../ui.ts';
 import { toAssetSet, type HeldImages } from './assets.ts';

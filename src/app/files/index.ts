@@ -11,7 +11,7 @@ import { emptyHeld, type Library } from './assets.ts';
 import { createContext, type FilesHost } from './context.ts';
 import { mountDropTarget, type DropTarget } from './drop.ts';
 import { EXPORTS, runExport } from './exports.ts';
-import { installFilesHook } from './hook.ts';
+import { installFilesProbe } from './test-probe.ts';
 import { droppedLost } from './dialogs.ts';
 import { createImporter } from './import.ts';
 import { mountMenu } from './menu.ts';
@@ -111,7 +111,8 @@ export function mountFiles(host: FilesHost): Files {
     e.returnValue = '';
   });
 
-  installFilesHook(ctx, session);
+  // For the browser tests only (built with --mode e2e); a production build leaves it out.
+  if (import.meta.env.MODE === 'e2e' || import.meta.env.DEV) installFilesProbe(ctx, session);
 
   return {
     prepare: () => session.prepare(),

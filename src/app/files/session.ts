@@ -18,7 +18,7 @@ import { openSessionStore, type SessionStore, type SessionSummary, type StorageE
 import { claimTab, idOfKey, liveTabIds, recordKey } from '../../io/tabs.ts';
 import { announceTab } from './tab-channel.ts';
 import { clampLevel } from '../../stage/camera.ts';
-import { defaultView } from '../selection.ts';
+import { defaultView } from '../view-choice.ts';
 import { sessionEquipment, sessionLayers, type EquipmentItem, type HeldImages, type Library } from './assets.ts';
 import { UNTITLED, type DocIdentity, type FilesContext } from './context.ts';
 import { ledgerFor } from './budget.ts';

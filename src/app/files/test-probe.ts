@@ -3,7 +3,7 @@
 import type { FilesContext } from './context.ts';
 import type { SessionWiring } from './session.ts';
 
-export interface FilesHook {
+export interface FilesProbe {
   fileName(): string;
   dirty(): boolean;
   lineEnding(): string;
@@ -20,11 +20,11 @@ export interface FilesHook {
 
 declare global {
   interface Window {
-    __adlFiles?: FilesHook;
+    __adlFiles?: FilesProbe;
   }
 }
 
-export function installFilesHook(ctx: FilesContext, session: SessionWiring): void {
+export function installFilesProbe(ctx: FilesContext, session: SessionWiring): void {
   window.__adlFiles = Object.freeze({
     fileName: () => ctx.displayName(),
     dirty: () => ctx.dirty(),

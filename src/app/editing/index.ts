@@ -3,23 +3,23 @@
 // dialog, the notices and the shortcuts. The app calls this once the editor exists.
 import { StateEffect } from '@codemirror/state';
 import { EditorView } from '@codemirror/view';
-import { cursorSelectsJoint, cursorShowsView } from '../editor/selection-sync.ts';
-import { sameView } from './selection.ts';
-import { studioOf } from '../editor/state.ts';
-import type { Commands } from './commands.ts';
-import { listenForEditKeys, registerEditCommands } from './edit-commands.ts';
-import { installAnimEdits } from './anim-edit.ts';
-import { createConfirmDialog } from './confirm-dialog.ts';
-import { installPartEdits } from './part-edit.ts';
-import { installPartReorder } from './part-reorder.ts';
-import { installPartVisibility } from './part-visibility.ts';
-import { mountEditToolbar } from './edit-toolbar.ts';
-import { mountNotice } from './notice.ts';
-import { createRenameDialog } from './rename-dialog.ts';
-import type { Shell } from './shell.ts';
-import { StageEditor } from './stage-edit.ts';
-import type { StageView } from './stage-view.ts';
-import type { Ui } from './ui.ts';
+import { cursorSelectsJoint, cursorShowsView } from '../../editor/selection-sync.ts';
+import { sameView } from '../view-choice.ts';
+import { studioOf } from '../../editor/state.ts';
+import type { Commands } from '../commands.ts';
+import { listenForEditKeys, registerEditCommands } from './commands.ts';
+import { installAnimEdits } from '../anim-edit.ts';
+import { createConfirmDialog } from '../confirm-dialog.ts';
+import { installPartEdits } from '../part-edit.ts';
+import { installPartReorder } from '../part-reorder.ts';
+import { installPartVisibility } from '../part-visibility.ts';
+import { mountEditToolbar } from './toolbar.ts';
+import { mountNotice } from '../notice.ts';
+import { createRenameDialog } from '../rename-dialog.ts';
+import type { Shell } from '../shell.ts';
+import { DirectManipulation } from './direct-manipulation.ts';
+import type { StageView } from '../stage-view.ts';
+import type { Ui } from '../ui.ts';
 
 export interface EditingApp {
   shell: Shell;
@@ -31,7 +31,7 @@ export interface EditingApp {
   hovered?: (part: string | null) => void;
 }
 
-export function installEditing(app: EditingApp): StageEditor {
+export function installEditing(app: EditingApp): DirectManipulation {
   const { shell, ui, stage, commands, editor } = app;
   const studio = () => studioOf(editor.state);
   const notice = mountNotice(shell.stage);
@@ -51,7 +51,7 @@ export function installEditing(app: EditingApp): StageEditor {
     animEdits.update();
     syncVisibility();
   };
-  const stageEditor = new StageEditor({ ui, stage, stageElement: shell.stage, editor: () => editor, studio, notice, ...(app.hovered ? { hovered: app.hovered } : {}) });
+  const stageEditor = new DirectManipulation({ ui, stage, stageElement: shell.stage, editor: () => editor, studio, notice, ...(app.hovered ? { hovered: app.hovered } : {}) });
   stage.interaction = stageEditor;
   editor.dispatch({
     effects: StateEffect.appendConfig.of([
@@ -70,7 +70,7 @@ export function installEditing(app: EditingApp): StageEditor {
     if (s.picked !== prev.picked || s.selectedPart !== prev.selectedPart) updateBar();
   });
   listenForEditKeys(list, commands);
-  // Handled by the stage editor (stage-edit.ts), listed in the help sheet.
+  // Handled by direct manipulation (direct-manipulation.ts), listed in the help sheet.
   commands.describe(
     { group: 'Stage', input: 'Click a part', does: 'Select it (the text jumps to what places it)' },
     { group: 'Stage', input: 'Drag a part', does: 'Move it with the Drag moves tool: its joint, its anchor or the whole body' },

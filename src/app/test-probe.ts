@@ -7,7 +7,7 @@ import type { Commands } from './commands.ts';
 import type { StageView } from './stage-view.ts';
 import type { Ui } from './ui.ts';
 
-export interface StudioHook {
+export interface StudioProbe {
   text(): string;
   /** Times a document's whole text was built (joined from its lines). */
   textsBuilt(): number;
@@ -37,13 +37,13 @@ export interface StudioHook {
 
 declare global {
   interface Window {
-    __adlStudio?: StudioHook;
+    __adlStudio?: StudioProbe;
   }
 }
 
 const copy = (img: { width: number; height: number; data: Uint8Array }) => ({ width: img.width, height: img.height, data: Array.from(img.data) });
 
-export function installHook(app: { editor: EditorView; ui: Ui; stage: StageView; commands: Commands }): void {
+export function installTestProbe(app: { editor: EditorView; ui: Ui; stage: StageView; commands: Commands }): void {
   const { editor, ui, stage, commands } = app;
   window.__adlStudio = Object.freeze({
     text: () => docText(editor.state.doc),

@@ -8,17 +8,17 @@
 // made to work on the stage too.
 import { redo, undo } from '@codemirror/commands';
 import type { EditorView } from '@codemirror/view';
-import type { AdlDocument, View } from '../adl/index.ts';
+import type { AdlDocument, View } from '../../adl/index.ts';
 import {
   addFrameAfter, deleteFrame, duplicateAnimation, duplicateFrame, moveFrame, newAnimation, renameAnimation, renameJoint,
   type EditResult,
-} from '../adl/edit/index.ts';
-import type { Studio } from '../editor/state.ts';
-import type { Command, Commands } from './commands.ts';
-import type { Notice } from './notice.ts';
-import type { RenameDialog } from './rename-dialog.ts';
-import type { Resolved } from './selection.ts';
-import type { Ui } from './ui.ts';
+} from '../../adl/edit/index.ts';
+import type { Studio } from '../../editor/state.ts';
+import type { Command, Commands } from '../commands.ts';
+import type { Notice } from '../notice.ts';
+import type { RenameDialog } from '../rename-dialog.ts';
+import type { Resolved } from '../view-choice.ts';
+import type { Ui } from '../ui.ts';
 
 export interface Shortcut {
   /** KeyboardEvent.code, pressed with Ctrl+Alt (and Shift if set). */

@@ -1,9 +1,9 @@
 // The Edit toolbar: the frame, animation and joint commands as buttons with visible labels; the
 // shortcut is in each tooltip and in aria-keyshortcuts. Buttons are disabled where they cannot apply.
-import type { Commands } from './commands.ts';
-import { h } from './dom.ts';
-import type { EditCommand } from './edit-commands.ts';
-import './edit.css';
+import type { Commands } from '../commands.ts';
+import { h } from '../dom.ts';
+import type { EditCommand } from './commands.ts';
+import './toolbar.css';
 
 const GROUPS: { group: EditCommand['group']; label: string }[] = [
   { group: 'frame', label: 'Frame' },

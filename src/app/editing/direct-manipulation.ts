@@ -2,23 +2,23 @@
 // turned into text edits through the pure edit layer, each drag one undo step (TextDrag), arrow
 // keys as nudges, and the stage selection kept in step with the editor's cursor.
 import type { EditorView } from '@codemirror/view';
-import type { AdlDocument, View } from '../adl/index.ts';
-import { dragEdit, nudgeStep, type DragTarget, type EditResult } from '../adl/edit/index.ts';
-import { TextDrag } from '../editor/drag-history.ts';
-import { definingPiece, fromStage } from '../editor/selection-sync.ts';
-import type { Studio } from '../editor/state.ts';
-import { deviceToFrame, type DevicePoint } from '../stage/coords.ts';
-import { IDLE, interact, pickJoint, type InteractionState, type InteractionStep } from '../stage/interaction/index.ts';
-import { toolFor } from './drag-hint.ts';
-import type { Notice } from './notice.ts';
-import { revealPiece } from './text-follow.ts';
-import type { StageInteraction, StageView } from './stage-view.ts';
-import type { Ui } from './ui.ts';
+import type { AdlDocument, View } from '../../adl/index.ts';
+import { dragEdit, nudgeStep, type DragTarget, type EditResult } from '../../adl/edit/index.ts';
+import { TextDrag } from '../../editor/drag-history.ts';
+import { definingPiece, fromStage } from '../../editor/selection-sync.ts';
+import type { Studio } from '../../editor/state.ts';
+import { deviceToFrame, type DevicePoint } from '../../stage/coords.ts';
+import { IDLE, interact, pickJoint, type InteractionState, type InteractionStep } from '../../stage/interaction/index.ts';
+import { toolFor } from '../drag-hint.ts';
+import type { Notice } from '../notice.ts';
+import { revealPiece } from '../text-follow.ts';
+import type { StageInteraction, StageView } from '../stage-view.ts';
+import type { Ui } from '../ui.ts';
 
 /** CSS pixels the pointer must travel before a press becomes a drag. */
 export const DRAG_THRESHOLD_CSS = 4;
 
-export interface StageEditHost {
+export interface DirectManipulationHost {
   ui: Ui;
   stage: StageView;
   /** The stage's element (focus, cursor classes). */
@@ -40,11 +40,11 @@ interface Session {
 
 const ARROWS: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
 
-export class StageEditor implements StageInteraction {
+export class DirectManipulation implements StageInteraction {
   private state: InteractionState = IDLE;
   private session: Session | null = null;
 
-  constructor(private readonly host: StageEditHost) {}
+  constructor(private readonly host: DirectManipulationHost) {}
 
   /** The machine's state, for tests and the cursor. */
   get kind(): InteractionState['kind'] {
