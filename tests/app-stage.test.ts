@@ -2,11 +2,11 @@ import { describe, expect, it } from 'vitest';
 import { blendOnto } from '../src/adl/compose.ts';
 import { blankImage } from '../src/adl/image.ts';
 import {
-  adlPoint, adlToFrame, cssPoint, cssToDevice, devicePoint, deviceToFrame, framePixel, frameToAdl, frameToDevice,
+  cssPoint, cssToDevice, devicePoint, deviceToFrame, framePixel, frameToAdl, frameToDevice,
   insideFrame, type ViewTransform,
 } from '../src/stage/coords.ts';
 import { deviceBox, devicePixelStart, deviceZoom, fitLevel, panBy, viewTransform, zoomAt } from '../src/stage/camera.ts';
-import { frameAt, msUntilNextFrame, stepFrame } from '../src/stage/playback.ts';
+import { frameAt, stepFrame } from '../src/stage/playback.ts';
 import { BACKDROP, displayImage, ghost, isHeadroom, makeBackdrop, mirror } from '../src/stage/composite.ts';
 import { IDLE, panStep } from '../src/stage/gestures.ts';
 
@@ -14,14 +14,9 @@ const g = { frameWidth: 56, frameHeight: 56, originX: 28 };
 
 describe('coordinate spaces', () => {
   it('ADL offsets are origin-relative with y up; frame pixels are y down', () => {
-    expect(adlToFrame(adlPoint(0, 0), g)).toEqual({ col: 28, row: 55 });
-    expect(adlToFrame(adlPoint(-2, 7), { frameWidth: 80, frameHeight: 72, originX: 29 })).toEqual({ col: 27, row: 64 });
+    expect(frameToAdl(framePixel(28, 55), g)).toEqual({ x: 0, y: 0 });
+    expect(frameToAdl(framePixel(27, 64), { frameWidth: 80, frameHeight: 72, originX: 29 })).toEqual({ x: -2, y: 7 });
     expect(frameToAdl(framePixel(30, 0), g)).toEqual({ x: 2, y: 55 });
-  });
-  it('round-trips between ADL and frame space', () => {
-    for (const [x, y] of [[0, 0], [-28, 55], [27, 0], [5, -3]] as const) {
-      expect(frameToAdl(adlToFrame(adlPoint(x, y), g), g)).toEqual({ x, y });
-    }
   });
   it('maps CSS to device pixels by the device pixel ratio', () => {
     expect(cssToDevice(cssPoint(10, 4), 1.5)).toEqual({ x: 15, y: 6 });
@@ -139,10 +134,6 @@ describe('playback', () => {
     expect(frameAt({ startedAt: 0, startFrame: 3 }, 200, 0.1, 1, 4, true).frame).toBe(1);
     expect(frameAt({ startedAt: 0, startFrame: 3 }, 200, 0.1, 1, 4, false)).toEqual({ frame: 4, ended: true });
     expect(frameAt({ startedAt: 0, startFrame: 3 }, 150, 0.1, 1, 4, false)).toEqual({ frame: 4, ended: false });
-  });
-  it('tells how long until the next frame', () => {
-    expect(msUntilNextFrame(run, 1030, 0.1, 1)).toBeCloseTo(70, 6);
-    expect(msUntilNextFrame(run, 1030, 0.1, 2)).toBeCloseTo(20, 6);
   });
   it('steps frames with wrap-around', () => {
     expect(stepFrame(1, -1, 4)).toBe(4);

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { loadAdl } from '../src/adl/index.ts';
 import { matchImages, MAX_IMAGE_BYTES, type DroppedFile } from '../src/io/match.ts';
-import { partImageStatuses, partRows, type PartImageState } from '../src/io/parts.ts';
+import { partRows, type PartImageState } from '../src/io/parts.ts';
 
 const FOFU = [
   'SPRITESHEET=mods/basegame/sprites/fofu/fofu_',
@@ -119,11 +119,5 @@ describe('partRows', () => {
     expect(rows[0]!.warning).toBe('case');
     expect(rows[0]!.expectedPath).toBe('mods/basegame/sprites/fofu/fofu_head.tga');
     expect(rows[3]!.image).toBe('loaded');
-    expect(partImageStatuses(model, images)).toEqual([
-      { name: 'HEAD', path: 'Fofu_head.tga', status: 'loaded' },
-      { name: 'TORSO', path: 'fofu_torso.tga', status: 'unreadable', error: 'truncated' },
-      { name: 'LEG_REST_LEFT', path: 'mods/basegame/sprites/fofu/fofu_leg_rest_left.tga', status: 'missing' },
-      { name: 'TAIL_0', path: 'fofu_tail_0.tga', status: 'loaded' },
-    ]);
   });
 });

@@ -1,7 +1,7 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { createAutosaver, flushOnHide } from '../src/io/autosave.ts';
 import {
-  buildSessionRecord, hasUnsavedWork, needsRestorePrompt, parseSessionRecord, startupAction, type SessionRecord,
+  buildSessionRecord, hasUnsavedWork, needsRestorePrompt, parseSessionRecord, type SessionRecord,
 } from '../src/io/session.ts';
 import type { StorageResult } from '../src/io/storage.ts';
 
@@ -76,9 +76,6 @@ describe('session records', () => {
     expect(needsRestorePrompt(rec('A=2', 'A=1'))).toBe(true);
     expect(needsRestorePrompt(rec('A=2', 'A=1'), { text: 'A=2' })).toBe(false);
     expect(needsRestorePrompt(rec('A=2', 'A=1'), { text: 'A=1' })).toBe(true);
-    expect(startupAction(null)).toBe('fresh');
-    expect(startupAction(rec('A=1', 'A=1'))).toBe('restore');
-    expect(startupAction(rec('A=2', 'A=1'))).toBe('prompt');
   });
 });
 

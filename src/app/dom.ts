@@ -16,11 +16,6 @@ export function h<K extends keyof HTMLElementTagNameMap>(tag: K, attrs: Attrs = 
   return el;
 }
 
-/** Replaces an element's children. */
-export function setChildren(el: Element, ...children: Child[]): void {
-  el.replaceChildren(...children.filter((c): c is Node | string => c !== null && c !== undefined && c !== false));
-}
-
 /** A small inline SVG icon from path data (fixed strings in our code, never user text). */
 export function icon(d: string, size = 16): SVGSVGElement {
   const ns = 'http://www.w3.org/2000/svg';

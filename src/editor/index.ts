@@ -78,6 +78,3 @@ export function editorExtensions(options: EditorOptions): Extension {
   ];
 }
 
-export function createEditor(parent: HTMLElement, text: string, options: EditorOptions): EditorView {
-  return new EditorView({ parent, state: EditorState.create({ doc: text, extensions: editorExtensions(options) }) });
-}

@@ -1,5 +1,5 @@
 // The rows of the parts panel: one per BODYPARTS part, with what the game expects and what is loaded.
-import { isEquipmentSlot, type PartImageStatus } from '../adl/assets.ts';
+import { isEquipmentSlot } from '../adl/assets.ts';
 import type { AdlModel } from '../adl/model.ts';
 import { expectedImage } from './match.ts';
 
@@ -54,12 +54,3 @@ export function partRows(model: Pick<AdlModel, 'parts' | 'skeletons'>, images: R
   return rows;
 }
 
-/** The core's per-part image statuses (for partImageDiagnostics), one per BODYPARTS part in order. */
-export function partImageStatuses(model: Pick<AdlModel, 'parts'>, images: ReadonlyMap<string, PartImageState>): PartImageStatus[] {
-  return model.parts.map((part) => {
-    const held = images.get(part.name);
-    if (!held) return { name: part.name, path: part.file, status: 'missing' };
-    if (held.state === 'loaded') return { name: part.name, path: held.path, status: 'loaded' };
-    return { name: part.name, path: held.path, status: 'unreadable', error: held.error };
-  });
-}

@@ -170,15 +170,6 @@ export function needsRestorePrompt(record: SessionRecord | null, current?: { tex
   return !current || current.text !== record.text;
 }
 
-/**
- * On page load: `restore` a record silently when nothing in it is unsaved (the page reopens
- * exactly as left), `prompt` when it holds unsaved work, `fresh` when there is none.
- */
-export function startupAction(record: SessionRecord | null): 'fresh' | 'restore' | 'prompt' {
-  if (!record) return 'fresh';
-  return needsRestorePrompt(record) ? 'prompt' : 'restore';
-}
-
 /** What the fallback store keeps of a record: the text and what it belongs to. */
 export interface TextCopy {
   revision: number;

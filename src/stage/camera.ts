@@ -64,11 +64,6 @@ export function zoomAt(camera: Camera, level: number, at: DevicePoint, viewport:
   return { level: next, panX: Math.round(nx - viewport.width / 2), panY: Math.round(ny - viewport.height / 2) };
 }
 
-/** Zoom about the viewport centre (buttons and keys). */
-export function zoomCentred(camera: Camera, level: number, viewport: Viewport): Camera {
-  return zoomAt(camera, level, { x: viewport.width / 2, y: viewport.height / 2 } as DevicePoint, viewport);
-}
-
 export function panBy(camera: Camera, dx: number, dy: number): Camera {
   return { ...camera, panX: Math.round(camera.panX + dx), panY: Math.round(camera.panY + dy) };
 }

@@ -25,11 +25,6 @@ export interface FrameGeometry {
   originX: number;
 }
 
-/** ADL offset to the frame pixel it lands on: column originX + x, row frameHeight - 1 - y. */
-export function adlToFrame(p: AdlPoint, g: FrameGeometry): FramePixel {
-  return framePixel(g.originX + p.x, g.frameHeight - 1 - p.y);
-}
-
 /** Frame pixel to ADL offset: x = col - originX, y = frameHeight - 1 - row. */
 export function frameToAdl(p: FramePixel, g: FrameGeometry): AdlPoint {
   return adlPoint(p.col - g.originX, g.frameHeight - 1 - p.row);

@@ -31,15 +31,6 @@ export function frameAt(run: PlaybackRun, now: number, delay: number | null, spe
   return { frame: raw + 1, ended: false };
 }
 
-/** Milliseconds until the frame shown changes, for scheduling; Infinity when it never will. */
-export function msUntilNextFrame(run: PlaybackRun, now: number, delay: number | null, speed: number): number {
-  if (speed <= 0) return Infinity;
-  const holdMs = frameSeconds(delay) * 1000;
-  const elapsed = Math.max(0, now - run.startedAt) * speed;
-  const next = (Math.floor(elapsed / holdMs + 1e-9) + 1) * holdMs;
-  return (next - elapsed) / speed;
-}
-
 /** The frame after (step 1) or before (step -1) n, wrapping around 1..count. */
 export function stepFrame(n: number, step: number, count: number): number {
   if (count <= 0) return 1;
