@@ -65,9 +65,11 @@ describe('commands', () => {
     const c = new Commands();
     const run = vi.fn();
     c.register({ id: 'a', label: 'A', keys: [' '], scope: 'stage', run }, { id: 'b', label: 'B', keys: ['.'], run });
-    expect(c.forKey(' ', false)).toBeNull();
-    expect(c.forKey(' ', true)?.id).toBe('a');
-    expect(c.forKey('.', false)?.id).toBe('b');
+    const press = (key: string) => ({ key, code: '', ctrlKey: false, metaKey: false, altKey: false, shiftKey: false, repeat: false, defaultPrevented: false });
+    const place = (inStage: boolean) => ({ inStage, inText: false, inField: false, inDialog: false });
+    expect(c.forKey(press(' '), place(false))).toBeNull();
+    expect(c.forKey(press(' '), place(true))?.id).toBe('a');
+    expect(c.forKey(press('.'), place(false))?.id).toBe('b');
     expect(c.run('b')).toBe(true);
     expect(() => c.run('nope')).toThrow();
   });

@@ -3,7 +3,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { loadAdl } from '../src/adl/index.ts';
-import { editCommandForKey, jointNames, type EditCommand } from '../src/app/editing/commands.ts';
+import { jointNames } from '../src/app/editing/commands.ts';
 import { definingPiece, jointAtPosition } from '../src/editor/selection-sync.ts';
 
 const DEMO = readFileSync(new URL('../public/demo/kit.properties', import.meta.url), 'utf8');
@@ -43,33 +43,5 @@ describe('the joint under the cursor', () => {
   });
   it('lists joints to rename: BODYPARTS names, then skeleton joints, each once', () => {
     expect(jointNames(doc)).toEqual(['HEAD', 'TORSO', 'ARM_FRONT', 'ARM_BACK', 'LEG_FRONT', 'LEG_BACK', 'TAIL', 'SHADOW', 'WISP', 'HELD_ITEM']);
-  });
-});
-
-describe('edit shortcuts', () => {
-  const cmd = (id: string, code?: string, shift = false): EditCommand => ({
-    id, label: id, group: 'frame', title: id, available: () => true, run: () => undefined,
-    ...(code ? { shortcut: { code, shift, text: '', aria: '' } } : {}),
-  });
-  const list = [cmd('add-frame', 'KeyN'), cmd('new-animation', 'KeyA'), cmd('duplicate-animation', 'KeyA', true), cmd('undo'), cmd('redo')];
-  const key = (k: string, code: string, m: Partial<Record<'ctrlKey' | 'altKey' | 'shiftKey' | 'metaKey', boolean>>, altGraph = false) =>
-    ({ key: k, code, ctrlKey: false, altKey: false, shiftKey: false, metaKey: false, ...m, getModifierState: (s: string) => s === 'AltGraph' && altGraph }) as unknown as KeyboardEvent;
-  const id = (e: KeyboardEvent, inText = false) => editCommandForKey(list, e, inText)?.id ?? null;
-  it('Ctrl+Alt+key by physical key, Shift told apart, in the editor too', () => {
-    expect(id(key('n', 'KeyN', { ctrlKey: true, altKey: true }), true)).toBe('add-frame');
-    expect(id(key('a', 'KeyA', { ctrlKey: true, altKey: true }))).toBe('new-animation');
-    expect(id(key('A', 'KeyA', { ctrlKey: true, altKey: true, shiftKey: true }))).toBe('duplicate-animation');
-    expect(id(key('n', 'KeyN', { ctrlKey: true }))).toBeNull();
-  });
-  it('never on AltGr (typed characters) or with Cmd', () => {
-    expect(id(key('ñ', 'KeyN', { ctrlKey: true, altKey: true }, true))).toBeNull();
-    expect(id(key('n', 'KeyN', { ctrlKey: true, altKey: true, metaKey: true }))).toBeNull();
-  });
-  it('undo and redo outside the editor (the editor has its own), whichever case the key reports', () => {
-    expect(id(key('z', 'KeyZ', { ctrlKey: true }))).toBe('undo');
-    expect(id(key('Z', 'KeyZ', { ctrlKey: true, shiftKey: true }))).toBe('redo');
-    expect(id(key('z', 'KeyZ', { ctrlKey: true, shiftKey: true }))).toBe('redo');
-    expect(id(key('y', 'KeyY', { ctrlKey: true }))).toBe('redo');
-    expect(id(key('z', 'KeyZ', { ctrlKey: true }), true)).toBeNull();
   });
 });

@@ -7,8 +7,8 @@ import { loadDemo, type Demo } from '../io/demo.ts';
 import { NEW_TEMPLATE } from '../io/templates.ts';
 import { frameAt } from '../stage/playback.ts';
 import { registerActions } from './actions.ts';
-import { isTextTarget } from './commands.ts';
 import { h, icon, ICONS, setProp } from './dom.ts';
+import { routeKeys } from './keys.ts';
 import { installEditing } from './editing/index.ts';
 import { installTestProbe } from './test-probe.ts';
 import { mountFiles } from './files/index.ts';
@@ -49,7 +49,8 @@ export async function startApp(parent: HTMLElement): Promise<void> {
   });
 
   const updateToolbar = mountToolbar(shell.toolbar, commands, (level) => stage.zoomTo(level));
-  const tools = mountTools({ toolbar: shell.toolbar, stage: shell.stage, ui, commands, view: stage, resolved: () => stage.resolved() });
+  const keys = routeKeys(commands, shell.stage);
+  const tools = mountTools({ toolbar: shell.toolbar, stage: shell.stage, ui, commands, keys, view: stage, resolved: () => stage.resolved() });
   const updateTimeline = mountTimeline(shell.timeline, ui, commands, (value) => {
     const opt = viewOptions(studio().doc.model).find((o) => o.value === value);
     if (!opt) return;
@@ -169,15 +170,6 @@ export async function startApp(parent: HTMLElement): Promise<void> {
     const frame = s.playing ? 1 : Math.min(Math.max(1, frameNo), anim.frameCount);
     ui.set({ picked: { kind: 'animation', animation: anim.name, frame }, run: s.playing ? { startedAt: performance.now(), startFrame: frame } : null });
   }
-
-  document.addEventListener('keydown', (e) => {
-    if (e.defaultPrevented || e.ctrlKey || e.metaKey || e.altKey || isTextTarget(e.target)) return;
-    const inStage = shell.stage.contains(document.activeElement);
-    const c = commands.forKey(e.key, inStage);
-    if (!c || (e.key === ' ' && !inStage)) return;
-    e.preventDefault();
-    commands.run(c.id);
-  });
 
   const [loaded] = await Promise.all([demoPromise, stage.start(), sessionRead]);
   let text = NEW_TEMPLATE;

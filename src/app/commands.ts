@@ -9,9 +9,45 @@ export interface Command {
   scope?: 'stage' | 'global';
   run: () => void;
   enabled?: () => boolean;
-  /** Keys bound outside `keys` (e.g. Ctrl+Z), as shown to people, for the help sheet. */
+  /** Keys with Ctrl (or Ctrl+Alt) that run it; the one key listener (keys.ts) matches them. */
+  chords?: Chord[];
+  /** The chords as shown to people (e.g. Ctrl+Z), for the help sheet. */
   keyText?: string[];
 }
+
+/** A key pressed with modifiers, and where it counts. */
+export interface Chord {
+  /** KeyboardEvent.key, either case (Shift is told by `shift`). */
+  key?: string;
+  /** KeyboardEvent.code: Ctrl+Alt chords go by the physical key, which AltGr layouts do not change. */
+  code?: string;
+  /** 'ctrl-or-cmd': Ctrl or Cmd; 'ctrl': Ctrl alone (Cmd+Z is the browser's); 'ctrl-alt': Ctrl+Alt, never AltGr or Cmd. */
+  mod: 'ctrl-or-cmd' | 'ctrl' | 'ctrl-alt';
+  shift: boolean;
+  /**
+   * 'anywhere': in text fields and dialogs too (Save); 'not-in-fields': in the editor too, but not
+   * in form fields or dialogs; 'outside-text': not in the editor either (undo there is its own).
+   */
+  where: 'anywhere' | 'not-in-fields' | 'outside-text';
+  /** A held-down key runs it once, not on every repeat. */
+  once?: boolean;
+}
+
+/** Where a key press happened, as the keymap needs to know. */
+export interface KeyPlace {
+  /** The stage has the focus. */
+  inStage: boolean;
+  /** In the editor's text (or another element marked as a text input). */
+  inText: boolean;
+  /** In a form field: input, textarea, select, contenteditable. */
+  inField: boolean;
+  /** In an open dialog. */
+  inDialog: boolean;
+}
+
+/** The key event fields the keymap reads. */
+export type KeyPress = Pick<KeyboardEvent, 'key' | 'code' | 'ctrlKey' | 'metaKey' | 'altKey' | 'shiftKey' | 'repeat' | 'defaultPrevented'>
+  & { getModifierState?: (key: string) => boolean };
 
 /** A mouse gesture or key that is not a command (drags, the wheel, nudges), for the help sheet. */
 export interface InputHelp {
@@ -60,12 +96,34 @@ export class Commands {
     return true;
   }
 
-  /** The command a key press means in this place, if any. */
-  forKey(key: string, inStage: boolean): Command | null {
+  /** The command a key press means in this place, if any: a chord, else a plain key. */
+  forKey(e: KeyPress, place: KeyPlace): Command | null {
+    if (e.ctrlKey || e.metaKey) return this.forChord(e, place);
+    if (e.defaultPrevented || e.altKey || place.inText || place.inField) return null;
+    // Space is the stage's (play / pause, and pan while held) and a button's press elsewhere.
+    if (e.key === ' ' && !place.inStage) return null;
     for (const c of this.byId.values()) {
-      if (!c.keys?.includes(key)) continue;
-      if ((c.scope ?? 'global') === 'stage' && !inStage) continue;
+      if (!c.keys?.includes(e.key)) continue;
+      if ((c.scope ?? 'global') === 'stage' && !place.inStage) continue;
       return c;
+    }
+    return null;
+  }
+
+  private forChord(e: KeyPress, place: KeyPlace): Command | null {
+    const altGraph = e.getModifierState?.('AltGraph') ?? false;
+    for (const c of this.byId.values()) {
+      for (const k of c.chords ?? []) {
+        if (k.where !== 'anywhere' && (e.defaultPrevented || place.inField || place.inDialog)) continue;
+        if (k.where === 'outside-text' && place.inText) continue;
+        if (k.once && e.repeat) continue;
+        if (k.shift !== e.shiftKey) continue;
+        const mods = k.mod === 'ctrl-or-cmd' ? !e.altKey
+          : k.mod === 'ctrl' ? e.ctrlKey && !e.metaKey && !e.altKey && !altGraph
+          : e.ctrlKey && e.altKey && !e.metaKey && !altGraph;
+        if (!mods) continue;
+        if (k.code !== undefined ? e.code === k.code : e.key.toLowerCase() === k.key) return c;
+      }
     }
     return null;
   }

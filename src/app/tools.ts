@@ -5,6 +5,7 @@ import { redoDepth, undoDepth } from '@codemirror/commands';
 import type { EditorView } from '@codemirror/view';
 import { framePixel, frameToDevice } from '../stage/coords.ts';
 import type { Commands } from './commands.ts';
+import type { KeyRouter } from './keys.ts';
 import { isTextTarget } from './commands.ts';
 import { h, setAttr, setProp } from './dom.ts';
 import { dragHint } from './drag-hint.ts';
@@ -25,6 +26,8 @@ export interface ToolsHost {
   stage: HTMLElement;
   ui: Ui;
   commands: Commands;
+  /** The key listener: Alt and Shift held switch the tool. */
+  keys: KeyRouter;
   view: StageView;
   resolved: () => Resolved;
 }
@@ -83,8 +86,7 @@ export function mountTools(host: ToolsHost): Tools {
     // Alt alone would open the browser's menu bar in some browsers; on the stage it is a tool key.
     if (e.key === 'Alt' && host.stage.contains(document.activeElement)) e.preventDefault();
   };
-  document.addEventListener('keydown', held);
-  document.addEventListener('keyup', held);
+  host.keys.watch(held);
   addEventListener('blur', () => ui.set({ heldTool: null }));
 
   let hoveredPart: string | null = null;

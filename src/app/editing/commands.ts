@@ -204,13 +204,17 @@ export function registerEditCommands(commands: Commands, host: EditHost): EditCo
     },
     {
       id: 'undo', label: 'Undo', group: 'history', keyText: ['Ctrl+Z'], title: 'Undo the last edit (Ctrl+Z, on the stage too)',
+      chords: [{ key: 'z', mod: 'ctrl', shift: false, where: 'outside-text' }],
       available: () => true, run: () => void undo(host.editor()),
     },
     {
       id: 'redo', label: 'Redo', group: 'history', keyText: ['Ctrl+Shift+Z', 'Ctrl+Y'], title: 'Redo (Ctrl+Shift+Z or Ctrl+Y, on the stage too)',
+      chords: [{ key: 'z', mod: 'ctrl', shift: true, where: 'outside-text' }, { key: 'y', mod: 'ctrl', shift: false, where: 'outside-text' }],
       available: () => true, run: () => void redo(host.editor()),
     },
   ];
+  // Ctrl+Alt chords go by the physical key; a held-down Ctrl+Alt+N adds one frame, not thirty.
+  for (const c of list) if (c.shortcut) c.chords = [{ code: c.shortcut.code, mod: 'ctrl-alt', shift: !!c.shortcut.shift, where: 'not-in-fields', once: true }];
   commands.register(...list);
   return list;
 }
@@ -224,32 +228,4 @@ export function jointNames(doc: AdlDocument): string[] {
   for (const p of doc.model.parts) add(p.name);
   for (const s of doc.model.skeletons.values()) for (const j of s.joints) add(j.name);
   return out;
-}
-
-/** The command a key press means, or null. `inText`: the press is in the editor (undo and redo are its own there). */
-export function editCommandForKey(list: readonly EditCommand[], e: KeyboardEvent, inText: boolean): EditCommand | null {
-  if (e.metaKey || e.getModifierState?.('AltGraph')) return null;
-  if (e.ctrlKey && e.altKey) {
-    return list.find((c) => c.shortcut && c.shortcut.code === e.code && !!c.shortcut.shift === e.shiftKey) ?? null;
-  }
-  if (inText || !e.ctrlKey || e.altKey) return null;
-  const k = e.key.toLowerCase();
-  if (k === 'z') return list.find((c) => c.id === (e.shiftKey ? 'redo' : 'undo')) ?? null;
-  if (k === 'y' && !e.shiftKey) return list.find((c) => c.id === 'redo') ?? null;
-  return null;
-}
-
-/** Runs edit shortcuts from anywhere but form fields and open dialogs. */
-export function listenForEditKeys(list: readonly EditCommand[], commands: Commands): void {
-  document.addEventListener('keydown', (e) => {
-    // A held-down Ctrl+Alt+N adds one frame, not thirty.
-    if (e.defaultPrevented || (e.repeat && e.ctrlKey && e.altKey)) return;
-    const t = e.target instanceof Element ? e.target : null;
-    if (t && (/^(INPUT|TEXTAREA|SELECT)$/.test(t.tagName) || t.closest('dialog'))) return;
-    const inText = t?.closest('.cm-editor, [data-text-input]') != null;
-    const c = editCommandForKey(list, e, inText);
-    if (!c) return;
-    e.preventDefault();
-    commands.run(c.id);
-  });
 }

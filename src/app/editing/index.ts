@@ -7,7 +7,7 @@ import { cursorSelectsJoint, cursorShowsView } from '../../editor/selection-sync
 import { sameView } from '../view-choice.ts';
 import { studioOf } from '../../editor/state.ts';
 import type { Commands } from '../commands.ts';
-import { listenForEditKeys, registerEditCommands } from './commands.ts';
+import { registerEditCommands } from './commands.ts';
 import { installAnimEdits } from '../anim-edit.ts';
 import { createConfirmDialog } from '../confirm-dialog.ts';
 import { installPartEdits } from '../part-edit.ts';
@@ -69,7 +69,6 @@ export function installEditing(app: EditingApp): DirectManipulation {
   ui.subscribe((s, prev) => {
     if (s.picked !== prev.picked || s.selectedPart !== prev.selectedPart) updateBar();
   });
-  listenForEditKeys(list, commands);
   // Handled by direct manipulation (direct-manipulation.ts), listed in the help sheet.
   commands.describe(
     { group: 'Stage', input: 'Click a part', does: 'Select it (the text jumps to what places it)' },

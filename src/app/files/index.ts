@@ -76,9 +76,10 @@ export function mountFiles(host: FilesHost): Files {
   mountDropTarget((source, target) => void onDrop(source, target));
 
   host.commands.register(
-    { id: 'file-open', label: 'Open', keyText: ['Ctrl+O'], run: () => void saver.open() },
-    { id: 'file-save', label: 'Save', keyText: ['Ctrl+S'], run: () => void saver.save() },
-    { id: 'file-save-as', label: 'Save as', keyText: ['Ctrl+Shift+S'], run: () => void saver.saveAs() },
+    // Anywhere, text fields included: the browser's own Save and Open never open over the app.
+    { id: 'file-open', label: 'Open', keyText: ['Ctrl+O'], chords: [{ key: 'o', mod: 'ctrl-or-cmd', shift: false, where: 'anywhere' }], run: () => void saver.open() },
+    { id: 'file-save', label: 'Save', keyText: ['Ctrl+S'], chords: [{ key: 's', mod: 'ctrl-or-cmd', shift: false, where: 'anywhere' }], run: () => void saver.save() },
+    { id: 'file-save-as', label: 'Save as', keyText: ['Ctrl+Shift+S'], chords: [{ key: 's', mod: 'ctrl-or-cmd', shift: true, where: 'anywhere' }], run: () => void saver.saveAs() },
     { id: 'file-import', label: 'Import files', run: () => document.getElementById('import-files')?.click() },
     {
       id: 'file-open-folder', label: 'Open folder',
@@ -93,16 +94,6 @@ export function mountFiles(host: FilesHost): Files {
     importFolder: (files) => void walkInputFiles(files).then((walk) => importer.importWalked(walk)),
     openInput: saver.openInput,
   });
-
-  addEventListener('keydown', (e) => {
-    if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
-    const key = e.key.toLowerCase();
-    const id = key === 's' ? (e.shiftKey ? 'file-save-as' : 'file-save') : key === 'o' && !e.shiftKey ? 'file-open' : null;
-    if (!id) return;
-    e.preventDefault();
-    e.stopPropagation();
-    host.commands.run(id);
-  }, true);
 
   // Leaving with unsaved changes asks first (the browser shows its own question).
   addEventListener('beforeunload', (e) => {
