@@ -77,7 +77,8 @@ describe('commands', () => {
     const ui = createUi();
     ui.set({ picked: { kind: 'animation', animation: 'ANIM_WALK', frame: 8 }, playing: false });
     let now = 1000;
-    const commands = registerActions({
+    const commands = new Commands();
+    registerActions(commands, {
       ui, resolved: () => resolveView(doc.model, ui.get().picked), zoomTo: () => {}, fit: () => {}, newFile: () => {}, openDemo: () => {}, now: () => now,
     });
     commands.run('next-frame');

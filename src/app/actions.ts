@@ -1,7 +1,7 @@
 // The app's commands: playback, stepping, zoom, overlay toggles, New and the demo.
 import { clampLevel } from '../stage/camera.ts';
 import { SPEEDS, stepFrame } from '../stage/playback.ts';
-import { Commands } from './commands.ts';
+import type { Commands } from './commands.ts';
 import { withFrame, type Resolved } from './view-choice.ts';
 import { TOGGLES } from './toolbar.ts';
 import type { Ui } from './ui.ts';
@@ -16,9 +16,8 @@ export interface ActionHost {
   now: () => number;
 }
 
-export function registerActions(host: ActionHost): Commands {
+export function registerActions(commands: Commands, host: ActionHost): void {
   const { ui } = host;
-  const commands = new Commands();
   const step = (dir: number) => {
     const res = host.resolved();
     const s = ui.get();
@@ -62,5 +61,4 @@ export function registerActions(host: ActionHost): Commands {
       },
     });
   }
-  return commands;
 }

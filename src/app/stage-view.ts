@@ -1,17 +1,17 @@
 // The stage panel: turns the model and UI state into a scene for the PixiJS renderer, and turns
-// pointer, wheel and Space input into camera moves, the cursor position and part selection.
+// pointer, wheel and Space input into camera moves and the cursor position; presses, drags and
+// keys on the focused stage go, in frame space, to the interaction it is given (selection, drags).
 import type { RgbaImage } from '../adl/image.ts';
 import type { FrameLayout } from '../adl/layout.ts';
 import type { Studio } from '../editor/state.ts';
 import { deviceBox, devicePixelStart, fitCamera, panBy, viewTransform, zoomAt, type Viewport } from '../stage/camera.ts';
-import { cssPoint, cssToDevice, devicePoint, deviceToFrame, type DevicePoint, type ViewTransform } from '../stage/coords.ts';
+import { cssPoint, cssToDevice, devicePoint, deviceToFrame, type DevicePoint, type FramePixel, type ViewTransform } from '../stage/coords.ts';
 import { IDLE, panStep, pinchCamera, type PanEvent, type PanState } from '../stage/gestures.ts';
-import { partAt } from '../stage/hit.ts';
 import type { StageRenderer, StageScene } from '../stage/renderer.ts';
 import { WorkerStageRenderer } from '../stage/worker-renderer.ts';
 import { composeForDisplay, geometryOf, type FrameGeometryFull } from './frames.ts';
 import { visibleImages } from './part-visibility.ts';
-import { resolveView, type Resolved } from './view-choice.ts';
+import { resolveView } from './view-choice.ts';
 import type { Ui, UiState } from './ui.ts';
 
 /** What was last drawn, for the test hook and for redrawing while the text cannot be built. */
@@ -27,12 +27,22 @@ export interface Drawn {
   textVersion: number;
 }
 
+/** A pointer on the stage, in the spaces an interaction works in. */
+export interface StagePointer {
+  /** Device pixels from the canvas's top-left corner (handles are hit in device pixels). */
+  at: DevicePoint;
+  /** What is drawn under it, null while nothing is: the frame pixel, and the layout and placement of the frame. */
+  frame: { pixel: FramePixel; layout: FrameLayout | null; transform: ViewTransform } | null;
+  button: number;
+  keys: { ctrl: boolean; meta: boolean; alt: boolean; shift: boolean };
+}
+
 /** Editing on the stage (editing/direct-manipulation.ts): it sees primary-button input the pan gesture leaves alone. */
 export interface StageInteraction {
   /** A press; true when it is taken (the pointer is then captured until release). */
-  down(e: PointerEvent, at: DevicePoint): boolean;
-  move(e: PointerEvent, at: DevicePoint): void;
-  up(e: PointerEvent, at: DevicePoint): void;
+  down(p: StagePointer): boolean;
+  move(p: StagePointer): void;
+  up(p: StagePointer): void;
   /** The pointer or the focus was taken away. */
   cancel(): void;
   /** A key on the focused stage; true when used. */
@@ -55,13 +65,10 @@ export class StageView {
   private viewport: Viewport = { width: 1, height: 1, dpr: 1 };
   private pan: PanState = IDLE;
   private panStart: UiState['camera'] | null = null;
-  private pointerDownAt: { x: number; y: number } | null = null;
   /** Touch points on the stage by pointer id, and the pinch two of them make. */
   private touches = new Map<number, DevicePoint>();
   private pinch: { ids: [number, number]; from: [DevicePoint, DevicePoint]; camera: UiState['camera'] } | null = null;
   drawn: Drawn | null = null;
-  /** Editing input; without it a click only selects. */
-  interaction: StageInteraction | null = null;
   /** The text defines a frame too large to recompose on every keystroke. */
   tooLarge = false;
   /** Ms timestamps (performance.now) of the first and the last draw, for benchmarks. */
@@ -73,6 +80,7 @@ export class StageView {
     private readonly canvasHost: HTMLElement,
     private readonly ui: Ui,
     private readonly studio: () => Studio,
+    private readonly interaction: StageInteraction,
     private readonly onTap: () => void,
   ) {}
 
@@ -190,10 +198,6 @@ export class StageView {
     this.ui.set({ camera, autoFit: false });
   }
 
-  resolved(): Resolved {
-    return resolveView(this.studio().doc.model, this.ui.get().picked);
-  }
-
   /** Draws the current state; called synchronously after every change that affects the stage. */
   render(): void {
     const r = this.renderer;
@@ -201,7 +205,7 @@ export class StageView {
     const studio = this.studio();
     const s = this.ui.get();
     const model = studio.doc.model;
-    const res = this.resolved();
+    const res = resolveView(model, s.picked);
     const geometry = geometryOf(model);
     let composed = null;
     this.tooLarge = geometry !== null && geometry.frameWidth * geometry.frameHeight > MAX_LIVE_PIXELS;
@@ -245,6 +249,15 @@ export class StageView {
     return cssToDevice(cssPoint(e.clientX - r.left, e.clientY - r.top), this.viewport.dpr);
   }
 
+  /** The pointer event as the interaction sees it. */
+  private pointer(e: PointerEvent, at: DevicePoint): StagePointer {
+    const d = this.drawn;
+    return {
+      at, button: e.button, keys: { ctrl: e.ctrlKey, meta: e.metaKey, alt: e.altKey, shift: e.shiftKey },
+      frame: d ? { pixel: deviceToFrame(at, d.transform), layout: d.layout, transform: d.transform } : null,
+    };
+  }
+
   private step(e: PanEvent) {
     const out = panStep(this.pan, e);
     this.pan = out.state;
@@ -266,11 +279,9 @@ export class StageView {
       if (out.began) {
         canvas.setPointerCapture(e.pointerId);
         e.preventDefault();
-      } else if (this.pan.kind !== 'panning' && this.interaction?.down(e, at)) {
+      } else if (this.pan.kind !== 'panning' && this.interaction.down(this.pointer(e, at))) {
         canvas.setPointerCapture(e.pointerId);
         e.preventDefault();
-      } else if (e.button === 0 && !this.interaction) {
-        this.pointerDownAt = { x: e.clientX, y: e.clientY };
       }
     });
     canvas.addEventListener('pointermove', (e) => {
@@ -281,24 +292,21 @@ export class StageView {
         return;
       }
       this.step({ type: 'move', at });
-      if (this.pan.kind !== 'panning') this.interaction?.move(e, at);
+      if (this.pan.kind !== 'panning') this.interaction.move(this.pointer(e, at));
       if (this.drawn) this.ui.set({ pointer: deviceToFrame(at, this.drawn.transform) });
     });
     canvas.addEventListener('pointerup', (e) => {
       if (this.touchUp(e)) return;
       this.step({ type: 'up' });
-      this.interaction?.up(e, this.devicePos(e, canvas));
-      const down = this.pointerDownAt;
-      this.pointerDownAt = null;
-      if (e.button === 0 && down && Math.hypot(e.clientX - down.x, e.clientY - down.y) < 4) this.select(this.devicePos(e, canvas));
+      this.interaction.up(this.pointer(e, this.devicePos(e, canvas)));
     });
     canvas.addEventListener('pointercancel', (e) => {
       this.touchUp(e);
-      this.interaction?.cancel();
+      this.interaction.cancel();
     });
     // A long press (touch, pen) or a right click opens no menu over the stage.
     canvas.addEventListener('contextmenu', (e) => e.preventDefault());
-    canvas.addEventListener('lostpointercapture', () => this.interaction?.cancel());
+    canvas.addEventListener('lostpointercapture', () => this.interaction.cancel());
     canvas.addEventListener('pointerleave', () => {
       if (this.pan.kind !== 'panning') this.ui.set({ pointer: null });
     });
@@ -315,8 +323,7 @@ export class StageView {
   private touchDown(e: PointerEvent, at: DevicePoint, canvas: HTMLCanvasElement): boolean {
     this.touches.set(e.pointerId, at);
     if (this.touches.size !== 2 || this.pinch) return this.pinch !== null;
-    this.interaction?.cancel();
-    this.pointerDownAt = null;
+    this.interaction.cancel();
     const [a, b] = [...this.touches.entries()] as [[number, DevicePoint], [number, DevicePoint]];
     this.pinch = { ids: [a[0], b[0]], from: [a[1], b[1]], camera: this.ui.get().camera };
     canvas.setPointerCapture(e.pointerId);
@@ -341,7 +348,7 @@ export class StageView {
 
   private listenHost() {
     this.host.addEventListener('keydown', (e) => {
-      if (this.interaction?.key(e)) {
+      if (this.interaction.key(e)) {
         e.preventDefault();
         return;
       }
@@ -357,16 +364,8 @@ export class StageView {
       if (e.key === ' ') this.step({ type: 'spaceUp' });
     });
     this.host.addEventListener('blur', () => {
-      this.interaction?.cancel();
+      this.interaction.cancel();
       if (this.pan.kind === 'spaceHeld') this.pan = IDLE;
     });
-  }
-
-  /** Selects the topmost part under a point (or clears the selection on empty pixels). */
-  private select(at: DevicePoint) {
-    const d = this.drawn;
-    if (!d?.layout) return;
-    const j = partAt(d.layout, this.studio().partImages, deviceToFrame(at, d.transform));
-    this.ui.set({ selectedPart: j?.part?.name ?? null });
   }
 }

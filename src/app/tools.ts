@@ -10,7 +10,7 @@ import { isTextTarget } from './commands.ts';
 import { h, setAttr, setProp } from './dom.ts';
 import { dragHint } from './drag-hint.ts';
 import type { Resolved } from './view-choice.ts';
-import type { StageView } from './stage-view.ts';
+import type { Drawn } from './stage-view.ts';
 import type { DragTool, Ui, UiState } from './ui.ts';
 import './tools.css';
 
@@ -28,7 +28,9 @@ export interface ToolsHost {
   commands: Commands;
   /** The key listener: Alt and Shift held switch the tool. */
   keys: KeyRouter;
-  view: StageView;
+  editor: EditorView;
+  /** What the stage last drew (the joint labels follow it). */
+  drawn: () => Drawn | null;
   resolved: () => Resolved;
 }
 
@@ -37,8 +39,6 @@ export interface Tools {
   update(s: UiState): void;
   /** The part under the pointer (null: none), for the hint. */
   hovered(part: string | null): void;
-  /** The editor exists: Undo / Redo follow its history. */
-  attach(editor: EditorView): void;
   /** The row of the hint line (the first-visit tip sits at its end). */
   readonly hintRow: HTMLElement;
 }
@@ -91,19 +91,18 @@ export function mountTools(host: ToolsHost): Tools {
 
   let hoveredPart: string | null = null;
   host.stage.addEventListener('pointerleave', () => tools.hovered(null));
-  let editor: EditorView | null = null;
   const updateHint = (s: UiState) => {
     const view = host.resolved().view;
     setProp(hint, 'textContent', dragHint(view, toolInEffect(s), hoveredPart ?? s.selectedPart));
   };
+  const editor = host.editor;
   const updateHistory = () => {
-    if (!editor) return;
     setProp(undoButton, 'disabled', undoDepth(editor.state) === 0);
     setProp(redoButton, 'disabled', redoDepth(editor.state) === 0);
   };
   let shownLabels = '';
   const updateLabels = (s: UiState) => {
-    const d = host.view.drawn;
+    const d = host.drawn();
     const canvas = host.stage.querySelector('canvas');
     if (!s.labels || !d?.layout || !canvas) {
       if (shownLabels !== '') labels.replaceChildren();
@@ -153,10 +152,6 @@ export function mountTools(host: ToolsHost): Tools {
       if (part === hoveredPart) return;
       hoveredPart = part;
       updateHint(ui.get());
-    },
-    attach(view) {
-      editor = view;
-      updateHistory();
     },
   };
   return tools;

@@ -7,12 +7,12 @@ import { dragEdit, nudgeStep, type DragTarget, type EditResult } from '../../adl
 import { TextDrag } from '../../editor/drag-history.ts';
 import { definingPiece, fromStage } from '../../editor/selection-sync.ts';
 import type { Studio } from '../../editor/state.ts';
-import { deviceToFrame, type DevicePoint } from '../../stage/coords.ts';
 import { IDLE, interact, pickJoint, type InteractionState, type InteractionStep } from '../../stage/interaction/index.ts';
 import { toolFor } from '../drag-hint.ts';
 import type { Notice } from '../notice.ts';
 import { revealPiece } from '../text-follow.ts';
-import type { StageInteraction, StageView } from '../stage-view.ts';
+import type { StageInteraction, StagePointer } from '../stage-view.ts';
+import type { Resolved } from '../view-choice.ts';
 import type { Ui } from '../ui.ts';
 
 /** CSS pixels the pointer must travel before a press becomes a drag. */
@@ -20,7 +20,8 @@ export const DRAG_THRESHOLD_CSS = 4;
 
 export interface DirectManipulationHost {
   ui: Ui;
-  stage: StageView;
+  /** What the stage shows. */
+  resolved: () => Resolved;
   /** The stage's element (focus, cursor classes). */
   stageElement: HTMLElement;
   editor: () => EditorView;
@@ -51,16 +52,16 @@ export class DirectManipulation implements StageInteraction {
     return this.state.kind;
   }
 
-  down(e: PointerEvent, at: DevicePoint): boolean {
-    if (e.button !== 0 || e.ctrlKey || e.metaKey) return false;
-    const d = this.host.stage.drawn;
-    if (!d?.layout) return false;
+  down(p: StagePointer): boolean {
+    if (p.button !== 0 || p.keys.ctrl || p.keys.meta) return false;
+    const f = p.frame;
+    if (!f?.layout) return false;
     const s = this.host.ui.get();
-    const pixel = deviceToFrame(at, d.transform);
-    const hit = pickJoint(d.layout, this.host.studio().partImages, d.transform, at, pixel, { selected: s.selectedPart, handles: s.joints });
+    const { at } = p, { pixel } = f;
+    const hit = pickJoint(f.layout, this.host.studio().partImages, f.transform, at, pixel, { selected: s.selectedPart, handles: s.joints });
     const threshold = DRAG_THRESHOLD_CSS * (window.devicePixelRatio || 1);
     // The "Drag moves" choice, unless Alt or Shift held at the press switches it.
-    const tool = toolFor(s.tool, { alt: e.altKey, shift: e.shiftKey });
+    const tool = toolFor(s.tool, { alt: p.keys.alt, shift: p.keys.shift });
     const step = interact(this.state, { type: 'down', at, pixel, hit, threshold, shift: tool === 'all', alt: tool === 'anchor' });
     // What is being edited must hold still: a press that may drag stops playback on this frame.
     if (step.state.kind === 'pointing' && step.state.target && s.playing) this.host.ui.set({ playing: false, run: null });
@@ -68,14 +69,13 @@ export class DirectManipulation implements StageInteraction {
     return this.state.kind !== 'idle';
   }
 
-  move(_e: PointerEvent, at: DevicePoint): void {
-    const d = this.host.stage.drawn;
-    if (!d) return;
+  move(p: StagePointer): void {
+    if (!p.frame) return;
     if (this.state.kind === 'idle') {
-      this.hover(at);
+      this.hover(p);
       return;
     }
-    this.apply(interact(this.state, { type: 'move', at, pixel: deviceToFrame(at, d.transform) }));
+    this.apply(interact(this.state, { type: 'move', at: p.at, pixel: p.frame.pixel }));
   }
 
   up(): void {
@@ -110,10 +110,10 @@ export class DirectManipulation implements StageInteraction {
     this.host.stageElement.classList.toggle('dragging-part', this.state.kind === 'dragging');
   }
 
-  private hover(at: DevicePoint) {
-    const d = this.host.stage.drawn;
+  private hover(p: StagePointer) {
+    const f = p.frame;
     const s = this.host.ui.get();
-    const hit = d?.layout ? pickJoint(d.layout, this.host.studio().partImages, d.transform, at, deviceToFrame(at, d.transform), { selected: s.selectedPart, handles: s.joints }) : null;
+    const hit = f?.layout ? pickJoint(f.layout, this.host.studio().partImages, f.transform, p.at, f.pixel, { selected: s.selectedPart, handles: s.joints }) : null;
     this.host.stageElement.classList.toggle('over-part', hit !== null);
     this.host.hovered?.(hit);
   }
@@ -122,7 +122,7 @@ export class DirectManipulation implements StageInteraction {
   private select(joint: string | null) {
     this.host.ui.set({ selectedPart: joint });
     if (!joint) return;
-    const view = this.host.stage.resolved().view;
+    const view = this.host.resolved().view;
     const piece = view ? definingPiece(this.host.studio().doc, view, joint) : null;
     const editor = this.host.editor();
     if (!piece || piece.span.from > editor.state.doc.length) return;
@@ -133,7 +133,7 @@ export class DirectManipulation implements StageInteraction {
   }
 
   private begin(target: DragTarget) {
-    const view = this.host.stage.resolved().view;
+    const view = this.host.resolved().view;
     if (!view) {
       this.host.notice.alert('Nothing the text defines is on stage, so there is nothing to move.');
       this.session = null;
@@ -172,7 +172,7 @@ export class DirectManipulation implements StageInteraction {
     const joint = ui.get().selectedPart;
     if (!joint) return false;
     if (ui.get().playing) ui.set({ playing: false, run: null });
-    const view = this.host.stage.resolved().view;
+    const view = this.host.resolved().view;
     if (!view) {
       this.host.notice.alert('Nothing the text defines is on stage, so there is nothing to move.');
       return true;

@@ -1,12 +1,10 @@
 // Direct manipulation and the editing commands, installed into the running app: the stage's
 // drag/select/nudge interaction, the stage ↔ cursor selection sync, the Edit toolbar, the rename
-// dialog, the notices and the shortcuts. The app calls this once the editor exists.
-import { StateEffect } from '@codemirror/state';
+// dialog and the notices. Installed before the stage view, which is given the interaction.
 import { EditorView } from '@codemirror/view';
 import { cursorSelectsJoint, cursorShowsView } from '../../editor/selection-sync.ts';
 import { sameView } from '../view-choice.ts';
-import { studioOf } from '../../editor/state.ts';
-import type { Commands } from '../commands.ts';
+import type { Hub } from '../hub.ts';
 import { registerEditCommands } from './commands.ts';
 import { installAnimEdits } from '../anim-edit.ts';
 import { createConfirmDialog } from '../confirm-dialog.ts';
@@ -18,28 +16,24 @@ import { mountNotice } from '../notice.ts';
 import { createRenameDialog } from '../rename-dialog.ts';
 import type { Shell } from '../shell.ts';
 import { DirectManipulation } from './direct-manipulation.ts';
-import type { StageView } from '../stage-view.ts';
-import type { Ui } from '../ui.ts';
+import type { StageInteraction } from '../stage-view.ts';
 
-export interface EditingApp {
-  shell: Shell;
-  ui: Ui;
-  stage: StageView;
-  commands: Commands;
-  editor: EditorView;
-  /** The part under the pointer on stage changed. */
-  hovered?: (part: string | null) => void;
+export interface Editing {
+  /** What presses, drags and keys on the stage do. */
+  interaction: StageInteraction;
+  /** Which edit buttons apply (after the document is in; later on every text or view change). */
+  update(): void;
 }
 
-export function installEditing(app: EditingApp): DirectManipulation {
-  const { shell, ui, stage, commands, editor } = app;
-  const studio = () => studioOf(editor.state);
+/** `hovered`: the part under the pointer on stage changed (for the hint line). */
+export function installEditing(hub: Hub, shell: Shell, hovered: (part: string | null) => void): Editing {
+  const { ui, commands, editor, studio, resolved } = hub;
   const notice = mountNotice(shell.stage);
   const dialog = createRenameDialog(shell.root);
-  const list = registerEditCommands(commands, { ui, editor: () => editor, studio, resolved: () => stage.resolved(), notice, dialog });
+  const list = registerEditCommands(commands, { ui, editor: () => editor, studio, resolved, notice, dialog });
   // Delay, Delete animation, copy and paste a pose (anim-edit.ts), asked first where they remove things.
   const confirm = createConfirmDialog(shell.root);
-  const animEdits = installAnimEdits({ ui, editor: () => editor, studio, resolved: () => stage.resolved(), notice, confirm, commands, timeline: shell.timeline, stage: shell.stage });
+  const animEdits = installAnimEdits({ ui, editor: () => editor, studio, resolved, notice, confirm, commands, timeline: shell.timeline, stage: shell.stage });
   commands.register(...animEdits.commands);
   installPartEdits(shell.root, { ui, editor: () => editor, studio, notice, confirm });
   installPartReorder(shell.root, { editor: () => editor, studio, notice, commands });
@@ -51,21 +45,18 @@ export function installEditing(app: EditingApp): DirectManipulation {
     animEdits.update();
     syncVisibility();
   };
-  const stageEditor = new DirectManipulation({ ui, stage, stageElement: shell.stage, editor: () => editor, studio, notice, ...(app.hovered ? { hovered: app.hovered } : {}) });
-  stage.interaction = stageEditor;
-  editor.dispatch({
-    effects: StateEffect.appendConfig.of([
-      cursorSelectsJoint((joint) => ui.set({ selectedPart: joint })),
-      cursorShowsView((view) => {
-        const s = ui.get();
-        if (s.picked && sameView(s.picked, view) && !s.playing) return;
-        ui.set({ picked: view, playing: false, run: null });
-      }),
-      EditorView.updateListener.of((u) => {
-        if (u.docChanged) updateBar();
-      }),
-    ]),
-  });
+  const interaction = new DirectManipulation({ ui, resolved, stageElement: shell.stage, editor: () => editor, studio, notice, hovered });
+  hub.extend([
+    cursorSelectsJoint((joint) => ui.set({ selectedPart: joint })),
+    cursorShowsView((view) => {
+      const s = ui.get();
+      if (s.picked && sameView(s.picked, view) && !s.playing) return;
+      ui.set({ picked: view, playing: false, run: null });
+    }),
+    EditorView.updateListener.of((u) => {
+      if (u.docChanged) updateBar();
+    }),
+  ]);
   ui.subscribe((s, prev) => {
     if (s.picked !== prev.picked || s.selectedPart !== prev.selectedPart) updateBar();
   });
@@ -82,5 +73,5 @@ export function installEditing(app: EditingApp): DirectManipulation {
     { group: 'Stage', input: 'Ctrl+V', does: 'Paste moves into the shown frame' },
   );
   updateBar();
-  return stageEditor;
+  return { interaction, update: updateBar };
 }

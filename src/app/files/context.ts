@@ -20,7 +20,11 @@ export interface FilesHost {
   shell: Shell;
   ui: Ui;
   commands: Commands;
-  editor: () => EditorView | null;
+  editor: EditorView;
+  /** The app's editor extensions, for building fresh states (Open, restore). */
+  extensions: () => Extension;
+  /** Adds to the editor's extensions. */
+  extend: (extension: Extension) => void;
   /** Redraws the stage and the panels from the current state. */
   refresh: () => void;
   fit: () => void;
@@ -47,8 +51,6 @@ export interface FilesContext {
   editor(): EditorView;
   held: HeldImages;
   doc: DocIdentity;
-  /** The editor's extensions, for building fresh states (Open, restore). */
-  extensions: Extension | null;
   model(): AdlModel;
   studio(): Studio;
   text(): string;
@@ -97,18 +99,12 @@ export function createContext(host: FilesHost, notices: Notices, held: HeldImage
     notices,
     held,
     doc: { fileName: null, handle: null, lastSavedText: null, lineEnding: '\n' },
-    extensions: null,
-    editor() {
-      const e = host.editor();
-      if (!e) throw new Error('the editor is not ready');
-      return e;
-    },
+    editor: () => host.editor,
     model: () => studioOf(ctx.editor().state).doc.model,
     studio: () => studioOf(ctx.editor().state),
     text: () => docText(ctx.editor().state.doc),
     dirty() {
-      const e = host.editor();
-      if (!e) return false;
+      const e = host.editor;
       const saved = ctx.doc.lastSavedText;
       return saved === null ? e.state.doc.length > 0 : !e.state.doc.eq(savedDoc(saved, e.state.doc));
     },
@@ -119,7 +115,7 @@ export function createContext(host: FilesHost, notices: Notices, held: HeldImage
       ctx.changed();
     },
     openDocument(raw, id, next) {
-      const state = EditorState.create({ doc: raw, extensions: ctx.extensions ?? [] });
+      const state = EditorState.create({ doc: raw, extensions: host.extensions() });
       const doc: DocIdentity = { fileName: id.fileName, handle: id.handle, lastSavedText: docText(state.doc), lineEnding: lineEnding(raw) };
       ctx.installState(state, doc, next);
       const ui = host.ui;
@@ -166,10 +162,10 @@ export function createContext(host: FilesHost, notices: Notices, held: HeldImage
     setProp(mark, 'hidden', !dirty);
     // The name decides what the game asks of the file (a _glow/_emsv name is a layer): the
     // diagnostics follow a Save as or an Open. After the current update (this may run inside one).
-    if (host.editor()?.state.field(assetsField).fileName !== name) {
+    if (host.editor.state.field(assetsField).fileName !== name) {
       queueMicrotask(() => {
-        const view = host.editor(), now = ctx.displayName();
-        if (view && view.state.field(assetsField).fileName !== now) view.dispatch({ effects: setAssets.of(toAssetSet(ctx.held, now)) });
+        const view = host.editor, now = ctx.displayName();
+        if (view.state.field(assetsField).fileName !== now) view.dispatch({ effects: setAssets.of(toAssetSet(ctx.held, now)) });
       });
     }
     const title = `${dirty ? '● ' : ''}${name} — ADL Studio`;

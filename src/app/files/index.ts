@@ -2,7 +2,7 @@
 // Preview panels, Save / Save as, exports, the autosaved session and its restore, and the
 // unsaved-changes guard. app.ts calls mountFiles, prepare, initialState, start and replaced.
 import './files.css';
-import type { EditorState, Extension } from '@codemirror/state';
+import type { EditorState } from '@codemirror/state';
 import type { DropSource } from '../../io/walk.ts';
 import { canPickFolder, pickAndWalkFolder, walkDrop, walkInputFiles } from '../../io/walk.ts';
 import { IMAGE_EXTENSIONS, splitExtension } from '../../io/files.ts';
@@ -25,8 +25,8 @@ export type { FilesHost } from './context.ts';
 export interface Files {
   /** Reads the stored session; the editor is created after it. */
   prepare(): Promise<void>;
-  /** The editor's first state (a restored session, or text), with the file features' own extension added. */
-  initialState(text: string, extensions: Extension): EditorState;
+  /** The editor's first state: a restored session, or text. */
+  initialState(text: string): EditorState;
   /** Once the editor exists: the demo's images (found by path), and the name the text came from. */
   start(library: Library, fileName: string): void;
   /** The text was replaced by New or Demo: a new, unsaved-free document of that name. */
@@ -48,6 +48,7 @@ export function mountFiles(host: FilesHost): Files {
   const importer = createImporter(ctx);
   const saver = createSaver(ctx, importer);
   const session = createSession(ctx);
+  host.extend(ctx.extension);
   const panels = mountPanels(ctx, side);
   ctx.onStudio((s) => panels.update(s));
 
@@ -107,10 +108,7 @@ export function mountFiles(host: FilesHost): Files {
 
   return {
     prepare: () => session.prepare(),
-    initialState(text, extensions) {
-      ctx.extensions = [extensions, ctx.extension];
-      return session.initialState(text, ctx.extensions);
-    },
+    initialState: (text) => session.initialState(text, host.extensions()),
     start(library, fileName) {
       ctx.doc = { fileName, handle: null, lastSavedText: ctx.text(), lineEnding: '\n' };
       session.start(library);

@@ -290,7 +290,7 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
     if (!(await confirmLoss(ctx.dirty() ? ctx.displayName() : null, 'Restoring the previous session', lost, 'Restore anyway'))) return;
     if (from) adopted.push(from);
     revision = Math.max(revision, (r.revision ?? 0)) + 1;
-    ctx.installState(restoredState(r, ctx.extensions ?? []), identityFrom(r), imagesFor(r, from ?? key, ctx.held.library));
+    ctx.installState(restoredState(r, host.extensions()), identityFrom(r), imagesFor(r, from ?? key, ctx.held.library));
     applyView(r);
     notices.show({ kind: 'ok', key: 'restore', title: `Restored ${r.fileName ?? UNTITLED}`, lines: [{ text: kept ? 'Text, undo history and view are as you left them; the images wait for your answer. The text is not saved to a file yet.' : 'Text, images, undo history and view are as you left them; the text is not saved to a file yet.' }] });
   }
