@@ -1,7 +1,7 @@
 // "New character from images": the proposal built from file names and image sizes alone.
 import { describe, expect, it } from 'vitest';
-import { composeFrame, loadAdl, type RgbaImage } from '../src/adl/index.ts';
-import { partNameOf, proposeCharacter, type ImageFile } from '../src/adl/propose.ts';
+// From the core's public entry, as the app and the library use it.
+import { composeFrame, loadAdl, partNameOf, proposeCharacter, type ImageFile, type RgbaImage } from '../src/adl/index.ts';
 
 const BOB: ImageFile[] = [
   { path: 'bob_head.png', width: 8, height: 8 },
@@ -96,6 +96,8 @@ describe('the proposal from part images', () => {
     expect(q.spritesheet).toBe('chars/bob/bob_');
     expect(q.extension).toBe('.tga');
     expect(q.notes.join('\n')).toContain('1 image with .png');
+    expect(q.otherExtension).toEqual(['chars/bob/bob_leg.png']);
+    expect(p.otherExtension).toEqual([]);
     expect(q.notes.join('\n')).toContain('chars/bob/bob_leg.png: the game opens chars/bob/bob_leg.tga');
     expect(loadAdl(q.text).diagnostics.filter((d) => d.severity === 'error')).toEqual([]);
   });

@@ -20,3 +20,4 @@ export * from './layers.ts';
 export * from './game.ts';
 export * from './codecs/index.ts';
 export * from './animexport.ts';
+export * from './propose.ts';

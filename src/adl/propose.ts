@@ -40,6 +40,8 @@ export interface Proposal {
   parts: ProposedPart[];
   /** What the artist should know (files the game would not find as named, renamed parts). */
   notes: string[];
+  /** The images whose extension is not EXTENSION (the game would not open them as they are). */
+  otherExtension: string[];
   text: string;
 }
 
@@ -188,5 +190,6 @@ export function proposeCharacter(files: readonly ImageFile[], names: ReadonlyMap
     'ANIM_RUN_1=',
     '',
   ].join('\n');
-  return { spritesheet, extension, size, originX, parts: out, notes, text };
+  const otherExtension = files.filter((f) => extOf(fileOf(f.path)) !== extension).map((f) => f.path);
+  return { spritesheet, extension, size, originX, parts: out, notes, otherExtension, text };
 }
