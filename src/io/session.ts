@@ -17,6 +17,13 @@ export interface SessionImage {
   dropped?: boolean;
 }
 
+/** An image that matches no part (issue 17.2): kept, listed under Unused images, matched again as the text changes. */
+export interface SessionUnused {
+  /** The dropped file's path or name: the game's naming rule is matched against it. */
+  name: string;
+  bytes: Uint8Array;
+}
+
 /** An equipment preview image (HELD_ITEM, HEADGEAR): shown, never part of the document. */
 export interface SessionEquipment {
   slot: string;
@@ -62,6 +69,8 @@ export interface SessionRecord {
   lastSavedText: string | null;
   equipment?: SessionEquipment[];
   layers?: SessionLayer[];
+  /** Images that match no part, kept for later matching. */
+  unused?: SessionUnused[];
   /** The opened file's line ending (`\r\n`, `\r` or `\n`), restored when saving; the editor keeps `\n`. */
   lineEnding?: string;
   /**
@@ -143,6 +152,7 @@ export function parseSessionRecord(x: unknown): ParsedSession {
   if (x.lineEnding === '\n' || x.lineEnding === '\r\n' || x.lineEnding === '\r') record.lineEnding = x.lineEnding;
   if (isObj(x.fileHandle) && x.fileHandle.kind === 'file' && isStr(x.fileHandle.name)) record.fileHandle = x.fileHandle;
   if (Array.isArray(x.equipment)) record.equipment = parseImages(x.equipment, 'slot');
+  if (Array.isArray(x.unused)) record.unused = x.unused.filter(isObj).filter((u) => isStr(u.name) && u.bytes instanceof Uint8Array).map((u) => ({ name: u.name as string, bytes: u.bytes as Uint8Array }));
   if (Array.isArray(x.layers)) {
     record.layers = x.layers.filter(isObj).filter((l) => (l.kind === 'glow' || l.kind === 'emsv') && isStr(l.text)).map((l) => ({
       kind: l.kind as LayerKind,
