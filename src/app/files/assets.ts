@@ -8,7 +8,8 @@ import type { LayerKind } from '../../io/files.ts';
 import { emptyImageSet, type PartImageSet } from '../../io/importer.ts';
 import type { PartImageState } from '../../io/parts.ts';
 import type { EquipmentSlot, PreviewExtras } from '../../io/preview.ts';
-import type { SessionEquipment, SessionLayer } from '../../io/session.ts';
+import type { SessionEquipment, SessionLayer, SessionUnused } from '../../io/session.ts';
+import type { UnusedImage } from '../../io/unused.ts';
 
 /** Images found by path, as the game finds them (the demo character's files). */
 export interface Library {
@@ -39,12 +40,14 @@ export interface HeldImages {
   parts: PartImageSet;
   equipment: ReadonlyMap<EquipmentSlot, EquipmentItem>;
   layers: readonly LayerDoc[];
+  /** Images that match no part, kept until they do (src/io/unused.ts); none when absent. */
+  unused?: readonly UnusedImage[];
 }
 
 export const EMPTY_LIBRARY: Library = { images: new Map(), unreadable: new Map() };
 
 export function emptyHeld(library: Library = EMPTY_LIBRARY): HeldImages {
-  return { library, parts: emptyImageSet(), equipment: new Map(), layers: [] };
+  return { library, parts: emptyImageSet(), equipment: new Map(), layers: [], unused: [] };
 }
 
 /** The editor's asset set for these images (always ready: nothing is still loading). */
@@ -99,4 +102,8 @@ export function sessionEquipment(held: HeldImages): SessionEquipment[] {
 
 export function sessionLayers(held: HeldImages): SessionLayer[] {
   return held.layers.map((l) => ({ kind: l.kind, fileName: l.fileName, text: l.text, images: l.images.files, visible: l.visible }));
+}
+
+export function sessionUnused(held: HeldImages): SessionUnused[] {
+  return (held.unused ?? []).map((u) => ({ name: u.name, bytes: u.bytes }));
 }

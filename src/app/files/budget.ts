@@ -11,6 +11,7 @@ export function heldImageBytes(held: HeldImages, except: ReadonlySet<string> = n
   for (const [part, image] of held.parts.images) if (!except.has(part)) keep(image);
   for (const l of held.layers) for (const image of l.images.images.values()) keep(image);
   for (const e of held.equipment.values()) keep(e.image);
+  for (const u of held.unused ?? []) keep(u.image);
   let total = 0;
   for (const image of seen) total += rgbaBytes(image.width, image.height);
   return total;

@@ -12,6 +12,8 @@ export interface FilesHook {
   /** The artist's part images: part, file, state. */
   images(): { part: string; path: string; state: string; warning?: string; error?: string }[];
   equipment(): { slot: string; name: string; width: number; height: number }[];
+  /** Images kept although they match no part (issue 17.2). */
+  unused(): { name: string; width: number; height: number }[];
   layers(): { kind: string; fileName: string | null; visible: boolean }[];
   notices(): { kind: string; title: string; lines: string[] }[];
   autosave(): { saves: number; failures: number; error: string | null; pending: boolean; startup: string };
@@ -35,6 +37,7 @@ export function installFilesHook(ctx: FilesContext, session: SessionWiring): voi
       ? { part, path: s.path, state: s.state, ...(s.warning ? { warning: s.warning } : {}) }
       : { part, path: s.path, state: s.state, error: s.error })),
     equipment: () => [...ctx.held.equipment.values()].map((e) => ({ slot: e.slot, name: e.name, width: e.image.width, height: e.image.height })),
+    unused: () => (ctx.held.unused ?? []).map((u) => ({ name: u.name, width: u.image.width, height: u.image.height })),
     layers: () => ctx.held.layers.map((l) => ({ kind: l.kind, fileName: l.fileName, visible: l.visible })),
     notices: () => ctx.notices.current(),
     autosave: () => {

@@ -8,7 +8,8 @@ import {
   loadImages, mergeImages, planDrop, readAdlSource, readImageSource, retainImages, sourceOf,
   type LoadedImages, type PartImageSet, type SourceFile,
 } from '../../io/importer.ts';
-import { expectedImage } from '../../io/match.ts';
+import { expectedImage, MAX_IMAGE_BYTES, sizeProblem } from '../../io/match.ts';
+import { keepUnused, type UnusedImage } from '../../io/unused.ts';
 import { slotsInModel, type EquipmentSlot } from '../../io/preview.ts';
 import type { WalkResult } from '../../io/walk.ts';
 import type { HeldImages, LayerDoc } from './assets.ts';
@@ -65,6 +66,29 @@ export function createImporter(ctx: FilesContext): Importer {
 
   const unmatchedLines = (list: readonly Unmatched[]): NoticeLine[] => list.map((u) => ({ path: u.path, text: u.reason }));
 
+  /**
+   * Images that match no part are kept (issue 17.2): read and decoded within the budget, to be
+   * listed under Unused images and matched again as the text changes. The ones that cannot be
+   * kept (too large, unreadable, over the budget) say why.
+   */
+  async function readLeftovers(leftover: readonly Unmatched[], images: readonly SourceFile[], ledger: BudgetLedger): Promise<{ kept: UnusedImage[]; lines: NoticeLine[] }> {
+    const byPath = new Map(images.map((s) => [s.path, s]));
+    const kept: UnusedImage[] = [];
+    const lines: NoticeLine[] = [];
+    for (const u of leftover) {
+      const src = byPath.get(u.path);
+      if (!src || sizeProblem(src.size, MAX_IMAGE_BYTES, 'an image')) continue;
+      const r = await readImageSource(src, ledger);
+      if (r.ok) kept.push({ name: u.path, bytes: r.bytes, image: r.image });
+      else lines.push({ path: u.path, text: `not kept: ${r.error}` });
+    }
+    return { kept, lines };
+  }
+
+  const keptLine = (n: number): NoticeLine => ({
+    text: `${n === 1 ? 'It is' : `${n} images are`} kept under Unused images in the Parts panel: matched again when SPRITESHEET, EXTENSION or a part's name changes, or used from there for a part.`,
+  });
+
   /** Reads a sibling layer's text and its images; null (and a line) when it cannot be used. */
   async function readLayer(kind: LayerDoc['kind'], src: SourceFile, images: SourceFile[], lines: NoticeLine[], ledger?: BudgetLedger): Promise<{ layer: LayerDoc; used: Set<string> } | null> {
     const r = await readAdlSource(src);
@@ -108,12 +132,14 @@ export function createImporter(ctx: FilesContext): Importer {
       layers.push(r.layer);
       for (const p of r.used) usedByLayers.add(p);
     }
-    const held: HeldImages = { ...ctx.held, parts, layers };
+    const leftover = unmatched.filter((u) => !usedByLayers.has(u.path));
+    const keep = await readLeftovers(leftover, images, ledger);
+    const held: HeldImages = { ...ctx.held, parts, layers, unused: keepUnused(ctx.held.unused ?? [], keep.kept) };
     ctx.openDocument(read.text, { fileName: name, handle: options.handle ?? null }, held);
     const partNames = uniqueParts(model);
     const found = partNames.filter((p) => ctx.studio().partImages.has(p)).length;
     lines.unshift(...matchLines(set, partNames));
-    lines.push(...unmatchedLines(unmatched.filter((u) => !usedByLayers.has(u.path))), ...unmatchedLines(other), ...unmatchedLines(problems));
+    lines.push(...unmatchedLines(leftover), ...keep.lines, ...(keep.kept.length ? [keptLine(keep.kept.length)] : []), ...unmatchedLines(other), ...unmatchedLines(problems));
     const layerWords = layers.length ? `; ${layers.map((l) => `${LAYER_LABEL[l.kind]} layer ${l.fileName}`).join(' and ')} can be shown from the Preview panel` : '';
     const summary = partNames.length ? `${found} of ${partNames.length} part images found${layerWords}.` : `No BODYPARTS to find images for${layerWords}.`;
     report(lines.length ? 'warning' : 'ok', `Opened ${name}`, [{ text: summary }, ...lines]);
@@ -143,10 +169,22 @@ export function createImporter(ctx: FilesContext): Importer {
     const lines = [...matchLines(set, partNames), ...unmatchedLines(leftover), ...unmatchedLines(other), ...unmatchedLines(problems)];
     const count = set.files.length;
     if (count === 0) {
-      report('error', images.length === 1 ? 'The image was not used' : 'No image was used', [...lines, { text: 'The part images are unchanged.' }]);
+      const keep = await keepLeftovers(leftover, images, ledger);
+      const title = images.length === 1 ? 'The image was not used' : 'No image was used';
+      if (keep.kept.length === 0) report('error', title, [...lines, ...keep.lines, { text: 'The part images are unchanged.' }]);
+      else report(keep.lines.length ? 'error' : 'warning', title, [...lines, ...keep.lines, keptLine(keep.kept.length)]);
     } else {
-      report(lines.length ? 'warning' : 'ok', `${count} part image${count === 1 ? '' : 's'} loaded`, lines);
+      const keep = await keepLeftovers(leftover, images, ledger);
+      const more = [...keep.lines, ...(keep.kept.length ? [keptLine(keep.kept.length)] : [])];
+      report(lines.length ? 'warning' : 'ok', `${count} part image${count === 1 ? '' : 's'} loaded`, [...lines, ...more]);
     }
+  }
+
+  /** Keeps the leftovers of an import into the open document, beside the images kept before. */
+  async function keepLeftovers(leftover: readonly Unmatched[], images: readonly SourceFile[], ledger: BudgetLedger): Promise<{ kept: UnusedImage[]; lines: NoticeLine[] }> {
+    const keep = await readLeftovers(leftover, images, ledger);
+    if (keep.kept.length) ctx.setHeld({ ...ctx.held, unused: keepUnused(ctx.held.unused ?? [], keep.kept) });
+    return keep;
   }
 
   return {
@@ -229,7 +267,7 @@ export function createImporter(ctx: FilesContext): Importer {
  * without its entry crashes it (ADL-ENGINE.md §8), which the editor can only say when it holds
  * the image. The added parts are for the file lookup only (name and file).
  */
-function withPortraitFiles(model: AdlModel): Pick<AdlModel, 'parts' | 'spritesheet' | 'extension'> {
+export function withPortraitFiles(model: AdlModel): Pick<AdlModel, 'parts' | 'spritesheet' | 'extension'> {
   const first = model.parts[0];
   if (!first) return model;
   const extra = PORTRAIT_PARTS.filter((n) => !model.partByName.has(n)).map((name) => ({ ...first, name, file: portraitFile(model, name) ?? first.file }));

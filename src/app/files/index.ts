@@ -19,6 +19,8 @@ import { mountNotices } from './notices.ts';
 import { mountPanels } from './panel.ts';
 import { createSaver } from './save.ts';
 import { createSession } from './session.ts';
+import { installUnused } from './unused.ts';
+import { mountUnusedList } from './unused-panel.ts';
 
 export type { FilesHost } from './context.ts';
 
@@ -49,7 +51,13 @@ export function mountFiles(host: FilesHost): Files {
   const saver = createSaver(ctx, importer);
   const session = createSession(ctx);
   const panels = mountPanels(ctx, side);
-  ctx.onStudio((s) => panels.update(s));
+  // Images that match no part: kept, listed in the Parts panel, matched again as the text changes (17.2).
+  const unused = installUnused(ctx);
+  const unusedList = mountUnusedList(side.querySelector<HTMLElement>('.parts-panel')!, unused);
+  ctx.onStudio((s) => {
+    panels.update(s);
+    unusedList.update();
+  });
 
   async function importFiles(files: File[]) {
     await importer.importWalked(await walkDrop({ entries: [], files }));
@@ -123,6 +131,7 @@ export function mountFiles(host: FilesHost): Files {
       ctx.doc = { fileName, handle: null, lastSavedText: ctx.text(), lineEnding: '\n' };
       session.start(library);
       panels.update(ctx.studio());
+      unusedList.update();
       ctx.updateTitle();
     },
     replaced(fileName) {
@@ -138,7 +147,8 @@ export function mountFiles(host: FilesHost): Files {
         states: new Map([...old.states].filter(([p]) => keep.has(p))),
         files: old.files.filter((f) => keep.has(f.part)),
       };
-      ctx.setHeld({ ...emptyHeld(ctx.held.library), parts, equipment: ctx.held.equipment });
+      // Unused images stay: they are matched to the new text as to any other.
+      ctx.setHeld({ ...emptyHeld(ctx.held.library), parts, equipment: ctx.held.equipment, unused: ctx.held.unused ?? [] });
       if (lost.length) {
         notices.show({ kind: 'warning', key: 'import', title: `${fileName} has no part for ${lost.length === 1 ? 'an image' : 'images'} you dropped`,
           lines: lost.map((l) => ({ path: l.name, text: `dropped on ${l.part}, no longer held: drop it again to use it` })) });

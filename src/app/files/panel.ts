@@ -15,7 +15,7 @@ import { mountPortrait } from './portrait-view.ts';
 const THUMB = 32;
 
 /** Draws an image into a canvas at a whole-number scale that fits THUMB × THUMB (smaller when it must). */
-function drawThumb(canvas: HTMLCanvasElement, image: RgbaImage | undefined): void {
+export function drawThumb(canvas: HTMLCanvasElement, image: RgbaImage | undefined): void {
   if (!image || image.width === 0 || image.height === 0) {
     canvas.width = 1;
     canvas.height = 1;

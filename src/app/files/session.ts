@@ -19,7 +19,8 @@ import { claimTab, idOfKey, liveTabIds, recordKey } from '../../io/tabs.ts';
 import { announceTab } from './tab-channel.ts';
 import { clampLevel } from '../../stage/camera.ts';
 import { defaultView } from '../selection.ts';
-import { sessionEquipment, sessionLayers, type EquipmentItem, type HeldImages, type Library } from './assets.ts';
+import type { UnusedImage } from '../../io/unused.ts';
+import { sessionEquipment, sessionLayers, sessionUnused, type EquipmentItem, type HeldImages, type Library } from './assets.ts';
 import { UNTITLED, type DocIdentity, type FilesContext } from './context.ts';
 import { ledgerFor } from './budget.ts';
 import { ask, confirmLoss, droppedLost } from './dialogs.ts';
@@ -69,7 +70,13 @@ function heldFrom(record: SessionRecord, library: Library, withImages = true): H
   const layers = (record.layers ?? []).map((l) => ({
     kind: l.kind, fileName: l.fileName, text: l.text, model: loadAdl(l.text).model, images: decodeSessionImages(l.images, ledger), visible: l.visible,
   }));
-  return { library, parts, equipment, layers };
+  const unused: UnusedImage[] = [];
+  for (const u of record.unused ?? []) {
+    if (spendBudget(ledger, u.bytes)) continue;
+    const r = decodeImage(u.bytes, u.name);
+    if (r.ok) unused.push({ name: u.name, bytes: u.bytes, image: r.image });
+  }
+  return { library, parts, equipment, layers, unused };
 }
 
 /** A handle IndexedDB can keep: a real FileSystemFileHandle (stand-ins in tests cannot be stored). */
@@ -183,6 +190,7 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
       lastSavedText: ctx.doc.lastSavedText,
       equipment: sessionEquipment(ctx.held),
       layers: sessionLayers(ctx.held),
+      unused: kept ? kept.unused ?? [] : sessionUnused(ctx.held),
       lineEnding: ctx.doc.lineEnding,
       ...(storableHandle(ctx.doc.handle) ? { fileHandle: ctx.doc.handle } : {}),
     });
@@ -256,7 +264,7 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
    * next start opens the text without the images and offers them.
    */
   function imagesFor(r: SessionRecord, from: string, library: Library): HeldImages {
-    const count = r.images.length + (r.equipment?.length ?? 0) + (r.layers ?? []).reduce((n, l) => n + l.images.length, 0);
+    const count = r.images.length + (r.equipment?.length ?? 0) + (r.unused?.length ?? 0) + (r.layers ?? []).reduce((n, l) => n + l.images.length, 0);
     if (count === 0) return heldFrom(r, library);
     if (restoringMark() === from) {
       kept = r;
