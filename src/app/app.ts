@@ -63,9 +63,11 @@ export async function startApp(parent: HTMLElement): Promise<void> {
 
   const newButton = h('button', { type: 'button', class: 'tool', title: 'Start from a minimal template (undo brings the text back)' }, icon(ICONS.file), h('span', { text: 'New' }));
   newButton.addEventListener('click', () => commands.run('new-file'));
+  const fromImagesButton = h('button', { type: 'button', class: 'tool from-images-button', 'aria-label': 'New from images', title: 'New character from part images (PNG or TGA): a proposed character to check, then create' }, icon(ICONS.images), h('span', { text: 'From images' }));
+  fromImagesButton.addEventListener('click', () => commands.run('new-from-images'));
   const demoButton = h('button', { type: 'button', class: 'tool', title: 'Open the demo character again' }, icon(ICONS.demo), h('span', { text: 'Demo' }));
   demoButton.addEventListener('click', () => commands.run('open-demo'));
-  shell.headerActions.append(newButton, demoButton);
+  shell.headerActions.append(newButton, fromImagesButton, demoButton);
   // Help (the "Keyboard and mouse" sheet): the pan and zoom gestures are the stage view's own.
   const help = mountHelp(shell.root, shell.headerActions, commands);
   commands.describe(

@@ -47,6 +47,7 @@ export const ICONS = {
   fit: 'M2 2h5v2H4v3H2zm7 0h5v5h-2V4H9zM2 9h2v3h3v2H2zm10 0h2v5H9v-2h3z',
   file: 'M3 1h6l4 4v10H3zm6 1.5V6h3.5z',
   demo: 'M8 1l2 4.5 5 .5-3.8 3.3 1.1 4.9L8 11.6 3.7 14.2l1.1-4.9L1 6l5-.5z',
+  images: 'M1 2h14v12H1zm1.5 1.5v7l3-3 2.5 2.5 2-2 3.5 3.5v-8zM11 5a1.3 1.3 0 1 1 0 2.6A1.3 1.3 0 0 1 11 5z',
 };
 
 /**

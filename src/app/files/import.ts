@@ -17,6 +17,7 @@ import type { FilesContext } from './context.ts';
 import type { BudgetLedger } from '../../io/budget.ts';
 import { ledgerFor } from './budget.ts';
 import { ask, confirmLoss, droppedLost } from './dialogs.ts';
+import { isNewDocument, newFromImages } from './from-images.ts';
 import type { FileHandle } from './fsa.ts';
 import type { NoticeKind, NoticeLine } from './notices.ts';
 
@@ -169,6 +170,8 @@ export function createImporter(ctx: FilesContext): Importer {
     const lines = [...matchLines(set, partNames), ...unmatchedLines(leftover), ...unmatchedLines(other), ...unmatchedLines(problems)];
     const count = set.files.length;
     if (count === 0) {
+      // Into the untouched New document, images that match no part may start a character (17.1).
+      if (isNewDocument(ctx) && await newFromImages(ctx, images)) return;
       const keep = await keepLeftovers(leftover, images, ledger);
       const title = images.length === 1 ? 'The image was not used' : 'No image was used';
       if (keep.kept.length === 0) report('error', title, [...lines, ...keep.lines, { text: 'The part images are unchanged.' }]);

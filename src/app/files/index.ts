@@ -14,6 +14,7 @@ import { EXPORTS, runExport } from './exports.ts';
 import { installFilesHook } from './hook.ts';
 import { droppedLost } from './dialogs.ts';
 import { createImporter } from './import.ts';
+import { mountNewFromImages } from './from-images.ts';
 import { mountMenu } from './menu.ts';
 import { mountNotices } from './notices.ts';
 import { mountPanels } from './panel.ts';
@@ -96,6 +97,10 @@ export function mountFiles(host: FilesHost): Files {
     },
     ...EXPORTS.map((item) => ({ id: item.id, label: item.label, run: () => void runExport(ctx, item) })),
   );
+  // "New character from images" (17.1): a picker for part images, then the proposal.
+  const pickImages = mountNewFromImages(ctx, side);
+  host.commands.register({ id: 'new-from-images', label: 'New from images', run: pickImages });
+  host.commands.describe({ group: 'Files', input: 'Drop part images on a New document', does: 'New character from images: a character proposed from them, to change and create' });
   mountMenu(host.shell.headerActions, host.commands, EXPORTS, {
     importFiles: (files) => void importFiles(files),
     importFolder: (files) => void walkInputFiles(files).then((walk) => importer.importWalked(walk)),
