@@ -114,12 +114,14 @@ export async function startApp(parent: HTMLElement): Promise<void> {
   files.start(library, shell.fileName.textContent ?? 'untitled.properties');
 }
 
-/** New and Demo in the header; returns the Demo button (disabled when the demo cannot load). */
+/** New, From images and Demo in the header; returns the Demo button (disabled when the demo cannot load). */
 function mountHeaderButtons(parent: HTMLElement, run: (id: string) => void): HTMLButtonElement {
   const newButton = h('button', { type: 'button', class: 'tool', title: 'Start from a minimal template (undo brings the text back)' }, icon(ICONS.file), h('span', { text: 'New' }));
   newButton.addEventListener('click', () => run('new-file'));
+  const fromImagesButton = h('button', { type: 'button', class: 'tool from-images-button', 'aria-label': 'New from images', title: 'New character from part images (PNG or TGA): a proposed character to check, then create' }, icon(ICONS.images), h('span', { text: 'From images' }));
+  fromImagesButton.addEventListener('click', () => run('new-from-images'));
   const demoButton = h('button', { type: 'button', class: 'tool', title: 'Open the demo character again' }, icon(ICONS.demo), h('span', { text: 'Demo' }));
   demoButton.addEventListener('click', () => run('open-demo'));
-  parent.append(newButton, demoButton);
+  parent.append(newButton, fromImagesButton, demoButton);
   return demoButton;
 }

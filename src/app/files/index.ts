@@ -14,11 +14,14 @@ import { EXPORTS, runExport } from './exports.ts';
 import { installFilesProbe } from './test-probe.ts';
 import { droppedLost } from './dialogs.ts';
 import { createImporter } from './import.ts';
+import { mountNewFromImages } from './from-images.ts';
 import { mountMenu } from './menu.ts';
 import { mountNotices } from './notices.ts';
 import { mountPanels } from './panel.ts';
 import { createSaver } from './save.ts';
 import { createSession } from './session.ts';
+import { installUnused } from './unused.ts';
+import { mountUnusedList } from './unused-panel.ts';
 
 export type { FilesHost } from './context.ts';
 
@@ -50,7 +53,13 @@ export function mountFiles(host: FilesHost): Files {
   const session = createSession(ctx);
   host.extend(ctx.extension);
   const panels = mountPanels(ctx, side);
-  ctx.onStudio((s) => panels.update(s));
+  // Images that match no part: kept, listed in the Parts panel, matched again as the text changes (17.2).
+  const unused = installUnused(ctx);
+  const unusedList = mountUnusedList(side.querySelector<HTMLElement>('.parts-panel')!, unused);
+  ctx.onStudio((s) => {
+    panels.update(s);
+    unusedList.update();
+  });
 
   async function importFiles(files: File[]) {
     await importer.importWalked(await walkDrop({ entries: [], files }));
@@ -90,6 +99,10 @@ export function mountFiles(host: FilesHost): Files {
     },
     ...EXPORTS.map((item) => ({ id: item.id, label: item.label, run: () => void runExport(ctx, item) })),
   );
+  // "New character from images" (17.1): a picker for part images, then the proposal.
+  const pickImages = mountNewFromImages(ctx, side);
+  host.commands.register({ id: 'new-from-images', label: 'New from images', run: pickImages });
+  host.commands.describe({ group: 'Files', input: 'Drop part images on a New document', does: 'New character from images: a character proposed from them, to change and create' });
   mountMenu(host.shell.headerActions, host.commands, EXPORTS, {
     importFiles: (files) => void importFiles(files),
     importFolder: (files) => void walkInputFiles(files).then((walk) => importer.importWalked(walk)),
@@ -113,6 +126,7 @@ export function mountFiles(host: FilesHost): Files {
       ctx.doc = { fileName, handle: null, lastSavedText: ctx.text(), lineEnding: '\n' };
       session.start(library);
       panels.update(ctx.studio());
+      unusedList.update();
       ctx.updateTitle();
     },
     replaced(fileName) {
@@ -128,7 +142,8 @@ export function mountFiles(host: FilesHost): Files {
         states: new Map([...old.states].filter(([p]) => keep.has(p))),
         files: old.files.filter((f) => keep.has(f.part)),
       };
-      ctx.setHeld({ ...emptyHeld(ctx.held.library), parts, equipment: ctx.held.equipment });
+      // Unused images stay: they are matched to the new text as to any other.
+      ctx.setHeld({ ...emptyHeld(ctx.held.library), parts, equipment: ctx.held.equipment, unused: ctx.held.unused ?? [] });
       if (lost.length) {
         notices.show({ kind: 'warning', key: 'import', title: `${fileName} has no part for ${lost.length === 1 ? 'an image' : 'images'} you dropped`,
           lines: lost.map((l) => ({ path: l.name, text: `dropped on ${l.part}, no longer held: drop it again to use it` })) });
