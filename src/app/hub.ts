@@ -44,8 +44,10 @@ export function createHub(shell: Shell): Hub {
   const slot = new Compartment();
   let started = false, held = 0;
 
-  // A drag on the stage is under way: the text has no focus and the pointer is the stage's.
-  const shadow = editorShadowRoot(shell.editorHost, () => editor.state.field(dragActive, false) === true && !editor.hasFocus);
+  // A drag on the stage is under way: the text has no focus and the pointer is the stage's (the
+  // view being made asks too, before it is there).
+  let made: EditorView | null = null;
+  const shadow = editorShadowRoot(shell.editorHost, () => made?.state.field(dragActive, false) === true && !made.hasFocus);
   // The editor's block contains its size and layout, so a drag step lays out the edited line, not
   // the page (styles.css, containment). Its tooltips live next to it: a box with contained layout
   // holds its fixed-position content, and the host's overflow would clip them at the stage.
@@ -67,7 +69,7 @@ export function createHub(shell: Shell): Hub {
     },
   });
   const extensions = (): Extension => [base, slot.of([...added])];
-  const editor = new EditorView({ parent: mount, root: shadow, state: EditorState.create({ doc: '', extensions: extensions() }) });
+  const editor = made = new EditorView({ parent: mount, root: shadow, state: EditorState.create({ doc: '', extensions: extensions() }) });
 
   function redraw(pointerOnly: boolean) {
     const studio = hub.studio(), s = ui.get(), res = hub.resolved();
