@@ -1,7 +1,6 @@
 // Wiring: the state hub first (editor, UI store, commands, the refresh scheduler), then the
 // panels, the file features, the editing features and the stage view, each given what it uses;
 // then the document. Every change ends in the hub's refresh, which redraws the registered views.
-import { setAssets } from '../editor/index.ts';
 import { loadDemo, type Demo } from '../io/demo.ts';
 import { NEW_TEMPLATE } from '../io/templates.ts';
 import { registerActions } from './actions.ts';
@@ -103,7 +102,7 @@ export async function startApp(parent: HTMLElement): Promise<void> {
   }
   setProp(shell.fileName, 'textContent', demo ? demo.path.split('/').pop()! : 'untitled.properties');
   hub.start(files.initialState(demo?.text ?? NEW_TEMPLATE));
-  editor.dispatch({ effects: setAssets.of({ ...library, ready: true }) });
+  files.hold(library);
   ui.set({ picked: defaultView(hub.studio().doc.model) });
   stage.refit(true);
   hub.refresh();

@@ -1,19 +1,21 @@
 // What the file features share: the document's identity (name, file handle, last saved text, line
-// ending), the held images, and the one way each of them changes, so the title, the parts panel,
-// the stage and the autosave always follow.
+// ending) and the held images, both kept in the editor state (document-state.ts), and the one way
+// each of them changes, so the title, the parts panel, the stage and the autosave always follow.
 import { EditorState, Text, type Extension } from '@codemirror/state';
 import { EditorView } from '@codemirror/view';
 import type { AdlModel } from '../../adl/model.ts';
 import { lineEnding } from '../../adl/edit/index.ts';
-import { assetsField, docText, setAssets, studioField, studioOf, type Studio } from '../../editor/state.ts';
+import { docText, studioField, studioOf, type Studio } from '../../editor/state.ts';
 import type { Commands } from '../commands.ts';
 import { setProp } from '../dom.ts';
 import { defaultView, type Resolved } from '../view-choice.ts';
 import type { Shell } from '../shell.ts';
 import type { Ui } from '../ui.ts';
-import { toAssetSet, type HeldImages } from './assets.ts';
-import type { FileHandle } from './fsa.ts';
+import type { HeldImages } from './assets.ts';
+import { displayName, documentState, heldOf, identityOf, setHeld, setIdentity, type DocIdentity } from './document-state.ts';
 import type { Notices } from './notices.ts';
+
+export { UNTITLED, type DocIdentity } from './document-state.ts';
 
 /** What the app gives the file features. */
 export interface FilesHost {
@@ -31,26 +33,14 @@ export interface FilesHost {
   resolved: () => Resolved;
 }
 
-/** Which file the text belongs to. */
-export interface DocIdentity {
-  /** As opened or saved; null for a new document. */
-  fileName: string | null;
-  /** Where Save writes back (File System Access API); null means Save asks or downloads. */
-  handle: FileHandle | null;
-  /** The text (with `\n` breaks) as last read from or written to a file; null if never. */
-  lastSavedText: string | null;
-  /** The file's own line ending, written back on save. */
-  lineEnding: string;
-}
-
-export const UNTITLED = 'untitled.properties';
-
 export interface FilesContext {
   readonly host: FilesHost;
   readonly notices: Notices;
   editor(): EditorView;
-  held: HeldImages;
-  doc: DocIdentity;
+  /** The images held beside the text (editor state). */
+  readonly held: HeldImages;
+  /** Which file the text belongs to (editor state). */
+  readonly doc: DocIdentity;
   model(): AdlModel;
   studio(): Studio;
   text(): string;
@@ -64,6 +54,8 @@ export interface FilesContext {
   installState(state: EditorState, id: DocIdentity, held: HeldImages): void;
   /** The identity changed (saved, renamed): title and autosave follow. */
   setIdentity(id: DocIdentity): void;
+  /** Sets the identity and the images as they are, without title or autosave (start, a replaced text). */
+  put(next: { doc?: DocIdentity; held?: HeldImages }): void;
   /** Something worth autosaving changed. */
   changed(): void;
   /** Refreshes the header's file name, its unsaved mark and the window title. */
@@ -76,7 +68,7 @@ export interface FilesContext {
   extension: Extension;
 }
 
-export function createContext(host: FilesHost, notices: Notices, held: HeldImages): FilesContext {
+export function createContext(host: FilesHost, notices: Notices): FilesContext {
   const studioListeners: ((s: Studio) => void)[] = [];
   const changeListeners: (() => void)[] = [];
   const mark = host.shell.fileName.ownerDocument.createElement('span');
@@ -97,8 +89,12 @@ export function createContext(host: FilesHost, notices: Notices, held: HeldImage
   const ctx: FilesContext = {
     host,
     notices,
-    held,
-    doc: { fileName: null, handle: null, lastSavedText: null, lineEnding: '\n' },
+    get held() {
+      return heldOf(host.editor.state);
+    },
+    get doc() {
+      return identityOf(host.editor.state);
+    },
     editor: () => host.editor,
     model: () => studioOf(ctx.editor().state).doc.model,
     studio: () => studioOf(ctx.editor().state),
@@ -108,11 +104,13 @@ export function createContext(host: FilesHost, notices: Notices, held: HeldImage
       const saved = ctx.doc.lastSavedText;
       return saved === null ? e.state.doc.length > 0 : !e.state.doc.eq(savedDoc(saved, e.state.doc));
     },
-    displayName: () => ctx.doc.fileName ?? UNTITLED,
+    displayName: () => displayName(ctx.doc),
     setHeld(next) {
-      ctx.held = next;
-      ctx.editor().dispatch({ effects: setAssets.of(toAssetSet(next, ctx.displayName())) });
+      ctx.put({ held: next });
       ctx.changed();
+    },
+    put(next) {
+      host.editor.dispatch({ effects: [...(next.doc ? [setIdentity.of(next.doc)] : []), ...(next.held ? [setHeld.of(next.held)] : [])] });
     },
     openDocument(raw, id, next) {
       const state = EditorState.create({ doc: raw, extensions: host.extensions() });
@@ -124,16 +122,14 @@ export function createContext(host: FilesHost, notices: Notices, held: HeldImage
       host.refresh();
     },
     installState(state, id, next) {
-      ctx.held = next;
-      ctx.doc = id;
-      ctx.editor().setState(state.update({ effects: setAssets.of(toAssetSet(next, ctx.displayName())) }).state);
+      ctx.editor().setState(state.update({ effects: [setIdentity.of(id), setHeld.of(next)] }).state);
       updateTitle();
       for (const l of studioListeners) l(ctx.studio());
       host.refresh();
       ctx.changed();
     },
     setIdentity(id) {
-      ctx.doc = id;
+      ctx.put({ doc: id });
       updateTitle();
       ctx.changed();
     },
@@ -143,14 +139,14 @@ export function createContext(host: FilesHost, notices: Notices, held: HeldImage
     updateTitle: () => updateTitle(),
     onStudio: (l) => void studioListeners.push(l),
     onChange: (l) => void changeListeners.push(l),
-    extension: EditorView.updateListener.of((u) => {
+    extension: [documentState, EditorView.updateListener.of((u) => {
       const studioChanged = u.state.field(studioField) !== u.startState.field(studioField);
       if (studioChanged) for (const l of studioListeners) l(u.state.field(studioField));
       if (u.docChanged) {
         updateTitle();
         ctx.changed();
       }
-    }),
+    })],
   };
 
   let lastTitle = '';
@@ -160,14 +156,6 @@ export function createContext(host: FilesHost, notices: Notices, held: HeldImage
     setProp(host.shell.fileName, 'textContent', name);
     setProp(host.shell.fileName, 'title', ctx.doc.handle ? `${name} (Save writes back to this file)` : name);
     setProp(mark, 'hidden', !dirty);
-    // The name decides what the game asks of the file (a _glow/_emsv name is a layer): the
-    // diagnostics follow a Save as or an Open. After the current update (this may run inside one).
-    if (host.editor.state.field(assetsField).fileName !== name) {
-      queueMicrotask(() => {
-        const view = host.editor, now = ctx.displayName();
-        if (view.state.field(assetsField).fileName !== now) view.dispatch({ effects: setAssets.of(toAssetSet(ctx.held, now)) });
-      });
-    }
     const title = `${dirty ? '● ' : ''}${name} — ADL Studio`;
     if (title !== lastTitle) document.title = lastTitle = title;
   }

@@ -6,16 +6,16 @@ import { isolateHistory } from '@codemirror/commands';
 import type { RgbaImage } from '../../adl/image.ts';
 import { loadAdl } from '../../adl/load.ts';
 import { proposeCharacter, type Proposal } from '../../adl/propose.ts';
-import { setAssets } from '../../editor/state.ts';
 import { baseName, IMAGE_EXTENSIONS, splitExtension } from '../../io/files.ts';
 import { emptyImageSet, readImageSource, sourceOf, type PartImageSet, type SourceFile } from '../../io/importer.ts';
 import { NEW_TEMPLATE } from '../../io/templates.ts';
 import { h, putPixels } from '../dom.ts';
 import { composeForDisplay } from '../frames.ts';
 import { defaultView } from '../view-choice.ts';
-import { emptyHeld, toAssetSet, type HeldImages } from './assets.ts';
+import { emptyHeld, type HeldImages } from './assets.ts';
 import { ledgerFor } from './budget.ts';
 import type { FilesContext } from './context.ts';
+import { setHeld, setIdentity } from './document-state.ts';
 import { confirmLoss, droppedLost } from './dialogs.ts';
 import './from-images.css';
 
@@ -95,17 +95,16 @@ function create(ctx: FilesContext, proposal: Proposal, images: readonly Decoded[
   const held: HeldImages = { ...emptyHeld(ctx.held.library), parts, equipment: ctx.held.equipment, unused: ctx.held.unused ?? [] };
   const fileName = suggestedName(proposal);
   const view = ctx.editor();
-  ctx.held = held;
-  // One transaction, its own undo step (never joined with a New just before it).
+  // One transaction, its own undo step (never joined with a New just before it); the images and
+  // the name come with it (the title and the autosave follow the text's change).
   view.dispatch({
     changes: { from: 0, to: view.state.doc.length, insert: proposal.text },
-    effects: setAssets.of(toAssetSet(held, fileName)),
+    effects: [setHeld.of(held), setIdentity.of({ fileName, handle: null, lastSavedText: null, lineEnding: '\n' })],
     selection: { anchor: 0 },
     annotations: isolateHistory.of('full'),
     userEvent: 'input.replace',
     scrollIntoView: true,
   });
-  ctx.setIdentity({ fileName, handle: null, lastSavedText: null, lineEnding: '\n' });
   const ui = ctx.host.ui;
   ui.set({ picked: defaultView(ctx.model()), selectedPart: null, run: ui.get().playing ? { startedAt: performance.now(), startFrame: 1 } : null });
   ctx.host.fit();

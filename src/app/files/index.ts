@@ -30,7 +30,9 @@ export interface Files {
   prepare(): Promise<void>;
   /** The editor's first state: a restored session, or text. */
   initialState(text: string): EditorState;
-  /** Once the editor exists: the demo's images (found by path), and the name the text came from. */
+  /** The demo's images (found by path), held from the first drawn frame on. */
+  hold(library: Library): void;
+  /** Once the document is in: the demo's images, and the name the text came from. */
   start(library: Library, fileName: string): void;
   /** The text was replaced by New or Demo: a new, unsaved-free document of that name. */
   replaced(fileName: string): void;
@@ -47,7 +49,7 @@ export function mountFiles(host: FilesHost): Files {
   host.shell.stage.replaceWith(row);
   row.append(host.shell.stage, side);
   const notices = mountNotices(side);
-  const ctx = createContext(host, notices, emptyHeld());
+  const ctx = createContext(host, notices);
   const importer = createImporter(ctx);
   const saver = createSaver(ctx, importer);
   const session = createSession(ctx);
@@ -122,15 +124,16 @@ export function mountFiles(host: FilesHost): Files {
   return {
     prepare: () => session.prepare(),
     initialState: (text) => session.initialState(text, host.extensions()),
+    hold: (library) => ctx.put({ held: { ...ctx.held, library } }),
     start(library, fileName) {
-      ctx.doc = { fileName, handle: null, lastSavedText: ctx.text(), lineEnding: '\n' };
+      ctx.put({ doc: { fileName, handle: null, lastSavedText: ctx.text(), lineEnding: '\n' } });
       session.start(library);
       panels.update(ctx.studio());
       unusedList.update();
       ctx.updateTitle();
     },
     replaced(fileName) {
-      ctx.doc = { fileName, handle: null, lastSavedText: ctx.text(), lineEnding: '\n' };
+      ctx.put({ doc: { fileName, handle: null, lastSavedText: ctx.text(), lineEnding: '\n' } });
       // The images and layers belonged to the text that was replaced; images the user dropped on parts
       // stay where the new text has the part, and the others are named (undo brings the text back, not them).
       const model = ctx.model();

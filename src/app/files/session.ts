@@ -349,7 +349,7 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
 
     start(library) {
       if (startup === 'restore' && record) {
-        ctx.doc = identityFrom(record);
+        ctx.put({ doc: identityFrom(record) });
         ctx.setHeld(imagesFor(record, adopted[0] ?? key, library));
         applyView(record);
       } else {
