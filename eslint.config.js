@@ -16,6 +16,20 @@ const noInsertAdjacentHtml = {
   message: 'No HTML strings: build DOM nodes and set textContent.',
 };
 
+/** Core modules that tests import directly, for names src/adl/index.ts does not export. */
+const TESTED_INTERNALS = [
+  'text/entry.ts', 'text/reparse.ts', 'model/value-update.ts', 'model/overlay-map.ts', 'model/piece-checks.ts',
+  'render/javaorder.ts', 'edit/fix-names.ts',
+];
+
+/** Imports of src/adl other than its index.ts (and `allowed`, paths under src/adl) are errors. */
+function coreOnlyThroughIndex(allowed = []) {
+  return {
+    group: ['**/adl/**/*.ts', '!**/adl/index.ts', ...allowed.map((p) => `!**/adl/${p}`)],
+    message: 'Import the core from src/adl/index.ts: its folders are its own (issue 20).',
+  };
+}
+
 export default tseslint.config(
   { ignores: ['dist/**', 'dist-*/**', 'lib/**', 'node_modules/**', 'test-results/**', 'test-results-*/**', 'playwright-report/**', 'bench/**'] },
   js.configs.recommended,
@@ -44,5 +58,17 @@ export default tseslint.config(
       }],
       'no-restricted-globals': ['error', 'window', 'document', 'navigator', 'HTMLElement', 'HTMLCanvasElement', 'OffscreenCanvas', 'ImageData', 'localStorage', 'indexedDB'],
     },
+  },
+  {
+    // Outside the core, the core is one module: its layers and files are its own to rearrange.
+    files: ['**/*.ts', '**/*.mjs', '**/*.js'],
+    ignores: ['src/adl/**'],
+    rules: { 'no-restricted-imports': ['error', { patterns: [coreOnlyThroughIndex()] }] },
+  },
+  {
+    // Tests may reach the few internals they unit-test, which would be wrong as public API
+    // (Java's string hash, the re-reader's common prefix, the overlay map, a piece's checks...).
+    files: ['tests/**/*.ts'],
+    rules: { 'no-restricted-imports': ['error', { patterns: [coreOnlyThroughIndex(TESTED_INTERNALS)] }] },
   },
 );

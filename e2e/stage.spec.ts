@@ -1,6 +1,6 @@
 // The stage draws exactly what the game composes, crisp at every zoom, for every view picked.
 import { expect, test } from './support/test.ts';
-import { blendOnto } from '../src/adl/compose.ts';
+import { blendOnto } from '../src/adl/index.ts';
 import { makeBackdrop } from '../src/stage/composite.ts';
 import { demoText, expectedFrame } from './support/core.ts';
 import {

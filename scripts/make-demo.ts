@@ -4,8 +4,8 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { encodePng, encodeTga } from '../src/adl/codecs/index.ts';
-import { blankImage, type RgbaImage } from '../src/adl/image.ts';
+import { encodePng, encodeTga } from '../src/adl/index.ts';
+import { blankImage, type RgbaImage } from '../src/adl/index.ts';
 
 type Rgba = [number, number, number, number];
 

@@ -3,8 +3,8 @@
 // committed files are what this draws. Run: npx tsx scripts/make-icons.ts
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { fileURLToPath, pathToFileURL } from 'node:url';
-import { encodePng } from '../src/adl/codecs/index.ts';
-import { blankImage, type RgbaImage } from '../src/adl/image.ts';
+import { encodePng } from '../src/adl/index.ts';
+import { blankImage, type RgbaImage } from '../src/adl/index.ts';
 
 type Rgb = [number, number, number];
 const hex = (h: string): Rgb => [parseInt(h.slice(1, 3), 16), parseInt(h.slice(3, 5), 16), parseInt(h.slice(5, 7), 16)];

@@ -1,8 +1,8 @@
 import { decode as fastPngDecode } from 'fast-png';
 import { describe, expect, it } from 'vitest';
-import { apngDelay, encodeAnimation, encodeApng, exportAnimation } from '../src/adl/animexport.ts';
+import { apngDelay, encodeAnimation, encodeApng, exportAnimation } from '../src/adl/index.ts';
 import { composeFrame, loadAdl } from '../src/adl/index.ts';
-import type { RgbaImage } from '../src/adl/image.ts';
+import type { RgbaImage } from '../src/adl/index.ts';
 
 const SIGNATURE = [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a];
 

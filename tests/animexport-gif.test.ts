@@ -1,8 +1,8 @@
 import fc from 'fast-check';
 import { decompressFrames, parseGIF } from 'gifuct-js';
 import { describe, expect, it } from 'vitest';
-import { encodeGif, gifDelays } from '../src/adl/animexport.ts';
-import type { RgbaImage } from '../src/adl/image.ts';
+import { encodeGif, gifDelays } from '../src/adl/index.ts';
+import type { RgbaImage } from '../src/adl/index.ts';
 
 // A small GIF decoder written for the test: strict about code widths and block structure, so an
 // encoder that drifts from what decoders expect fails here.

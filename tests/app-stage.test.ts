@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { blendOnto } from '../src/adl/compose.ts';
-import { blankImage } from '../src/adl/image.ts';
+import { blendOnto } from '../src/adl/index.ts';
+import { blankImage } from '../src/adl/index.ts';
 import {
   adlPoint, adlToFrame, cssPoint, cssToDevice, devicePoint, deviceToFrame, framePixel, frameToAdl, frameToDevice,
   insideFrame, type ViewTransform,

@@ -1,8 +1,8 @@
 import { bench, describe } from 'vitest';
-import { decodePng, decodeTga, encodePng, encodeTga } from '../src/adl/codecs/index.ts';
-import type { RgbaImage } from '../src/adl/image.ts';
-import { loadAdl } from '../src/adl/load.ts';
-import { composeSheet } from '../src/adl/sheet.ts';
+import { decodePng, decodeTga, encodePng, encodeTga } from '../src/adl/index.ts';
+import type { RgbaImage } from '../src/adl/index.ts';
+import { loadAdl } from '../src/adl/index.ts';
+import { composeSheet } from '../src/adl/index.ts';
 import { bigCharacter, partImage } from './fixtures/sheet/characters.ts';
 
 // The yardstick: 8 rows × 16 frames × 20 parts of 32 × 32; goal under 30 ms a sheet.

@@ -7,7 +7,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { afterAll, describe, expect, it } from 'vitest';
-import { loadAdl } from '../src/adl/load.ts';
+import { loadAdl } from '../src/adl/index.ts';
 import { loadPartImages, MAX_DECODED_IMAGE_BYTES } from '../src/cli/fsassets.ts';
 import { run } from '../src/cli/main.ts';
 import { REPEATS_SHOWN } from '../src/cli/output.ts';

@@ -1,7 +1,7 @@
 import { deflateSync } from 'node:zlib';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { decodeImage, encodePng, encodeTga, MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE, type DecodeResult } from '../src/adl/codecs/index.ts';
+import { decodeImage, encodePng, encodeTga, MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE, type DecodeResult } from '../src/adl/index.ts';
 import { writePng } from './fixtures/codecs/png-writer.ts';
 import { writeTga } from './fixtures/codecs/tga-writer.ts';
 

@@ -1,8 +1,8 @@
 import { deflateSync } from 'node:zlib';
 import { decode as fastPngDecode, encode as fastPngEncode } from 'fast-png';
 import { describe, expect, it } from 'vitest';
-import { decodePng, encodePng, ImageDecodeError } from '../src/adl/codecs/index.ts';
-import type { RgbaImage } from '../src/adl/image.ts';
+import { decodePng, encodePng, ImageDecodeError } from '../src/adl/index.ts';
+import type { RgbaImage } from '../src/adl/index.ts';
 import { CHANNELS, pngChunk, writePng, type ColorType, type PngSpec } from './fixtures/codecs/png-writer.ts';
 
 type Px = [number, number, number, number];

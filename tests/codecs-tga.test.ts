@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { decodeTga, encodeTga, ImageDecodeError } from '../src/adl/codecs/index.ts';
-import type { RgbaImage } from '../src/adl/image.ts';
+import { decodeTga, encodeTga, ImageDecodeError } from '../src/adl/index.ts';
+import type { RgbaImage } from '../src/adl/index.ts';
 import { fileOrder, writeTga, type TgaSpec } from './fixtures/codecs/tga-writer.ts';
 
 type Px = [number, number, number, number];

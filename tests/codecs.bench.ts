@@ -1,6 +1,6 @@
 import { bench, describe } from 'vitest';
-import { decodePng, decodeTga, encodePng, encodeTga } from '../src/adl/codecs/index.ts';
-import type { RgbaImage } from '../src/adl/image.ts';
+import { decodePng, decodeTga, encodePng, encodeTga } from '../src/adl/index.ts';
+import type { RgbaImage } from '../src/adl/index.ts';
 
 /** Sprite-like content: transparent background, flat-coloured blobs with shading, some noise. */
 function sprite(width: number, height: number): RgbaImage {

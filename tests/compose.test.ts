@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { blendOnto, composeFrame, visibleSpans } from '../src/adl/compose.ts';
-import { blankImage, type RgbaImage } from '../src/adl/image.ts';
-import { loadAdl } from '../src/adl/load.ts';
-import type { AdlModel } from '../src/adl/model.ts';
+import { blendOnto, composeFrame, visibleSpans } from '../src/adl/index.ts';
+import { blankImage, type RgbaImage } from '../src/adl/index.ts';
+import { loadAdl } from '../src/adl/index.ts';
+import type { AdlModel } from '../src/adl/index.ts';
 import { partImage, pixel, solid } from './fixtures/sheet/characters.ts';
 
 type Rgba = [number, number, number, number];

@@ -1,7 +1,7 @@
 // Every diagnostic of the core (ADL-ENGINE.md §6 errors, §7 warnings), with its exact range.
 import { describe, expect, it } from 'vitest';
-import { partImageDiagnostics } from '../src/adl/assets.ts';
-import { anchorDiagnostics } from '../src/adl/anchors.ts';
+import { partImageDiagnostics } from '../src/adl/index.ts';
+import { anchorDiagnostics } from '../src/adl/index.ts';
 import { DIAGNOSTIC_CODES, gameDiagnostics, loadAdl, type Diagnostic, type DiagnosticCode, type GameContext } from '../src/adl/index.ts';
 import { VALID, variant } from './support/adl.ts';
 

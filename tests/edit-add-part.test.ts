@@ -1,7 +1,7 @@
 // Adding a part for an image that matches none: BODYPARTS and every skeleton, formatting kept.
 import { describe, expect, it } from 'vitest';
 import { loadAdl } from '../src/adl/index.ts';
-import { addPart, applyChanges } from '../src/adl/edit/index.ts';
+import { addPart, applyChanges } from '../src/adl/index.ts';
 
 const TEXT = [
   'SPRITESHEET=s/a_', 'EXTENSION=.tga', 'CONFIG=SIZE 8,8;ORIGINX 20',

@@ -2,7 +2,7 @@
 // pixel inside the image, changing only its numbers.
 import { describe, expect, it } from 'vitest';
 import { anchorDiagnostics, loadAdl } from '../src/adl/index.ts';
-import { applyChanges, quickFixes } from '../src/adl/edit/index.ts';
+import { applyChanges, quickFixes } from '../src/adl/index.ts';
 
 const TEXT = [
   'SPRITESHEET=s/bob_', 'EXTENSION=.png', 'CONFIG=SIZE 16,24;ORIGINX 8',

@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { loadAdl } from '../src/adl/index.ts';
 import {
   applyChanges, deleteAnimation, frameMoves, movesText, parseMoves, pasteMoves, secondsText, setDelay, type EditResult,
-} from '../src/adl/edit/index.ts';
+} from '../src/adl/index.ts';
 
 const TEXT = [
   'SPRITESHEET=s/a_', 'EXTENSION=.tga', 'CONFIG=SIZE 8,8;ORIGINX 20', 'BODYPARTS=HEAD 1,1;TORSO 1,1;ARM 1,1',

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { applyChanges, diffTexts, lineEnding, mapOffset, normalizeChanges } from '../src/adl/edit/index.ts';
+import { applyChanges, diffTexts, lineEnding, mapOffset, normalizeChanges } from '../src/adl/index.ts';
 
 describe('text changes', () => {
   it('applies sorted or unsorted changes against the original offsets', () => {

@@ -1,7 +1,7 @@
 // Deleting a part: its BODYPARTS piece, its joint in every skeleton, its moves in every frame.
 import { describe, expect, it } from 'vitest';
 import { loadAdl } from '../src/adl/index.ts';
-import { applyChanges, deletePart } from '../src/adl/edit/index.ts';
+import { applyChanges, deletePart } from '../src/adl/index.ts';
 
 const TEXT = [
   'SPRITESHEET=s/a_', 'EXTENSION=.tga', 'CONFIG=SIZE 8,8;ORIGINX 20',

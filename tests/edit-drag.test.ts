@@ -3,7 +3,7 @@ import { layoutFrame, loadAdl, type AdlDocument } from '../src/adl/index.ts';
 import {
   anchorForImageMove, applyChanges, dragEdit, moveJointInView, moveSkeleton, nudgeStep, setFrameMove,
   setJointPosition, setPartAnchor, type EditResult,
-} from '../src/adl/edit/index.ts';
+} from '../src/adl/index.ts';
 
 const HEADER = [
   '# test sprite',

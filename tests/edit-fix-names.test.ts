@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { loadAdl, type DiagnosticCode } from '../src/adl/index.ts';
-import { applyChanges, quickFixes } from '../src/adl/edit/index.ts';
+import { applyChanges, quickFixes } from '../src/adl/index.ts';
 import { editDistance, nearestNames } from '../src/adl/edit/fix-names.ts';
 
 const file = (lines: string[], eol = '\n') => lines.join(eol) + eol;

@@ -3,7 +3,7 @@ import { loadAdl, type AdlDocument } from '../src/adl/index.ts';
 import {
   addFrameAfter, applyChanges, deleteFrame, duplicateAnimation, duplicateFrame, moveFrame, newAnimation,
   renameAnimation, type EditResult,
-} from '../src/adl/edit/index.ts';
+} from '../src/adl/index.ts';
 
 const HEADER = [
   'SPRITESHEET=mods/test/t_',

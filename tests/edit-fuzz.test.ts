@@ -4,7 +4,7 @@ import { loadAdl, type AdlDocument } from '../src/adl/index.ts';
 import {
   addFrameAfter, applyChanges, deleteFrame, duplicateFrame, moveFrame, quickFixes, setFrameMove, setJointPosition,
   setPartAnchor, type EditResult, type TextChange,
-} from '../src/adl/edit/index.ts';
+} from '../src/adl/index.ts';
 import type { DiagnosticCode, Piece } from '../src/adl/index.ts';
 
 /** A small deterministic PRNG, so one fast-check seed gives one file and one list of edits. */

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { loadAdl, type DiagnosticCode } from '../src/adl/index.ts';
-import { applyChanges, quickFixes, renameJoint, type ImageSizes } from '../src/adl/edit/index.ts';
+import { applyChanges, quickFixes, renameJoint, type ImageSizes } from '../src/adl/index.ts';
 
 const file = (lines: string[], eol = '\n') => lines.join(eol) + eol;
 const HEAD = ['SPRITESHEET=mods/test/t_', 'EXTENSION=.tga', 'CONFIG=SIZE 20,20;ORIGINX 10'];

@@ -1,7 +1,7 @@
 // Draw order from the Parts panel: the first joint of a SKELETON is painted last (on top).
 import { describe, expect, it } from 'vitest';
 import { composeFrame, loadAdl } from '../src/adl/index.ts';
-import { applyChanges, drawOrder, reorderPart } from '../src/adl/edit/index.ts';
+import { applyChanges, drawOrder, reorderPart } from '../src/adl/index.ts';
 
 const TEXT = [
   'SPRITESHEET=s/a_', 'EXTENSION=.tga', 'CONFIG=SIZE 8,8;ORIGINX 4',

@@ -11,7 +11,7 @@ import { adlDecorations } from '../src/editor/highlight.ts';
 import { jointInfo } from '../src/editor/hover.ts';
 import { adlLint } from '../src/editor/lint.ts';
 import { adlField, mergeSorted, setAssets, studioField, studioState, type AssetSet } from '../src/editor/state.ts';
-import { blankImage } from '../src/adl/image.ts';
+import { blankImage } from '../src/adl/index.ts';
 
 const DEMO = readFileSync(new URL('../public/demo/kit.properties', import.meta.url), 'utf8');
 

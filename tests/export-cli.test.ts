@@ -3,8 +3,8 @@ import { existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync }
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
-import { decodeImage } from '../src/adl/codecs/index.ts';
-import type { RgbaImage } from '../src/adl/image.ts';
+import { decodeImage } from '../src/adl/index.ts';
+import type { RgbaImage } from '../src/adl/index.ts';
 import { runExport } from '../src/cli/export.ts';
 import { pixel, solid } from './fixtures/sheet/characters.ts';
 import { encodePart, put } from './fixtures/sheet/files.ts';

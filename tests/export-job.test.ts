@@ -2,7 +2,7 @@
 // the worker script's message handler is run here in Node with a stand-in `self`.
 import { afterEach, describe, expect, it } from 'vitest';
 import { loadAdl } from '../src/adl/index.ts';
-import type { RgbaImage } from '../src/adl/image.ts';
+import type { RgbaImage } from '../src/adl/index.ts';
 import { runExportJob, type ExportJob } from '../src/io/export-job.ts';
 import { buildExport, type ExportRequest, type ExportResult } from '../src/io/exporter.ts';
 

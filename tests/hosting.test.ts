@@ -5,7 +5,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { CSP, HEADERS } from '../vite.config.ts';
-import { decodePng, encodePng } from '../src/adl/codecs/index.ts';
+import { decodePng, encodePng } from '../src/adl/index.ts';
 import { framedByOtherOrigin } from '../src/app/framing.ts';
 import { drawIcon, ICONS, SPRITE } from '../scripts/make-icons.ts';
 import { hash, serviceWorker } from '../build/offline.ts';

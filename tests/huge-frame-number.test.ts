@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { composeSheet, exportAnimation, listViews, loadAdl, sheetFrameOrder } from '../src/adl/index.ts';
-import { deleteFrame, quickFixes } from '../src/adl/edit/index.ts';
+import { deleteFrame, quickFixes } from '../src/adl/index.ts';
 
 // A stray key such as ANIM_RUN_2147483647 makes the engine's frame count 2^31 - 1: nothing may
 // loop over 1..frameCount then (each of these hung or ran out of memory before).

@@ -6,9 +6,9 @@ import {
   editAdl, inspectModel, inspectProperties, layoutFrame, listViews, loadAdl,
   type AdlDocument, type Piece, type PropEntry, type Span, type TextMap,
 } from '../src/adl/index.ts';
-import { Entry } from '../src/adl/entry.ts';
-import { commonPrefix, commonSuffix } from '../src/adl/incremental.ts';
-import { EditedDocument } from '../src/adl/frame-edit.ts';
+import { Entry } from '../src/adl/text/entry.ts';
+import { commonPrefix, commonSuffix } from '../src/adl/text/reparse.ts';
+import { EditedDocument } from '../src/adl/model/value-update.ts';
 import { VALID, character, characterNames } from './support/adl.ts';
 import { bigAdl, genModel, renderAdl } from './support/gen.ts';
 
@@ -202,7 +202,7 @@ describe('loadAdl(text, previous) is loadAdl(text)', () => {
 });
 
 // Same-length edits inside frame values: a drag step, a nudge, a digit typed over. These take the
-// frame-only path (src/adl/frame-edit.ts) when nothing else can be touched; either way the result
+// frame-only path (src/adl/model/value-update.ts) when nothing else can be touched; either way the result
 // must be a fresh load's.
 type Overwrite = { frame: number; at: number; chars: string };
 const OVERWRITE_CHARS = ['0', '1', '7', '9', '-', ',', ';', ' ', 'A', 'x', '#', '=', ':', '\\', 'é', '\t'];

@@ -3,7 +3,7 @@
 import { history, redo, redoDepth, undo, undoDepth } from '@codemirror/commands';
 import { EditorState, Transaction, type TransactionSpec } from '@codemirror/state';
 import { describe, expect, it } from 'vitest';
-import { applyChanges, diffTexts } from '../src/adl/edit/index.ts';
+import { applyChanges, diffTexts } from '../src/adl/index.ts';
 import { joinDragSteps, stepChange, TextDrag, type EditorHost } from '../src/editor/drag-history.ts';
 
 function host(doc: string): EditorHost & { texts(): string } {

@@ -3,7 +3,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it, vi } from 'vitest';
 import { loadAdl } from '../src/adl/index.ts';
-import type { RgbaImage } from '../src/adl/image.ts';
+import type { RgbaImage } from '../src/adl/index.ts';
 import { runExport } from '../src/cli/export.ts';
 import { buildExport, downloadBytes, type DownloadHost } from '../src/io/exporter.ts';
 import { loadImages, type SourceFile } from '../src/io/importer.ts';

@@ -1,7 +1,7 @@
 import { describe, expect, it, vi } from 'vitest';
-import { encodePng, encodeTga } from '../src/adl/codecs/index.ts';
+import { encodePng, encodeTga } from '../src/adl/index.ts';
 import { loadAdl } from '../src/adl/index.ts';
-import type { RgbaImage } from '../src/adl/image.ts';
+import type { RgbaImage } from '../src/adl/index.ts';
 import {
   decodeSessionImages, emptyImageSet, loadImages, mergeImages, planDrop, readAdlSource, readImageSource, retainImages,
   sourceOf, type SourceFile,

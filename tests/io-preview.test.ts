@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { composeFrame } from '../src/adl/compose.ts';
-import type { RgbaImage } from '../src/adl/image.ts';
-import { layoutFrame } from '../src/adl/layout.ts';
-import { loadAdl } from '../src/adl/load.ts';
+import { composeFrame } from '../src/adl/index.ts';
+import type { RgbaImage } from '../src/adl/index.ts';
+import { layoutFrame } from '../src/adl/index.ts';
+import { loadAdl } from '../src/adl/index.ts';
 import { composePreview, headgearPlacement, isEmptyPreview, slotsInModel } from '../src/io/preview.ts';
 
 function solid(width: number, height: number, rgba: number[]): RgbaImage {

@@ -3,7 +3,7 @@ import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
-import { hashMapOrder, javaSpreadHash, javaStringHash } from '../src/adl/javaorder.ts';
+import { hashMapOrder, javaSpreadHash, javaStringHash } from '../src/adl/render/javaorder.ts';
 import { prng } from './fixtures/sheet/characters.ts';
 
 // Expected values below were printed by OpenJDK 17 (tests/jvm/HashOrder.java).

@@ -1,8 +1,8 @@
 // The editor's layer preview in step as the game plays it (ADL-ENGINE.md §8): each layer counts
 // its own frames with its own DELAY while the body plays the same animation.
 import { describe, expect, it } from 'vitest';
-import { composeFrame } from '../src/adl/compose.ts';
-import { loadAdl } from '../src/adl/load.ts';
+import { composeFrame } from '../src/adl/index.ts';
+import { loadAdl } from '../src/adl/index.ts';
 import { composePreview, layerView } from '../src/io/preview.ts';
 import { solid } from './fixtures/sheet/characters.ts';
 

@@ -30,3 +30,29 @@ describe('lint: no user text into HTML, no code from strings', () => {
     expect(await broken('el.textContent = name')).toEqual([]);
   });
 });
+
+describe('lint: outside code imports the core only through src/adl/index.ts', () => {
+  async function importBroken(source: string, filePath: string): Promise<string[]> {
+    const [result] = await eslint.lintText(`import { x } from '${source}';\nexport const y = x;\n`, { filePath });
+    return result!.messages.map((m) => m.ruleId ?? m.message);
+  }
+
+  it.each([
+    ['../adl/model/load.ts', 'src/app/snippet.ts'],
+    ['../adl/text/properties.ts', 'src/io/snippet.ts'],
+    ['../adl/edit/index.ts', 'src/editor/snippet.ts'],
+    ['../src/adl/render/compose.ts', 'e2e/snippet.ts'],
+    ['../src/adl/model/load.ts', 'tests/snippet.ts'],
+  ])('%s from %s is an error', async (source, file) => {
+    expect(await importBroken(source, file)).toContain('no-restricted-imports');
+  });
+
+  it.each([
+    ['../adl/index.ts', 'src/app/snippet.ts'],
+    ['../src/adl/index.ts', 'tests/snippet.ts'],
+    ['../src/adl/model/overlay-map.ts', 'tests/snippet.ts'],
+    ['../model/load.ts', 'src/adl/edit/snippet.ts'],
+  ])('%s from %s is not', async (source, file) => {
+    expect(await importBroken(source, file)).toEqual([]);
+  });
+});

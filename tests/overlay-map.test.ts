@@ -1,7 +1,7 @@
 // withEntry: a map with one value replaced reads exactly like a copy with set(), layer on layer.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { withEntry } from '../src/adl/overlay-map.ts';
+import { withEntry } from '../src/adl/model/overlay-map.ts';
 
 /** Everything a reader can see of a map. */
 function seen(m: ReadonlyMap<string, number>, probes: string[]) {

@@ -2,8 +2,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { floatToInt, parseProperties, splitPieces, toFloat32, type Piece } from '../src/adl/index.ts';
-import { plainVectorName } from '../src/adl/pieces.ts';
-import { checkVectorPiece } from '../src/adl/vectors.ts';
+import { plainVectorName } from '../src/adl/index.ts';
+import { checkVectorPiece } from '../src/adl/model/piece-checks.ts';
 
 const KEY = 'K=';
 

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { blankImage } from '../src/adl/image.ts';
+import { blankImage } from '../src/adl/index.ts';
 import { devicePoint } from '../src/stage/coords.ts';
 import { outlineGhost, silhouette } from '../src/stage/composite.ts';
 import { pinchCamera } from '../src/stage/gestures.ts';

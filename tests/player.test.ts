@@ -1,8 +1,8 @@
 // ADL-ENGINE.md §8, ANIM_RUN and ANIM_IDLE: what the game asks of a main file and of its layers,
 // and the quick fix that adds the missing animation.
 import { describe, expect, it } from 'vitest';
-import { applyChanges } from '../src/adl/edit/changes.ts';
-import { quickFixes } from '../src/adl/edit/quickfix.ts';
+import { applyChanges } from '../src/adl/index.ts';
+import { quickFixes } from '../src/adl/index.ts';
 import { fileRole, gameDiagnostics, gameVerdict, loadAdl, withGameDiagnostics } from '../src/adl/index.ts';
 import { HEAD_LINES } from './support/adl.ts';
 

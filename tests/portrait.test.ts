@@ -4,8 +4,8 @@ import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import { decodeImage } from '../src/adl/codecs/index.ts';
-import type { RgbaImage } from '../src/adl/image.ts';
+import { decodeImage } from '../src/adl/index.ts';
+import type { RgbaImage } from '../src/adl/index.ts';
 import { buildPortrait, gameDiagnostics, loadAdl, portraitDiagnostics, portraitFile, withGameDiagnostics, type PortraitPart } from '../src/adl/index.ts';
 import { partImage, pixel, solid } from './fixtures/sheet/characters.ts';
 

@@ -6,7 +6,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { Readable } from 'node:stream';
 import { afterAll, describe, expect, it } from 'vitest';
-import { MAX_ADL_BYTES, MAX_IMAGE_BYTES, readAdlText } from '../src/adl/read-bytes.ts';
+import { MAX_ADL_BYTES, MAX_IMAGE_BYTES, readAdlText } from '../src/adl/index.ts';
 import { readAdlFile } from '../src/cli/io.ts';
 import { readRegularFile, readStdin } from '../src/cli/read.ts';
 import { MAX_IMAGE_BYTES as BROWSER_IMAGE_LIMIT, MAX_ADL_BYTES as BROWSER_ADL_LIMIT } from '../src/io/files.ts';

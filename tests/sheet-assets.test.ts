@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { baseName, partImageDiagnostics, partImageRefs, spritesheetFolder } from '../src/adl/assets.ts';
-import { loadAdl } from '../src/adl/load.ts';
+import { baseName, partImageDiagnostics, partImageRefs, spritesheetFolder } from '../src/adl/index.ts';
+import { loadAdl } from '../src/adl/index.ts';
 
 const TEXT = `SPRITESHEET=mods/basegame/sprites/fofu/fofu_
 EXTENSION=.tga

@@ -3,10 +3,10 @@ import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
-import type { RgbaImage } from '../src/adl/image.ts';
-import { loadAdl } from '../src/adl/load.ts';
-import type { AdlModel } from '../src/adl/model.ts';
-import { composeSheet, MAX_SHEET_SIDE, sheetFrameOrder, sheetProblem, sheetSize } from '../src/adl/sheet.ts';
+import type { RgbaImage } from '../src/adl/index.ts';
+import { loadAdl } from '../src/adl/index.ts';
+import type { AdlModel } from '../src/adl/index.ts';
+import { composeSheet, MAX_SHEET_SIDE, sheetFrameOrder, sheetProblem, sheetSize } from '../src/adl/index.ts';
 import { bigCharacter, pixel, solid } from './fixtures/sheet/characters.ts';
 import { character, characterNames } from './support/adl.ts';
 

@@ -2,7 +2,7 @@
 // known make the portrait's crash an error, held siblings get their drift, the verdict tells
 // "refused" from "loads, but crashes".
 import { describe, expect, it } from 'vitest';
-import { loadAdl } from '../src/adl/load.ts';
+import { loadAdl } from '../src/adl/index.ts';
 import { deriveStudio, type AssetSet } from '../src/editor/state.ts';
 import { toLintDiagnostics } from '../src/editor/lint.ts';
 import { solid } from './fixtures/sheet/characters.ts';

@@ -2,10 +2,10 @@
 // said when it applies), Delete animation (asked first), and a pose copied and pasted on the
 // stage (Ctrl+C / Ctrl+V): the shown frame's moves, or the selected part's move, as text edits.
 import type { EditorView } from '@codemirror/view';
-import type { View } from '../adl/layout.ts';
+import type { View } from '../adl/index.ts';
 import {
   deleteAnimation, frameMoves, frameOwnMove, MIN_DELAY, movesText, parseMoves, pasteMoves, secondsText, setDelay, type EditResult, type Move,
-} from '../adl/edit/index.ts';
+} from '../adl/index.ts';
 import type { Studio } from '../editor/state.ts';
 import type { Commands } from './commands.ts';
 import type { Confirm } from './confirm-dialog.ts';

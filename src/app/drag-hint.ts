@@ -1,6 +1,6 @@
 // What a drag on the stage will do, said before it happens: the tool in effect (the "Drag moves"
 // choice, or the one Alt/Shift switch to while held) and the part under the pointer or selected.
-import type { View } from '../adl/layout.ts';
+import type { View } from '../adl/index.ts';
 import type { DragTool } from './ui.ts';
 
 /** Alt: the anchor; Shift: the whole body; otherwise the chosen tool (as a drag reads its keys). */

@@ -12,7 +12,7 @@ import type { AdlDocument, View } from '../adl/index.ts';
 import {
   addFrameAfter, deleteFrame, duplicateAnimation, duplicateFrame, moveFrame, newAnimation, renameAnimation, renameJoint,
   type EditResult,
-} from '../adl/edit/index.ts';
+} from '../adl/index.ts';
 import type { Studio } from '../editor/state.ts';
 import type { Command, Commands } from './commands.ts';
 import type { Notice } from './notice.ts';

@@ -1,8 +1,8 @@
 // Composing what the stage and the thumbnails show, from the model, the images and the UI state.
-import { composeFrame, type PartImages } from '../adl/compose.ts';
-import type { RgbaImage } from '../adl/image.ts';
-import { layoutFrame, type FrameLayout, type View } from '../adl/layout.ts';
-import type { AdlModel } from '../adl/model.ts';
+import { composeFrame, type PartImages } from '../adl/index.ts';
+import type { RgbaImage } from '../adl/index.ts';
+import { layoutFrame, type FrameLayout, type View } from '../adl/index.ts';
+import type { AdlModel } from '../adl/index.ts';
 import { displayImage, GHOST_TINT, makeBackdrop, mirror, outlineGhost, silhouette, type BackdropOptions } from '../stage/composite.ts';
 import { stepFrame } from '../stage/playback.ts';
 import { composePreview, type PreviewExtras } from '../io/preview.ts';

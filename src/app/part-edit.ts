@@ -1,7 +1,7 @@
 // Deleting a part from the Parts panel: asked first, then one transaction removing its BODYPARTS
 // piece, its joint in every skeleton and its moves in every frame (src/adl/edit/delete-part.ts).
 import type { EditorView } from '@codemirror/view';
-import { deletePart } from '../adl/edit/index.ts';
+import { deletePart } from '../adl/index.ts';
 import type { Studio } from '../editor/state.ts';
 import type { Confirm } from './confirm-dialog.ts';
 import { DELETE_PART_EVENT } from './files/panel.ts';

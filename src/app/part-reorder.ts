@@ -3,7 +3,7 @@
 // top-most part first; the edit moves the joint in every SKELETON (src/adl/edit/reorder.ts) as
 // one transaction.
 import type { EditorView } from '@codemirror/view';
-import { reorderPart, type DropPlace } from '../adl/edit/index.ts';
+import { reorderPart, type DropPlace } from '../adl/index.ts';
 import type { Studio } from '../editor/state.ts';
 import type { Commands } from './commands.ts';
 import type { Notice } from './notice.ts';

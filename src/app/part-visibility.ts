@@ -1,7 +1,7 @@
 // Hide and solo parts on the stage: view state only. The stage composes with the images of the
 // visible parts (a part without an image is skipped, as the game skips it), so nothing reaches
 // the text, an export or the thumbnails; a badge on the stage says what is left out.
-import type { RgbaImage } from '../adl/image.ts';
+import type { RgbaImage } from '../adl/index.ts';
 import { h, setProp } from './dom.ts';
 import { VIEW_PART_EVENT } from './files/panel.ts';
 import type { Ui, UiState } from './ui.ts';

@@ -1,7 +1,7 @@
 // The Problems panel: every diagnostic with severity, line and message; clicking one puts the
 // editor's cursor on it.
 import type { EditorView } from '@codemirror/view';
-import type { Diagnostic } from '../adl/diagnostics.ts';
+import type { Diagnostic } from '../adl/index.ts';
 import { applyFix, fixesOf } from '../editor/lint.ts';
 import { studioOf } from '../editor/state.ts';
 import { h, setProp } from './dom.ts';

@@ -1,7 +1,7 @@
 // Which view the stage shows: the user's pick, kept by name while the text changes, and resolved
 // against the current model (a frame number is clamped; a vanished animation resolves to null).
-import type { AdlModel } from '../adl/model.ts';
-import type { View } from '../adl/layout.ts';
+import type { AdlModel } from '../adl/index.ts';
+import type { View } from '../adl/index.ts';
 
 export interface Resolved {
   view: View | null;

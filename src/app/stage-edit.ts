@@ -3,7 +3,7 @@
 // keys as nudges, and the stage selection kept in step with the editor's cursor.
 import type { EditorView } from '@codemirror/view';
 import type { AdlDocument, View } from '../adl/index.ts';
-import { dragEdit, nudgeStep, type DragTarget, type EditResult } from '../adl/edit/index.ts';
+import { dragEdit, nudgeStep, type DragTarget, type EditResult } from '../adl/index.ts';
 import { TextDrag } from '../editor/drag-history.ts';
 import { definingPiece, fromStage } from '../editor/selection-sync.ts';
 import type { Studio } from '../editor/state.ts';

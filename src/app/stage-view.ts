@@ -1,7 +1,7 @@
 // The stage panel: turns the model and UI state into a scene for the PixiJS renderer, and turns
 // pointer, wheel and Space input into camera moves, the cursor position and part selection.
-import type { RgbaImage } from '../adl/image.ts';
-import type { FrameLayout } from '../adl/layout.ts';
+import type { RgbaImage } from '../adl/index.ts';
+import type { FrameLayout } from '../adl/index.ts';
 import type { Studio } from '../editor/state.ts';
 import { deviceBox, devicePixelStart, fitCamera, panBy, viewTransform, zoomAt, type Viewport } from '../stage/camera.ts';
 import { cssPoint, cssToDevice, devicePoint, deviceToFrame, type DevicePoint, type ViewTransform } from '../stage/coords.ts';

@@ -2,7 +2,7 @@
 // on the line that defines it, scrolled into view, without taking the focus from where it is.
 import { EditorSelection, type StateEffect, type Text } from '@codemirror/state';
 import { EditorView } from '@codemirror/view';
-import type { View } from '../adl/layout.ts';
+import type { View } from '../adl/index.ts';
 import { fromStage } from '../editor/selection-sync.ts';
 import { studioOf } from '../editor/state.ts';
 

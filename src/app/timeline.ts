@@ -1,8 +1,8 @@
 // The timeline: which animation (or rest pose), play/pause/step/loop/speed, the frame counter,
 // and a strip of frame thumbnails (redrawn after the stage, off the keystroke path).
-import type { AdlModel } from '../adl/model.ts';
-import type { View } from '../adl/layout.ts';
-import { frameSeconds } from '../adl/layout.ts';
+import type { AdlModel } from '../adl/index.ts';
+import type { View } from '../adl/index.ts';
+import { frameSeconds } from '../adl/index.ts';
 import type { Studio } from '../editor/state.ts';
 import { SPEEDS } from '../stage/playback.ts';
 import type { Commands } from './commands.ts';

@@ -1,5 +1,5 @@
 // The UI state that is not in the text: what is on stage, how it is shown, playback.
-import type { View } from '../adl/layout.ts';
+import type { View } from '../adl/index.ts';
 import type { Camera } from '../stage/camera.ts';
 import type { FramePixel } from '../stage/coords.ts';
 import type { PlaybackRun } from '../stage/playback.ts';

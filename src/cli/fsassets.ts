@@ -1,13 +1,13 @@
 // Finding and decoding a character's part images on disk, for the CLI.
 import { readdir, stat } from 'node:fs/promises';
 import { basename, dirname, join, resolve } from 'node:path';
-import { baseName, partImageRefs, spritesheetFolder, type PartImageStatus } from '../adl/assets.ts';
-import { decodeImage } from '../adl/codecs/index.ts';
-import type { RgbaImage } from '../adl/image.ts';
-import type { AdlModel } from '../adl/model.ts';
-import { formatBytes, MAX_IMAGE_BYTES } from '../adl/read-bytes.ts';
+import { baseName, partImageRefs, spritesheetFolder, type PartImageStatus } from '../adl/index.ts';
+import { decodeImage } from '../adl/index.ts';
+import type { RgbaImage } from '../adl/index.ts';
+import type { AdlModel } from '../adl/index.ts';
+import { formatBytes, MAX_IMAGE_BYTES } from '../adl/index.ts';
 import { ReadError, readRegularFile } from './read.ts';
-import { PORTRAIT_PARTS, portraitFile, type PortraitPart } from '../adl/portrait.ts';
+import { PORTRAIT_PARTS, portraitFile, type PortraitPart } from '../adl/index.ts';
 
 /**
  * The decoded part images of one export together take at most this much memory (a real

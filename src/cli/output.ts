@@ -1,7 +1,7 @@
 // Everything the `adl` command prints passes through here: control and bidi characters from
 // file names and file contents are escaped, so a file cannot drive the terminal (colours, cursor
 // moves, a title) or reorder the line it appears on.
-import type { PositionedDiagnostic } from '../adl/inspect.ts';
+import type { PositionedDiagnostic } from '../adl/index.ts';
 
 /**
  * C0 controls but tab and line feed, DEL, C1 controls (U+0080–U+009F, CSI U+009B among them),

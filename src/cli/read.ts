@@ -2,7 +2,7 @@
 // writer forever, /dev/zero never ends), and never more than the caller's limit.
 import { constants } from 'node:fs';
 import { open } from 'node:fs/promises';
-import { formatBytes, MAX_ADL_BYTES, readAdlText, sizeProblem } from '../adl/read-bytes.ts';
+import { formatBytes, MAX_ADL_BYTES, readAdlText, sizeProblem } from '../adl/index.ts';
 
 /** What a read could not do, in words for the user (the path is added by the caller). */
 export class ReadError extends Error {

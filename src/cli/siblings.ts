@@ -2,7 +2,7 @@
 // (ADL-ENGINE.md §5), found by name in the file's own folder, letter case aside.
 import { readdir } from 'node:fs/promises';
 import { basename, dirname, join } from 'node:path';
-import { fileRole } from '../adl/player.ts';
+import { fileRole } from '../adl/index.ts';
 
 export interface Siblings {
   main: string | null;

@@ -10,7 +10,7 @@
 // redo give back exactly the snapshot and the final text.
 import { isolateHistory, undo } from '@codemirror/commands';
 import { Annotation, StateField, Transaction, type EditorState, type Text, type TransactionSpec } from '@codemirror/state';
-import type { TextChange } from '../adl/edit/index.ts';
+import type { TextChange } from '../adl/index.ts';
 import { docText } from './state.ts';
 
 /** Marks a drag's transactions: its first step, a later step, or the release. */

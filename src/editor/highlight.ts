@@ -2,8 +2,7 @@
 // line reached through a continuation is coloured as value, exactly as the game reads it.
 import { RangeSetBuilder, type ChangeSet, type Range, type Text } from '@codemirror/state';
 import { Decoration, ViewPlugin, type DecorationSet, type EditorView, type ViewUpdate } from '@codemirror/view';
-import type { AdlDocument, Piece, Span } from '../adl/index.ts';
-import { Entry } from '../adl/entry.ts';
+import { sameLine, type AdlDocument, type Piece, type Span } from '../adl/index.ts';
 import { entryKind, firstEntryFrom, piecesOf, type EntryKind } from './context.ts';
 import { adlField } from './state.ts';
 
@@ -140,7 +139,7 @@ export function patchDecorations(
   });
   for (let i = 0; i < b.length; i++) {
     const x = a[i]!, y = b[i]!;
-    if (x === y || (x instanceof Entry && y instanceof Entry && x.core === y.core)) continue;
+    if (sameLine(x, y)) continue;
     from = Math.min(from, y.span.from);
     to = Math.max(to, y.span.to);
   }

@@ -4,7 +4,7 @@
 import { linter, setDiagnosticsEffect, type Action, type Diagnostic as LintDiagnostic } from '@codemirror/lint';
 import { EditorState, StateEffect, StateField, type ChangeSet, type Extension } from '@codemirror/state';
 import type { AdlDocument, Diagnostic } from '../adl/index.ts';
-import { quickFixes, type ImageSizes, type QuickFix } from '../adl/edit/index.ts';
+import { quickFixes, type ImageSizes, type QuickFix } from '../adl/index.ts';
 import type { EditorView } from '@codemirror/view';
 import { adlOf, assetsField, deriveStudio, setAssets, studioOf, type AssetSet } from './state.ts';
 

@@ -1,7 +1,7 @@
 // Loads the bundled demo character: its ADL text and part images, listed in public/demo/demo.json.
 // Only listed files are fetched, so editing SPRITESHEET never sends a request that 404s.
-import { decodeImage } from '../adl/codecs/index.ts';
-import type { RgbaImage } from '../adl/image.ts';
+import { decodeImage } from '../adl/index.ts';
+import type { RgbaImage } from '../adl/index.ts';
 
 export interface DemoManifest {
   name: string;

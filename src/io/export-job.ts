@@ -1,7 +1,7 @@
 // One export as the export worker runs it: the document's text and part images in, the export's
 // bytes out. Plain data only (structured clone), so the worker and a test in Node run the same code.
-import { loadAdl } from '../adl/load.ts';
-import type { RgbaImage } from '../adl/image.ts';
+import { loadAdl } from '../adl/index.ts';
+import type { RgbaImage } from '../adl/index.ts';
 import { buildExport, type ExportRequest, type ExportResult } from './exporter.ts';
 
 export interface ExportJob {

@@ -1,10 +1,10 @@
 // The editor's exports, built by the same core calls as `adl export`, so the bytes are the CLI's.
-import { encodeAnimation } from '../adl/animexport.ts';
-import { encodePng, encodeTga } from '../adl/codecs/index.ts';
-import { composeFrame, type PartImages } from '../adl/compose.ts';
-import type { View } from '../adl/layout.ts';
-import type { AdlModel } from '../adl/model.ts';
-import { composeSheet, sheetProblem } from '../adl/sheet.ts';
+import { encodeAnimation } from '../adl/index.ts';
+import { encodePng, encodeTga } from '../adl/index.ts';
+import { composeFrame, type PartImages } from '../adl/index.ts';
+import type { View } from '../adl/index.ts';
+import type { AdlModel } from '../adl/index.ts';
+import { composeSheet, sheetProblem } from '../adl/index.ts';
 import { exportFileName, type ExportKind } from './files.ts';
 
 /** What to export; the equipment preview is never part of it (it is not in the document). */

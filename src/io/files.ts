@@ -1,12 +1,12 @@
 // Sorting, checking and naming the files an artist drops or opens. Pure: no DOM.
-import type { View } from '../adl/layout.ts';
+import type { View } from '../adl/index.ts';
 
 /** More files than this in one drop or folder is refused before anything is read. */
 export const MAX_DROP_FILES = 5000;
 // The size limits and the ADL byte reader live in the core, shared with the CLI.
 export {
   adlBytesProblem, decodeAdlBytes, formatBytes, looksLikeText, MAX_ADL_BYTES, MAX_IMAGE_BYTES, readAdlText, sizeProblem,
-} from '../adl/read-bytes.ts';
+} from '../adl/index.ts';
 
 /** Extensions read as ADL text. */
 export const ADL_EXTENSIONS = ['.properties', '.adl', '.txt'];

@@ -1,9 +1,9 @@
 // From dropped or walked files to a document and decoded part images. Nothing here changes the
 // editor: each step returns what it found, and the UI applies it only when it is usable.
 import { spendBudget, type BudgetLedger } from './budget.ts';
-import { decodeImage } from '../adl/codecs/index.ts';
-import type { RgbaImage } from '../adl/image.ts';
-import type { AdlModel } from '../adl/model.ts';
+import { decodeImage } from '../adl/index.ts';
+import type { RgbaImage } from '../adl/index.ts';
+import type { AdlModel } from '../adl/index.ts';
 import {
   classifyDrop, dropCountProblem, formatBytes, MAX_ADL_BYTES, MAX_IMAGE_BYTES, pickAdlFiles, readAdlText, sizeProblem,
   type AdlGroup, type Unmatched,

@@ -1,6 +1,6 @@
 // Matching dropped image files to BODYPARTS parts by the game's naming rule (ADL-ENGINE.md §3):
 // a part's image is SPRITESHEET + lower-case(NAME) + EXTENSION. Pure: no DOM.
-import type { AdlModel, Part } from '../adl/model.ts';
+import type { AdlModel, Part } from '../adl/index.ts';
 import { baseName, IMAGE_EXTENSIONS, MAX_IMAGE_BYTES, normalisePath, sizeProblem, splitExtension, type Unmatched } from './files.ts';
 
 export * from './files.ts';

@@ -1,6 +1,6 @@
 // The rows of the parts panel: one per BODYPARTS part, with what the game expects and what is loaded.
-import { isEquipmentSlot, type PartImageStatus } from '../adl/assets.ts';
-import type { AdlModel } from '../adl/model.ts';
+import { isEquipmentSlot, type PartImageStatus } from '../adl/index.ts';
+import type { AdlModel } from '../adl/index.ts';
 import { expectedImage } from './match.ts';
 
 /** What the editor holds for one part's image. */

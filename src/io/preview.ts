@@ -1,9 +1,9 @@
 // What the stage draws beyond the document: equipment previews (HELD_ITEM, HEADGEAR) and the
 // glow/emissive sibling layers. Built from the core's own layout and blending, never exported.
-import { blendOnto, composeFrame, type PartImages } from '../adl/compose.ts';
-import { blankImage, type RgbaImage } from '../adl/image.ts';
-import { layoutFrame, type View } from '../adl/layout.ts';
-import { HELD_ITEM, type AdlModel } from '../adl/model.ts';
+import { blendOnto, composeFrame, type PartImages } from '../adl/index.ts';
+import { blankImage, type RgbaImage } from '../adl/index.ts';
+import { layoutFrame, type View } from '../adl/index.ts';
+import { HELD_ITEM, type AdlModel } from '../adl/index.ts';
 import type { LayerKind } from './files.ts';
 
 /** The joint the game draws a worn hat or helmet at. */

@@ -1,5 +1,5 @@
 // The autosaved session: everything needed to reopen the page exactly where the artist left it.
-import type { View } from '../adl/layout.ts';
+import type { View } from '../adl/index.ts';
 import type { LayerKind } from './files.ts';
 
 /** Bump when the record's shape changes; older records are migrated or refused in parseSessionRecord. */

@@ -1,8 +1,8 @@
 // What the stage uploads: the core's composed frame blended, on the CPU with the game's own
 // SourceOver, onto an opaque backdrop (and onion-skin ghosts). The GPU then only copies opaque
 // pixels, so no premultiplied-alpha rounding can change what the artist sees.
-import { blendOnto } from '../adl/compose.ts';
-import { blankImage, type RgbaImage } from '../adl/image.ts';
+import { blendOnto } from '../adl/index.ts';
+import { blankImage, type RgbaImage } from '../adl/index.ts';
 
 export type Rgb = readonly [number, number, number];
 

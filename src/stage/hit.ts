@@ -1,6 +1,6 @@
 // Which part is under a frame pixel: the topmost drawn part whose image is not transparent there.
-import type { FrameLayout, PlacedJoint } from '../adl/layout.ts';
-import type { PartImages } from '../adl/compose.ts';
+import type { FrameLayout, PlacedJoint } from '../adl/index.ts';
+import type { PartImages } from '../adl/index.ts';
 import type { FramePixel } from './coords.ts';
 
 export function partAt(layout: FrameLayout, images: PartImages, p: FramePixel): PlacedJoint | null {

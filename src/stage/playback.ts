@@ -1,6 +1,6 @@
 // Playback timing as the game does it: each frame is held max(DELAY, 1/16) seconds, frames cycle
 // 1..count. Pure, so it is tested without a browser and driven by any clock.
-import { frameSeconds } from '../adl/layout.ts';
+import { frameSeconds } from '../adl/index.ts';
 
 export interface PlaybackRun {
   /** Clock time (ms) when this run started, and the frame shown then. */

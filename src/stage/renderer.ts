@@ -4,8 +4,8 @@ import 'pixi.js/unsafe-eval';
 import {
   autoDetectRenderer, BufferImageSource, Container, isWebGLSupported, RendererType, Sprite, Texture, WebGLRenderer, type AutoDetectOptions, type Renderer,
 } from 'pixi.js';
-import type { RgbaImage } from '../adl/image.ts';
-import type { FrameLayout } from '../adl/layout.ts';
+import type { RgbaImage } from '../adl/index.ts';
+import type { FrameLayout } from '../adl/index.ts';
 import { displayColumn, framePixel, frameToDevice, type FrameGeometry, type ViewTransform } from './coords.ts';
 import { jointHandle } from './interaction/handle.ts';
 

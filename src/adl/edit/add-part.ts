@@ -1,11 +1,11 @@
 // Adding a body part from an image that matches none (issue 17.2 "Add as a new part"): its
 // BODYPARTS piece at the end, and its joint in every skeleton, listed first so it is painted on
 // top, at a place beside the body where it can be seen and moved. One transaction.
-import type { AdlDocument } from '../model.ts';
-import type { Piece } from '../pieces.ts';
-import type { PropEntry } from '../properties.ts';
+import type { AdlDocument } from '../model/model.ts';
+import type { Piece } from '../text/pieces.ts';
+import type { PropEntry } from '../text/properties.ts';
 import { done, fail, type EditResult, type TextChange } from './changes.ts';
-import { appendPiece, unsafeReason } from './entry.ts';
+import { appendPiece, unsafeReason } from './piece-edits.ts';
 import { lineStart } from './text.ts';
 
 /** The break and indentation between two pieces written on separate lines, or null. */

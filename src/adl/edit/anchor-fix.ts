@@ -1,8 +1,8 @@
 // The quick fix for an anchor outside its image: the anchor moves to the nearest pixel inside the
 // image, so the part sits on its joint again (only the anchor's numbers change).
-import { nearestInside } from '../anchors.ts';
-import type { Diagnostic } from '../diagnostics.ts';
-import type { AdlDocument } from '../model.ts';
+import { nearestInside } from '../render/anchors.ts';
+import type { Diagnostic } from '../model/diagnostics.ts';
+import type { AdlDocument } from '../model/model.ts';
 import type { ImageSizes, QuickFix } from './bodyparts.ts';
 import { setPartAnchor } from './drag.ts';
 

@@ -1,16 +1,13 @@
 // Animation edits from the timeline and the stage: DELAY in seconds, deleting an animation with
 // its frames, and a frame's pose copied as text and pasted into another frame. Each returns the
 // changes of one transaction; the text keeps its comments, order and spacing elsewhere.
-import { loadAdl } from '../load.ts';
-import type { AdlDocument, Frame } from '../model.ts';
-import type { PropEntry } from '../properties.ts';
+import { loadAdl } from '../model/load.ts';
+import type { AdlDocument, Frame } from '../model/model.ts';
+import type { PropEntry } from '../text/properties.ts';
 import { done, fail, type EditResult, type TextChange } from './changes.ts';
 import { frameOwnMove, setFrameMove } from './drag.ts';
-import { appendPiece, unsafeReason } from './entry.ts';
+import { appendPiece, unsafeReason } from './piece-edits.ts';
 import { entryLines } from './text.ts';
-
-/** The game holds a frame at least this long (1/16 s), whatever DELAY says. */
-export const MIN_DELAY = 0.0625;
 
 /** Seconds as written in a DELAY: at most 4 decimals, no trailing zeros, a digit before the point. */
 export function secondsText(s: number): string {

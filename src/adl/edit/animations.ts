@@ -1,5 +1,5 @@
-import type { AdlDocument } from '../model.ts';
-import type { PropEntry } from '../properties.ts';
+import type { AdlDocument } from '../model/model.ts';
+import type { PropEntry } from '../text/properties.ts';
 import { done, fail, mapOffset, type EditResult, type TextChange } from './changes.ts';
 import { endsInContinuation, escapeValueText, lineEnding, lineStart } from './text.ts';
 

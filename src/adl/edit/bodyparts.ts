@@ -1,5 +1,5 @@
-import type { AdlDocument } from '../model.ts';
-import { RESERVED_KEYS } from '../model.ts';
+import type { AdlDocument } from '../model/model.ts';
+import { RESERVED_KEYS } from '../model/model.ts';
 import type { TextChange } from './changes.ts';
 import { lineEnding, lineStart } from './text.ts';
 

@@ -1,8 +1,8 @@
 // Deleting a body part everywhere it is named: its BODYPARTS piece, its joint in every skeleton
 // and its moves in every frame, as one transaction. The other pieces keep their text.
-import type { AdlDocument } from '../model.ts';
+import type { AdlDocument } from '../model/model.ts';
 import { done, fail, type EditResult, type TextChange } from './changes.ts';
-import { removePieces, unsafeReason } from './entry.ts';
+import { removePieces, unsafeReason } from './piece-edits.ts';
 
 export function deletePart(doc: AdlDocument, part: string): EditResult {
   const name = part.toUpperCase();

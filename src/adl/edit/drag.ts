@@ -1,9 +1,9 @@
-import type { View } from '../layout.ts';
-import type { AdlDocument, Animation, Frame, Part, Skeleton } from '../model.ts';
-import type { Piece } from '../pieces.ts';
-import type { Span } from '../span.ts';
+import type { View } from '../render/layout.ts';
+import type { AdlDocument, Animation, Frame, Part, Skeleton } from '../model/model.ts';
+import type { Piece } from '../text/pieces.ts';
+import type { Span } from '../text/span.ts';
 import { done, fail, mapOffset, type EditResult, type TextChange } from './changes.ts';
-import { appendPiece, removePieces, unsafeReason, vectorChanges } from './entry.ts';
+import { appendPiece, removePieces, unsafeReason, vectorChanges } from './piece-edits.ts';
 import { escapeValueText, intText, isJavaInt } from './text.ts';
 
 function badNumbers(...ns: number[]): EditResult | null {

@@ -1,12 +1,12 @@
 // Quick fixes for the usual slips in names and separators: a misspelt joint in a frame (the
 // nearest joints of that animation's skeleton), a SKELETON naming no skeleton (use an existing
 // one, or create it as a copy), and two pieces written without the `;` between them.
-import type { Diagnostic } from '../diagnostics.ts';
-import type { AdlDocument } from '../model.ts';
-import { splitPieces, type Piece } from '../pieces.ts';
-import type { PropEntry } from '../properties.ts';
+import type { Diagnostic } from '../model/diagnostics.ts';
+import type { AdlDocument } from '../model/model.ts';
+import { splitPieces, type Piece } from '../text/pieces.ts';
+import type { PropEntry } from '../text/properties.ts';
 import type { QuickFix } from './bodyparts.ts';
-import { pieceLayout } from './entry.ts';
+import { pieceLayout } from './piece-edits.ts';
 import { afterBreak, entryLines, lineEnd, lineEnding } from './text.ts';
 
 /** How many names a fix list offers at most. */

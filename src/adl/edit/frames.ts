@@ -1,7 +1,7 @@
-import type { AdlDocument, Animation } from '../model.ts';
-import type { PropEntry } from '../properties.ts';
-import type { Span } from '../span.ts';
-import { frameNumbers } from '../layout.ts';
+import type { AdlDocument, Animation } from '../model/model.ts';
+import type { PropEntry } from '../text/properties.ts';
+import type { Span } from '../text/span.ts';
+import { frameNumbers } from '../render/layout.ts';
 import { done, fail, mapOffset, type EditResult, type TextChange } from './changes.ts';
 import { emptySeparator, entryLines, indentOf, lineEnding, lineStart, separatorOf } from './text.ts';
 

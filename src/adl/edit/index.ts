@@ -1,5 +1,6 @@
-// The text-edit layer: pure functions from an ADL text (and its loaded document) to the changes
-// of one editor transaction. DOM-free like the rest of src/adl.
+// The edit layer: pure functions from an ADL text (and its loaded document) to the changes of
+// one editor transaction, keeping comments, order, spacing and case; and a new character proposed
+// from image names (propose.ts).
 export * from './changes.ts';
 export * from './drag.ts';
 export * from './frames.ts';
@@ -12,3 +13,4 @@ export * from './rename.ts';
 export * from './bodyparts.ts';
 export * from './quickfix.ts';
 export { lineEnding } from './text.ts';
+export * from './propose.ts';

@@ -1,11 +1,11 @@
-import type { Diagnostic } from '../diagnostics.ts';
-import type { AdlDocument } from '../model.ts';
-import { splitPieces, type Piece } from '../pieces.ts';
-import type { PropEntry } from '../properties.ts';
+import type { Diagnostic } from '../model/diagnostics.ts';
+import type { AdlDocument } from '../model/model.ts';
+import { splitPieces, type Piece } from '../text/pieces.ts';
+import type { PropEntry } from '../text/properties.ts';
 import { normalizeChanges, type TextChange } from './changes.ts';
 import { bodypartsFixes, type ImageSizes, type QuickFix } from './bodyparts.ts';
 import { anchorInsideFix } from './anchor-fix.ts';
-import { pieceLayout } from './entry.ts';
+import { pieceLayout } from './piece-edits.ts';
 import { nameFixes } from './fix-names.ts';
 import { frameStyle, insertFrameLines } from './frames.ts';
 import { newAnimation } from './animations.ts';

@@ -1,6 +1,6 @@
-import type { AdlDocument } from '../model.ts';
-import type { Piece } from '../pieces.ts';
-import type { PropEntry } from '../properties.ts';
+import type { AdlDocument } from '../model/model.ts';
+import type { Piece } from '../text/pieces.ts';
+import type { PropEntry } from '../text/properties.ts';
 import { done, fail, type EditResult, type TextChange } from './changes.ts';
 
 const JOINT_NAME = /^[A-Z0-9_]+$/;

@@ -1,10 +1,10 @@
 // Reordering the draw order from the Parts panel. The engine paints a skeleton's joints in
 // REVERSED order (ADL-ENGINE.md §4): the first joint listed ends on top. The panel lists the
 // top-most part first, so "put P above Q" moves P's joint to just before Q's in the SKELETON.
-import type { AdlDocument, AdlModel, Skeleton } from '../model.ts';
-import type { Piece } from '../pieces.ts';
+import type { AdlDocument, AdlModel, Skeleton } from '../model/model.ts';
+import type { Piece } from '../text/pieces.ts';
 import { done, fail, type EditResult, type TextChange } from './changes.ts';
-import { unsafeReason } from './entry.ts';
+import { unsafeReason } from './piece-edits.ts';
 
 export type DropPlace = 'above' | 'below';
 

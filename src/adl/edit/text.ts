@@ -1,5 +1,5 @@
-import type { PropEntry, PropertiesResult } from '../properties.ts';
-import type { Span } from '../span.ts';
+import type { PropEntry, PropertiesResult } from '../text/properties.ts';
+import type { Span } from '../text/span.ts';
 
 const isBreak = (c: number) => c === 10 || c === 13;
 const isWs = (c: number) => c === 32 || c === 9 || c === 12;

@@ -1,8 +1,8 @@
 // The images the editor holds besides the text: the bundled library (the demo's files, by path),
 // the artist's part images (by BODYPARTS name), equipment previews and sibling layers. Turned
 // into the editor's AssetSet, which lives outside undo history.
-import type { RgbaImage } from '../../adl/image.ts';
-import type { AdlModel } from '../../adl/model.ts';
+import type { RgbaImage } from '../../adl/index.ts';
+import type { AdlModel } from '../../adl/index.ts';
 import type { AssetSet, SiblingSource } from '../../editor/state.ts';
 import type { LayerKind } from '../../io/files.ts';
 import { emptyImageSet, type PartImageSet } from '../../io/importer.ts';

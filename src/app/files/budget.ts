@@ -1,6 +1,6 @@
 // The decoded-image budget as the file features apply it: what the held images take now, and a
 // ledger for the images about to be decoded (src/io/budget.ts has the rule and the figure).
-import type { RgbaImage } from '../../adl/image.ts';
+import type { RgbaImage } from '../../adl/index.ts';
 import { imageBudget, rgbaBytes, type BudgetLedger } from '../../io/budget.ts';
 import type { HeldImages } from './assets.ts';
 

@@ -3,8 +3,8 @@
 // the stage and the autosave always follow.
 import { EditorState, Text, type Extension } from '@codemirror/state';
 import { EditorView } from '@codemirror/view';
-import type { AdlModel } from '../../adl/model.ts';
-import { lineEnding } from '../../adl/edit/index.ts';
+import type { AdlModel } from '../../adl/index.ts';
+import { lineEnding } from '../../adl/index.ts';
 import { assetsField, docText, setAssets, studioField, studioOf, type Studio } from '../../editor/state.ts';
 import type { Commands } from '../commands.ts';
 import { setProp } from '../dom.ts';

@@ -1,8 +1,8 @@
 // From a drop, the file input, Open or a picked folder to a document and part images. Nothing is
 // changed until what was read is usable: bad input leaves the text and the images as they were.
-import { loadAdl } from '../../adl/load.ts';
-import type { AdlModel } from '../../adl/model.ts';
-import { PORTRAIT_PARTS, portraitFile } from '../../adl/portrait.ts';
+import { loadAdl } from '../../adl/index.ts';
+import type { AdlModel } from '../../adl/index.ts';
+import { PORTRAIT_PARTS, portraitFile } from '../../adl/index.ts';
 import { baseName, IMAGE_EXTENSIONS, splitExtension, type AdlGroup, type Unmatched } from '../../io/files.ts';
 import {
   loadImages, mergeImages, planDrop, readAdlSource, readImageSource, retainImages, sourceOf,

@@ -1,7 +1,7 @@
 // The Parts panel (one row per BODYPARTS part: thumbnail, the file the game opens, its status;
 // drop an image on a row to replace it) and the Preview panel (equipment slots and sibling layers).
-import { drawOrder, paintingSkeleton } from '../../adl/edit/index.ts';
-import type { RgbaImage } from '../../adl/image.ts';
+import { drawOrder, paintingSkeleton } from '../../adl/index.ts';
+import type { RgbaImage } from '../../adl/index.ts';
 import type { Studio } from '../../editor/state.ts';
 import { baseName } from '../../io/files.ts';
 import { partRows, type PartRow } from '../../io/parts.ts';

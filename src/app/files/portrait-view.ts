@@ -1,8 +1,8 @@
 // The Preview panel's portrait: the game's 48 × 48 "mugshot" (ADL-ENGINE.md §8), built by the
 // core from HEAD, HAIR and HAIR_FORE as the text and images are now; visible layers over it.
-import { blendOnto } from '../../adl/compose.ts';
-import { blankImage, type RgbaImage } from '../../adl/image.ts';
-import { buildPortrait, PORTRAIT_SIZE } from '../../adl/portrait.ts';
+import { blendOnto } from '../../adl/index.ts';
+import { blankImage, type RgbaImage } from '../../adl/index.ts';
+import { buildPortrait, PORTRAIT_SIZE } from '../../adl/index.ts';
 import { portraitLookup, type Studio } from '../../editor/state.ts';
 import { h, putPixels, setProp } from '../dom.ts';
 

@@ -4,8 +4,8 @@
 // crash, a closed tab) with `Restore previous session`.
 import { historyField } from '@codemirror/commands';
 import { EditorState, type Extension } from '@codemirror/state';
-import { decodeImage } from '../../adl/codecs/index.ts';
-import { loadAdl } from '../../adl/load.ts';
+import { decodeImage } from '../../adl/index.ts';
+import { loadAdl } from '../../adl/index.ts';
 import { dragActive } from '../../editor/drag-history.ts';
 import { docText, studioOf } from '../../editor/state.ts';
 import { createAutosaver, flushOnHide, type Autosaver } from '../../io/autosave.ts';

@@ -1,8 +1,8 @@
 // What a press on the stage picks: a joint handle that is drawn (the selected joint's, or every
 // joint's with the Joints overlay), else the topmost part whose image is not transparent at that
 // frame pixel, using the very layout the frame was composed from (last in paint order is on top).
-import type { PartImages } from '../../adl/compose.ts';
-import type { FrameLayout, PlacedJoint } from '../../adl/layout.ts';
+import type { PartImages } from '../../adl/index.ts';
+import type { FrameLayout, PlacedJoint } from '../../adl/index.ts';
 import { insideFrame, type DevicePoint, type FramePixel, type ViewTransform } from '../coords.ts';
 import { jointHandle, onHandle } from './handle.ts';
 

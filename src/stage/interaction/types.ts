@@ -1,6 +1,6 @@
 // The stage's editing interaction as a small state machine (tldraw's Idle → Pointing → Dragging):
 // pure data in, pure data out, so tests drive it with synthetic events and assert the path.
-import type { DragTarget } from '../../adl/edit/index.ts';
+import type { DragTarget } from '../../adl/index.ts';
 import type { DevicePoint, FramePixel } from '../coords.ts';
 
 export type { DragTarget };

@@ -1,4 +1,4 @@
-import type { RgbaImage } from '../image.ts';
+import type { RgbaImage } from '../../render/image.ts';
 import { ImageDecodeError } from './errors.ts';
 import { decodePng, hasPngSignature, PNG_SIGNATURE } from './png.ts';
 import { decodeTga, tgaHeaderProblem } from './tga.ts';

@@ -1,14 +1,14 @@
 // The common edits of a drag, a nudge or a digit typed over: one frame's value, or one used
 // skeleton's joint positions, changes and no offset moves. Only that entry is read again;
 // everything else in the model is the previous one's.
-import { hasSkeletonPiece, jointOf } from './animations.ts';
+import { hasSkeletonPiece, jointOf } from './read-animations.ts';
 import { DiagnosticSink, sortDiagnostics, type Diagnostic } from './diagnostics.ts';
-import { keyedOf, type Entry, type Keyed } from './entry.ts';
-import { jointsOf, readFrame } from './frame-scan.ts';
+import { keyedOf, type Entry, type Keyed } from '../text/entry.ts';
+import { jointsOf, readFrame } from './read-frames.ts';
 import { RESERVED_KEYS, type AdlDocument, type AdlModel, type KeyedEntry, type Skeleton } from './model.ts';
 import { withEntry } from './overlay-map.ts';
-import type { Piece } from './pieces.ts';
-import type { PropertiesResult } from './properties.ts';
+import type { Piece } from '../text/pieces.ts';
+import type { PropertiesResult } from '../text/properties.ts';
 
 const idOf = (code: string, from: number, to: number) => `${code}@${from}:${to}`;
 

@@ -1,4 +1,4 @@
-import { HELD_ITEM, type AdlModel, type Animation, type Part } from './model.ts';
+import { HELD_ITEM, type AdlModel, type Animation, type Part } from '../model/model.ts';
 
 /** What to lay out: an animation's frame, or a skeleton in its rest pose. */
 export type View =

@@ -3,7 +3,7 @@
 // Chunk parsing, unfiltering and de-interlacing are ours (fast-png mishandles interlaced images
 // below 8 bits); only inflate comes from fflate, into a buffer sized from the header.
 import { inflateSync } from 'fflate';
-import type { RgbaImage } from '../image.ts';
+import type { RgbaImage } from '../../render/image.ts';
 import { checkImageSize, fail } from './errors.ts';
 
 export const PNG_SIGNATURE = [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a];

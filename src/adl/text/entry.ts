@@ -2,9 +2,9 @@
 // never changes, so after an edit every unchanged line keeps its core: a later document only
 // wraps it in a new Entry with the offset it moved by, and the model layer memoises its per-line
 // results on the core (see loadAdl's `previous`).
-import type { Recorded } from './diagnostics.ts';
-import type { FrameKeyInfo } from './frame-scan.ts';
-import type { Frame, KeyedEntry } from './model.ts';
+import type { Recorded } from '../model/diagnostics.ts';
+import type { FrameKeyInfo } from '../model/read-frames.ts';
+import type { Frame, KeyedEntry } from '../model/model.ts';
 import { splitPieces, type Piece } from './pieces.ts';
 import type { PropEntry, PropError } from './properties.ts';
 import { TextMap, type Span } from './span.ts';
@@ -142,4 +142,9 @@ export function coreOf(entry: PropEntry): EntryCore {
 /** How far an entry of a loaded document sits from where its core was read. */
 export function shiftOf(entry: PropEntry): number {
   return (entry as Entry).shift;
+}
+
+/** Whether two entries are one logical line read once, perhaps moved since (a re-read kept it). */
+export function sameLine(a: PropEntry, b: PropEntry): boolean {
+  return a === b || (a instanceof Entry && b instanceof Entry && a.core === b.core);
 }

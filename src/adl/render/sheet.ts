@@ -2,7 +2,7 @@ import { blendOnto, visibleSpans, type PartImages } from './compose.ts';
 import { blankImage, type RgbaImage } from './image.ts';
 import { hashMapOrder } from './javaorder.ts';
 import { frameNumbers, layoutFrame } from './layout.ts';
-import type { AdlModel } from './model.ts';
+import type { AdlModel } from '../model/model.ts';
 
 /** Largest sheet side the exporter builds (a TGA stores 16-bit sizes). */
 export const MAX_SHEET_SIDE = 32768;

@@ -1,5 +1,5 @@
-import { DIAGNOSTIC_CODES, type Diagnostic } from './diagnostics.ts';
-import type { AdlModel, Part } from './model.ts';
+import { DIAGNOSTIC_CODES, type Diagnostic } from '../model/diagnostics.ts';
+import type { AdlModel, Part } from '../model/model.ts';
 
 /** Where a part's image is looked for, relative to the assets folder. */
 export interface PartImageRef {

@@ -1,9 +1,9 @@
 // The game's portrait (its "mugshot", shown in menus and save lists), ADL-ENGINE.md §8: HEAD
 // centred in 48 × 48, then HAIR and HAIR_FORE placed by their anchors relative to HEAD's.
 import { blendOnto } from './compose.ts';
-import { DIAGNOSTIC_CODES, type Diagnostic } from './diagnostics.ts';
+import { DIAGNOSTIC_CODES, type Diagnostic } from '../model/diagnostics.ts';
 import { blankImage, type RgbaImage } from './image.ts';
-import type { AdlModel } from './model.ts';
+import type { AdlModel } from '../model/model.ts';
 
 export const PORTRAIT_SIZE = 48;
 /** The names the portrait is built from, in drawing order. */

@@ -1,8 +1,8 @@
 // An anchor outside its image: the game still loads the file, but draws the part away from its
 // joint (the image's top-left is the joint minus the anchor), which reads as a part floating off.
 // Needs the images' sizes, so like the missing-image warnings it is found where images are known.
-import { DIAGNOSTIC_CODES, type Diagnostic } from './diagnostics.ts';
-import type { AdlModel, Part } from './model.ts';
+import { DIAGNOSTIC_CODES, type Diagnostic } from '../model/diagnostics.ts';
+import type { AdlModel, Part } from '../model/model.ts';
 
 export interface ImageSize {
   width: number;

@@ -1,5 +1,5 @@
 // An animated GIF writer: palette (exact, or median cut), LZW, and the game's frame timing.
-import type { RgbaImage } from './image.ts';
+import type { RgbaImage } from '../render/image.ts';
 
 export interface GifOptions {
   /** true (default): repeat forever; false: play once; a number: the total number of plays, 0 for forever (as in APNG). */

@@ -4,7 +4,7 @@ import { sortDiagnostics, type Diagnostic } from './diagnostics.ts';
 import { layerDriftDiagnostics } from './layers.ts';
 import type { AdlDocument, AdlModel } from './model.ts';
 import { fileRole, playerDiagnostics } from './player.ts';
-import { portraitDiagnostics, type PortraitImages } from './portrait.ts';
+import { portraitDiagnostics, type PortraitImages } from '../render/portrait.ts';
 
 export interface GameContext {
   /** The file's name or path; null for a new document (a main file). */

@@ -1,10 +1,10 @@
 // An animation as the game plays it: its frames composed by the one compositor, at the game's timing.
 import { encodeApng, type ApngOptions } from './apng.ts';
-import { composeFrame, type ComposeOptions, type PartImages } from './compose.ts';
+import { composeFrame, type ComposeOptions, type PartImages } from '../render/compose.ts';
 import { encodeGif, type GifOptions } from './gif.ts';
-import type { RgbaImage } from './image.ts';
-import { frameNumbers, frameSeconds } from './layout.ts';
-import type { AdlModel } from './model.ts';
+import type { RgbaImage } from '../render/image.ts';
+import { frameNumbers, frameSeconds } from '../render/layout.ts';
+import type { AdlModel } from '../model/model.ts';
 
 export { apngDelay, encodeApng, type ApngOptions } from './apng.ts';
 export { encodeGif, gifDelays, type GifOptions } from './gif.ts';

@@ -1,11 +1,11 @@
 // Animations and the skeletons they name (ADL-ENGINE.md §3). What an animation's own value says
 // is kept on its entry's core; the references between keys are resolved for each loaded text.
 import { Recorder, type DiagnosticSink } from './diagnostics.ts';
-import { coreOf, shiftOf, type AnimMemo, type EntryCore } from './entry.ts';
-import { firstWithPrefix, readFrames, type FrameScan } from './frame-scan.ts';
+import { coreOf, shiftOf, type AnimMemo, type EntryCore } from '../text/entry.ts';
+import { firstWithPrefix, readFrames, type FrameScan } from './read-frames.ts';
 import type { AdlModel, Animation, Joint, KeyedEntry, Skeleton } from './model.ts';
-import { floatToInt, type Piece } from './pieces.ts';
-import { checkVectorPiece, printable } from './vectors.ts';
+import { floatToInt, type Piece } from '../text/pieces.ts';
+import { checkVectorPiece, printable } from './piece-checks.ts';
 
 const ANIM_NAME = /^ANIM_[A-Z]+$/;
 

@@ -2,11 +2,9 @@
 // siblings the same animation name at the same moments, and each counts its own frames with its
 // own DELAY. Any difference shows on screen; each is a warning on the layer file.
 import { DIAGNOSTIC_CODES, type Diagnostic, type DiagnosticCode } from './diagnostics.ts';
-import type { AdlModel, Animation, Skeleton } from './model.ts';
+import { MIN_DELAY, type AdlModel, type Animation, type Skeleton } from './model.ts';
 import { LAYER_WORD } from './player.ts';
 
-/** A frame is held max(DELAY, 1/16) s in the game. */
-export const MIN_DELAY = 0.0625;
 const held = (delay: number): number => Math.max(delay, MIN_DELAY);
 
 function warn(code: DiagnosticCode, at: { from: number; to: number }, message: string, subject?: string): Diagnostic {

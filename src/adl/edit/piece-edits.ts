@@ -1,8 +1,8 @@
-import type { Diagnostic } from '../diagnostics.ts';
-import type { AdlDocument } from '../model.ts';
-import type { Piece } from '../pieces.ts';
-import type { PropEntry } from '../properties.ts';
-import type { Span } from '../span.ts';
+import type { Diagnostic } from '../model/diagnostics.ts';
+import type { AdlDocument } from '../model/model.ts';
+import type { Piece } from '../text/pieces.ts';
+import type { PropEntry } from '../text/properties.ts';
+import type { Span } from '../text/span.ts';
 import type { TextChange } from './changes.ts';
 import { afterBreak, continuationAt, intText, lineEnd, lineStart, onlyWs, valueCut } from './text.ts';
 

@@ -1,6 +1,6 @@
 import type { Reporter } from './diagnostics.ts';
-import type { Piece } from './pieces.ts';
-import type { Span } from './span.ts';
+import type { Piece } from '../text/pieces.ts';
+import type { Span } from '../text/span.ts';
 
 /**
  * Checks that a piece is `NAME x,y` as the engine demands in BODYPARTS, skeletons and frames,

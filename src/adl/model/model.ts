@@ -1,6 +1,6 @@
 import type { Diagnostic } from './diagnostics.ts';
-import type { Piece } from './pieces.ts';
-import type { PropEntry, PropertiesResult } from './properties.ts';
+import type { Piece } from '../text/pieces.ts';
+import type { PropEntry, PropertiesResult } from '../text/properties.ts';
 
 /** A BODYPARTS piece: an image and the anchor pixel inside it (from its top-left, y down). */
 export interface Part {
@@ -100,6 +100,9 @@ export interface AdlDocument {
   /** The game would refuse to load this text (some diagnostic is an error). */
   refused: boolean;
 }
+
+/** The game holds a frame max(DELAY, 1/16) s: at least this long, whatever DELAY says. */
+export const MIN_DELAY = 0.0625;
 
 /** The name of the joint the game draws the held item at. */
 export const HELD_ITEM = 'HELD_ITEM';

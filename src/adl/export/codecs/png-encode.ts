@@ -1,5 +1,5 @@
 import { zlibSync } from 'fflate';
-import type { RgbaImage } from '../image.ts';
+import type { RgbaImage } from '../../render/image.ts';
 import { PNG_SIGNATURE } from './png.ts';
 
 let crcTable: Uint32Array | null = null;

@@ -1,7 +1,7 @@
 import type { DiagnosticSink } from './diagnostics.ts';
-import { coreOf } from './entry.ts';
+import { coreOf } from '../text/entry.ts';
 import { RESERVED_KEYS, type AdlModel } from './model.ts';
-import { printable } from './vectors.ts';
+import { printable } from './piece-checks.ts';
 
 /** Warnings that need the whole model: things that load but surprise (ADL-ENGINE.md §7). */
 export function crossChecks(model: AdlModel, sink: DiagnosticSink): void {

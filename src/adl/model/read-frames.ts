@@ -1,9 +1,9 @@
 import { Recorder, type DiagnosticSink, type Reporter } from './diagnostics.ts';
-import { coreOf, shiftOf, type EntryCore, type Keyed } from './entry.ts';
+import { coreOf, shiftOf, type EntryCore, type Keyed } from '../text/entry.ts';
 import type { AdlModel, Animation, Frame, FrameMove, KeyedEntry, Skeleton } from './model.ts';
-import { plainVectorName } from './pieces.ts';
-import type { PropEntry } from './properties.ts';
-import { checkVectorPiece, printable } from './vectors.ts';
+import { plainVectorName } from '../text/pieces.ts';
+import type { PropEntry } from '../text/properties.ts';
+import { checkVectorPiece, printable } from './piece-checks.ts';
 
 // Frames as the engine finds them: every key with `_digits` is scanned (ADL-ENGINE.md §3).
 const FRAME_SUFFIX = /_[0-9]+/;

@@ -1,15 +1,15 @@
-import { readAnimations, readUnusedSkeletons } from './animations.ts';
+import { readAnimations, readUnusedSkeletons } from './read-animations.ts';
 import { DiagnosticSink, sortDiagnostics, type Diagnostic } from './diagnostics.ts';
 import { RESERVED_KEYS, type AdlDocument, type AdlModel, type Part } from './model.ts';
-import { keyedOf, type Entry } from './entry.ts';
-import { movedOnly, reparseEdit, reparseProperties, type TextSource } from './incremental.ts';
-import { floatToInt } from './pieces.ts';
-import { parseProperties, type PropEntry, type PropertiesResult } from './properties.ts';
-import type { Span } from './span.ts';
-import { checkVectorPiece, printable } from './vectors.ts';
-import { crossChecks } from './crosschecks.ts';
-import { EditedDocument, valueEdit } from './frame-edit.ts';
-import { scanFrameKeys } from './frame-scan.ts';
+import { keyedOf, type Entry } from '../text/entry.ts';
+import { movedOnly, reparseEdit, reparseProperties, type TextSource } from '../text/reparse.ts';
+import { floatToInt } from '../text/pieces.ts';
+import { parseProperties, type PropEntry, type PropertiesResult } from '../text/properties.ts';
+import type { Span } from '../text/span.ts';
+import { checkVectorPiece, printable } from './piece-checks.ts';
+import { crossChecks } from './cross-checks.ts';
+import { EditedDocument, valueEdit } from './value-update.ts';
+import { scanFrameKeys } from './read-frames.ts';
 
 /**
  * Reads an ADL text as the game's loader (ADProperties) does, building as much of the model as

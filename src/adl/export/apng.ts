@@ -2,7 +2,7 @@
 import { zlibSync } from 'fflate';
 import { PNG_SIGNATURE } from './codecs/png.ts';
 import { pngChunk as chunk } from './codecs/png-encode.ts';
-import type { RgbaImage } from './image.ts';
+import type { RgbaImage } from '../render/image.ts';
 
 export interface ApngOptions {
   /** true (default): repeat forever; false: play once; a number: the total number of plays, 0 for forever. */

@@ -1,6 +1,6 @@
 // TGA reading mirrors stb_image's stbi__tga_test / stbi__tga_load (what the game uses), so the
 // editor shows a body part exactly as the engine will; writing matches the engine's sheet exporter.
-import type { RgbaImage } from '../image.ts';
+import type { RgbaImage } from '../../render/image.ts';
 import { checkImageSize, fail, truncatedPixels } from './errors.ts';
 
 const HEADER_SIZE = 18;

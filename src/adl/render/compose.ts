@@ -1,6 +1,6 @@
 import { blankImage, type RgbaImage } from './image.ts';
 import { layoutFrame, type LayoutOptions, type View } from './layout.ts';
-import type { AdlModel } from './model.ts';
+import type { AdlModel } from '../model/model.ts';
 
 /** Decoded part images, keyed by BODYPARTS name as written. */
 export type PartImages = ReadonlyMap<string, RgbaImage>;
