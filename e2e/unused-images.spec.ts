@@ -2,7 +2,7 @@
 // images" in the Parts panel with the reason, matched again when SPRITESHEET, EXTENSION or a part's
 // name changes (typing, Rename joint, undo), autosaved, and can be used for a part or added as one.
 import type { Page } from '@playwright/test';
-import { encodeTga } from '../src/adl/codecs/index.ts';
+import { encodeTga } from '../src/adl/index.ts';
 import { dropFiles, files, kitText, partRow, partsPanel } from './support/files.ts';
 import { cursorAtEndOf, hook, openStudio, pause, screenshot, stage, stagePixels } from './support/studio.ts';
 import { expect, test } from './support/test.ts';

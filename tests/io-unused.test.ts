@@ -1,6 +1,6 @@
 // Unused images (issue 17.2): why an image is unused, and matching them again as the text changes.
 import { describe, expect, it } from 'vitest';
-import type { RgbaImage } from '../src/adl/image.ts';
+import type { RgbaImage } from '../src/adl/index.ts';
 import { loadAdl } from '../src/adl/index.ts';
 import { emptyImageSet, type PartImageSet } from '../src/io/importer.ts';
 import {

@@ -1,8 +1,8 @@
 // The stage panel: turns the model and UI state into a scene for the PixiJS renderer, and turns
 // pointer, wheel and Space input into camera moves and the cursor position; presses, drags and
 // keys on the focused stage go, in frame space, to the interaction it is given (selection, drags).
-import type { RgbaImage } from '../adl/image.ts';
-import type { FrameLayout } from '../adl/layout.ts';
+import type { RgbaImage } from '../adl/index.ts';
+import type { FrameLayout } from '../adl/index.ts';
 import type { Studio } from '../editor/state.ts';
 import { deviceBox, devicePixelStart, fitCamera, panBy, viewTransform, zoomAt, type Viewport } from '../stage/camera.ts';
 import { cssPoint, cssToDevice, devicePoint, deviceToFrame, type DevicePoint, type FramePixel, type ViewTransform } from '../stage/coords.ts';

@@ -4,8 +4,8 @@
 // The pool is the artist's part images (by part name) plus the unused ones. A part image whose
 // part is no longer in the text (renamed, or undone) is listed as unused too, but stays under its
 // part's name, so an undo that brings the name back brings the image back with it.
-import type { RgbaImage } from '../adl/image.ts';
-import type { AdlModel } from '../adl/model.ts';
+import type { RgbaImage } from '../adl/index.ts';
+import type { AdlModel } from '../adl/index.ts';
 import type { PartImageSet } from './importer.ts';
 import { baseName, expectedImage, matchImages, splitExtension } from './match.ts';
 import type { SessionImage, SessionUnused } from './session.ts';

@@ -3,9 +3,9 @@
 // assembled in a dialog before anything is written. "Create character" writes the whole text as
 // one undo step and holds the images as the parts. File names only ever reach textContent.
 import { isolateHistory } from '@codemirror/commands';
-import type { RgbaImage } from '../../adl/image.ts';
-import { loadAdl } from '../../adl/load.ts';
-import { proposeCharacter, type Proposal } from '../../adl/propose.ts';
+import type { RgbaImage } from '../../adl/index.ts';
+import { loadAdl } from '../../adl/index.ts';
+import { proposeCharacter, type Proposal } from '../../adl/index.ts';
 import { baseName, IMAGE_EXTENSIONS, splitExtension } from '../../io/files.ts';
 import { emptyImageSet, readImageSource, sourceOf, type PartImageSet, type SourceFile } from '../../io/importer.ts';
 import { NEW_TEMPLATE } from '../../io/templates.ts';

@@ -2,8 +2,8 @@
 // EXTENSION or a part's name (typing, Rename joint, undo), and the list's actions: "Use for
 // part …", "Add as a new part" (one undo step) and Remove.
 import { isolateHistory } from '@codemirror/commands';
-import { addPart } from '../../adl/edit/index.ts';
-import type { AdlModel } from '../../adl/model.ts';
+import { addPart } from '../../adl/index.ts';
+import type { AdlModel } from '../../adl/index.ts';
 import { expectedImage } from '../../io/match.ts';
 import {
   assignUnused, defaultAnchor, matchKey, newPartName, rematch, removeUnused, renameNote, unusedItems, type ImagePool, type UnusedItem,
