@@ -1,9 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { composeFrame } from '../src/adl/index.ts';
 import type { RgbaImage } from '../src/adl/index.ts';
-import { layoutFrame } from '../src/adl/index.ts';
 import { loadAdl } from '../src/adl/index.ts';
-import { composePreview, headgearPlacement, isEmptyPreview, slotsInModel } from '../src/io/preview.ts';
+import { composePreview, isEmptyPreview, slotsInModel } from '../src/io/preview.ts';
 
 function solid(width: number, height: number, rgba: number[]): RgbaImage {
   const data = new Uint8Array(width * height * 4);
@@ -66,8 +65,6 @@ describe('composePreview', () => {
     expect(px(frame, col, row - 2)).toEqual(BLUE);
     expect(px(frame, col + 3, row)).toEqual(BLUE);
     expect(px(frame, col - 1, row)).toEqual([0, 0, 0, 0]);
-    const j = layoutFrame(withPart, view)!.joints.find((x) => x.joint === 'HEADGEAR')!;
-    expect(headgearPlacement(j, hat)).toEqual({ left: j.left, top: j.top });
   });
 
   it('draws in paint order: a joint listed earlier covers the equipment', () => {

@@ -1,13 +1,12 @@
 // What the stage draws beyond the document: equipment previews (HELD_ITEM, HEADGEAR) and the
-// glow/emissive sibling layers. Built from the core's own layout and blending, never exported.
-import { blendOnto, composeFrame, type PartImages } from '../adl/index.ts';
-import { blankImage, type RgbaImage } from '../adl/index.ts';
-import { layoutFrame, type View } from '../adl/index.ts';
-import { HELD_ITEM, type AdlModel } from '../adl/index.ts';
+// glow/emissive sibling layers. Composed by the core's composeFrame (one compositing path), never exported.
+import { blendOnto, composeFrame, HELD_ITEM, type AdlModel, type Part, type PartImages, type Piece, type RgbaImage, type View } from '../adl/index.ts';
 import type { LayerKind } from './files.ts';
 
 /** The joint the game draws a worn hat or helmet at. */
 export const HEADGEAR = 'HEADGEAR';
+/** The stand-in part's piece: it is written nowhere. */
+const NO_PIECE = { text: HEADGEAR } as unknown as Piece;
 
 /** The equipment slots the preview offers, in the order the panel shows them. */
 export const EQUIPMENT_SLOTS = [HELD_ITEM, HEADGEAR] as const;
@@ -35,42 +34,27 @@ export function isEmptyPreview(extras: PreviewExtras | null | undefined): boolea
 }
 
 /**
- * Where HEADGEAR's image goes for a joint at frame pixel (col, row): like a part when BODYPARTS
- * names HEADGEAR (its anchor on the joint), else with the image's centre pixel on the joint.
+ * The model the preview composes with a hat worn: the hat is HEADGEAR's part image, placed by the
+ * HEADGEAR part's anchor, or where BODYPARTS has no HEADGEAR, by an anchor at the image's centre
+ * pixel (so the hat's centre sits on the joint). Display only: the document's model is unchanged.
  */
-export function headgearPlacement(
-  joint: { col: number; row: number; part: { anchorX: number; anchorY: number } | null },
-  image: { width: number; height: number },
-): { left: number; top: number } {
-  if (joint.part) return { left: joint.col - joint.part.anchorX, top: joint.row - joint.part.anchorY };
-  return { left: joint.col - Math.floor(image.width / 2), top: joint.row - Math.floor(image.height / 2) };
+function wearing(model: AdlModel, hat: RgbaImage): AdlModel {
+  if (model.partByName.has(HEADGEAR)) return model;
+  const part: Part = { name: HEADGEAR, anchorX: Math.floor(hat.width / 2), anchorY: Math.floor(hat.height / 2), file: '', piece: NO_PIECE };
+  return { ...model, partByName: new Map(model.partByName).set(HEADGEAR, part) };
 }
 
 /**
- * Composes a frame as composeFrame does, with the equipment drawn in paint order at its joints
- * and the sibling layers blended over the result; without extras it is composeFrame itself.
+ * Composes a frame with the core's composeFrame, the held item and the hat drawn in paint order at
+ * their joints, and the sibling layers blended over the result; without extras it is composeFrame itself.
  */
 export function composePreview(model: AdlModel, view: View, images: PartImages, extras: PreviewExtras | null | undefined): RgbaImage | null {
   if (isEmptyPreview(extras)) return composeFrame(model, view, images);
-  const item = extras!.heldItem ?? null;
   const hat = extras!.headgear ?? null;
-  const layout = layoutFrame(model, view, { heldItem: item ? { width: item.width, height: item.height } : null });
-  if (!layout) return null;
-  const frame = blankImage(layout.frameWidth, layout.frameHeight);
-  for (const j of layout.joints) {
-    if (j.heldItem && item) {
-      blendOnto(frame, item, j.left, j.top);
-      continue;
-    }
-    if (j.joint === HEADGEAR && hat) {
-      const at = headgearPlacement(j, hat);
-      blendOnto(frame, hat, at.left, at.top);
-      continue;
-    }
-    if (!j.part) continue;
-    const image = images.get(j.part.name);
-    if (image) blendOnto(frame, image, j.left, j.top);
-  }
+  const frame = hat
+    ? composeFrame(wearing(model, hat), view, new Map(images).set(HEADGEAR, hat), { heldItem: extras!.heldItem ?? null })
+    : composeFrame(model, view, images, { heldItem: extras!.heldItem ?? null });
+  if (!frame) return null;
   for (const layer of extras!.layers ?? []) {
     const own = layerView(model, view, layer.model);
     const over = own && composeFrame(layer.model, own, layer.images);
