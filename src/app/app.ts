@@ -108,7 +108,7 @@ export async function startApp(parent: HTMLElement): Promise<void> {
   hub.refresh();
   editing.update();
   // Tests and benchmarks read the app through this probe; a production build leaves it out.
-  if (import.meta.env.MODE === 'e2e' || import.meta.env.DEV) installTestProbe({ editor, ui, stage, commands });
+  if (import.meta.env.MODE === 'e2e') installTestProbe({ editor, ui, stage, commands });
   mountWrapToggle(shell.source.querySelector('.pane-head')!, editor);
   files.start(library, shell.fileName.textContent ?? 'untitled.properties');
 }

@@ -119,7 +119,7 @@ export function mountFiles(host: FilesHost): Files {
   });
 
   // For the browser tests only (built with --mode e2e); a production build leaves it out.
-  if (import.meta.env.MODE === 'e2e' || import.meta.env.DEV) installFilesProbe(ctx, session);
+  if (import.meta.env.MODE === 'e2e') installFilesProbe(ctx, session);
 
   return {
     prepare: () => session.prepare(),
