@@ -18,7 +18,7 @@ const noInsertAdjacentHtml = {
 
 /** Core modules that tests import directly, for names src/adl/index.ts does not export. */
 const TESTED_INTERNALS = [
-  'text/entry.ts', 'text/reparse.ts', 'model/value-update.ts', 'model/overlay-map.ts', 'model/piece-checks.ts',
+  'text/reparse.ts', 'model/value-update.ts', 'model/overlay-map.ts', 'model/piece-checks.ts',
   'render/javaorder.ts', 'edit/fix-names.ts',
 ];
 

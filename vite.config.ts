@@ -52,6 +52,8 @@ export default defineConfig({
   preview: { headers: HEADERS },
   test: {
     include: ['tests/**/*.test.ts'],
+    // fast-check's seed and run counts fixed, whatever the machine's speed.
+    setupFiles: ['tests/support/fixed-seed.ts'],
     environment: 'node',
     // Generous: the suite shares two cores with browser tests in CI.
     testTimeout: 60000,

@@ -150,7 +150,7 @@ const GAME: Row[] = [
 
 const ROWS = [...ERRORS, ...WARNINGS, ...GAME];
 
-function diagnose(row: Row): Diagnostic[] {
+function diagnose(row: Row): readonly Diagnostic[] {
   return row.run ? row.run(row.text) : loadAdl(row.text).diagnostics;
 }
 

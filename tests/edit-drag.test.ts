@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { layoutFrame, loadAdl, type AdlDocument } from '../src/adl/index.ts';
 import {
-  anchorForImageMove, applyChanges, dragEdit, moveJointInView, moveSkeleton, nudgeStep, setFrameMove,
+  anchorForImageMove, applyChanges, dragEdit, moveSkeleton, nudgeStep, setFrameMove,
   setJointPosition, setPartAnchor, type EditResult,
 } from '../src/adl/index.ts';
 
@@ -213,7 +213,7 @@ describe('anchors', () => {
   });
 });
 
-describe('dragEdit and moveJointInView', () => {
+describe('dragEdit', () => {
   const text = sprite(['ANIM_RUN_1=HEAD 1,1;ALL 0,1']);
   const frame = { kind: 'animation', animation: 'ANIM_RUN', frame: 1 } as const;
   const rest = { kind: 'skeleton', skeleton: 'SKELETON_STAND' } as const;
@@ -222,14 +222,14 @@ describe('dragEdit and moveJointInView', () => {
     const snapshot = loadAdl(text);
     // Every step is computed from the same snapshot with the pointer's total delta.
     for (const [dx, dy, want] of [[1, 0, 'HEAD 2,1'], [3, -2, 'HEAD 4,-1'], [-1, -1, '']] as const) {
-      const r = moveJointInView(snapshot, frame, 'HEAD', dx, dy);
+      const r = dragEdit(snapshot, frame, { kind: 'joint', joint: 'HEAD' }, dx, dy);
       expect(r.ok && applyChanges(text, r.changes)).toBe(want ? swap(text, 'HEAD 1,1', want) : swap(text, 'HEAD 1,1;', ''));
     }
   });
 
   it('moves the ALL piece with Shift, the skeleton in a rest pose, every joint with Shift there', () => {
     expect(edit(text, (d) => dragEdit(d, frame, { kind: 'all' }, 1, 1))).toBe(swap(text, 'ALL 0,1', 'ALL 1,2'));
-    expect(edit(text, (d) => moveJointInView(d, rest, 'head', 0, -2))).toBe(swap(text, 'HEAD 0,12', 'HEAD 0,10'));
+    expect(edit(text, (d) => dragEdit(d, rest, { kind: 'joint', joint: 'head' }, 0, -2))).toBe(swap(text, 'HEAD 0,12', 'HEAD 0,10'));
     expect(edit(text, (d) => dragEdit(d, rest, { kind: 'all' }, 0, 1))).toBe(
       swap(text, 'HEAD 0,12;TORSO 0,6;LEG 1,2', 'HEAD 0,13;TORSO 0,7;LEG 1,3'));
   });
@@ -238,7 +238,7 @@ describe('dragEdit and moveJointInView', () => {
     const step = nudgeStep(true);
     expect(step).toBe(10);
     expect(nudgeStep(false)).toBe(1);
-    expect(edit(text, (d) => moveJointInView(d, frame, 'TORSO', 0, -step))).toBe(swap(text, 'ALL 0,1', 'ALL 0,1;TORSO 0,-10'));
+    expect(edit(text, (d) => dragEdit(d, frame, { kind: 'joint', joint: 'TORSO' }, 0, -step))).toBe(swap(text, 'ALL 0,1', 'ALL 0,1;TORSO 0,-10'));
   });
 });
 
@@ -268,7 +268,7 @@ describe('on the game\'s own formatting (fofu excerpt)', () => {
   it('drags a part\'s anchor in BODYPARTS and a joint in the skeleton', () => {
     const rest = { kind: 'skeleton', skeleton: 'SKELETON_STAND' } as const;
     expect(edit(fofu, (d) => dragEdit(d, rest, { kind: 'anchor', part: 'ARM_REST_LEFT' }, 1, 1))).toBe(swap(fofu, 'ARM_REST_LEFT 4,2', 'ARM_REST_LEFT 3,3'));
-    expect(edit(fofu, (d) => moveJointInView(d, rest, 'ARM_REST_LEFT', -1, 1))).toBe(swap(fofu, 'ARM_REST_LEFT 5,24', 'ARM_REST_LEFT 4,25'));
+    expect(edit(fofu, (d) => dragEdit(d, rest, { kind: 'joint', joint: 'ARM_REST_LEFT' }, -1, 1))).toBe(swap(fofu, 'ARM_REST_LEFT 5,24', 'ARM_REST_LEFT 4,25'));
   });
 });
 

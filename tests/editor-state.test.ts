@@ -218,7 +218,9 @@ describe('joint hover', () => {
 describe('docText', () => {
   it('gives each document its text: again, for an equal one rebuilt by a transaction, for a changed one, and back', async () => {
     const { Text } = await import('@codemirror/state');
-    const { docText } = await import('../src/editor/state.ts');
+    const { EditorReadings } = await import('../src/editor/state.ts');
+    const readings = new EditorReadings();
+    const docText = readings.docText.bind(readings);
     const a = Text.of(['A=1', 'B=2']);
     const s = docText(a);
     expect(s).toBe('A=1\nB=2');
@@ -233,7 +235,9 @@ describe('docText', () => {
 
   it('builds a changed text from the old text and the changes, as a join would', async () => {
     const { EditorState } = await import('@codemirror/state');
-    const { docText } = await import('../src/editor/state.ts');
+    const { EditorReadings } = await import('../src/editor/state.ts');
+    const readings = new EditorReadings();
+    const docText = readings.docText.bind(readings);
     const fc = (await import('fast-check')).default;
     const piece = fc.stringMatching(/^[A-Z_=;,0-9 \n×é]{0,12}$/);
     fc.assert(fc.property(fc.array(piece, { minLength: 1, maxLength: 6 }), fc.array(fc.tuple(fc.nat(), fc.nat(), piece), { minLength: 1, maxLength: 4 }), (lines, edits) => {
@@ -272,10 +276,10 @@ describe('docText', () => {
         if (s[0] === 'read') {
           // Asked for only now and then: the texts of the steps since are built from an older one.
           expect(state.field(adlField).text).toBe(text);
-          expect(docText(state.doc)).toBe(text);
+          expect(docText(state)).toBe(text);
           continue;
         }
-        const builtBefore = textsBuilt();
+        const builtBefore = textsBuilt(state);
         // A drag step: one digit of the frame's value, written over (the same length).
         const digitAt = text.indexOf('ANIM_RUN_2=') + 'ANIM_RUN_2=ALL 0,'.length;
         const same = s[0] === 'digit' && digitAt === spot && /[0-9]/.test(text[digitAt]!);
@@ -285,17 +289,33 @@ describe('docText', () => {
         state = state.update({ changes: change }).state;
         const now = state.doc.toString();
         // Before any other edit the step is a drag's: read from its line alone.
-        if (same && pristine) expect(textsBuilt()).toBe(builtBefore);
+        if (same && pristine) expect(textsBuilt(state)).toBe(builtBefore);
         if (!same) pristine = false;
         expect(state.field(adlField).diagnostics).toEqual(loadAdl(now).diagnostics);
       }
     }), { numRuns: 300 });
   });
 
+  it('keeps its memos per editor: one editor\'s texts and studio versions are not another\'s', async () => {
+    const { docText, textsBuilt, readingsOf } = await import('../src/editor/state.ts');
+    const a = stateOf('A=1\nB=2'), b = stateOf('A=1\nB=2');
+    expect(readingsOf(a)).not.toBe(readingsOf(b));
+    const builtB = textsBuilt(b);
+    const a2 = a.update({ changes: { from: 0, insert: '#\n' } }).state;
+    expect(docText(a2)).toBe('#\nA=1\nB=2');
+    expect(textsBuilt(a2)).toBeGreaterThan(0);
+    expect(textsBuilt(b)).toBe(builtB);
+    expect(readingsOf(a2)).toBe(readingsOf(a));
+    expect(a2.field(studioField).version).toBeGreaterThan(a.field(studioField).version);
+    expect(b.field(studioField).version).toBe(a.field(studioField).version);
+  });
+
   it('keeps a long text exactly (lone surrogates included) and stores a two-byte ASCII paste one byte per character', async () => {
     const { EditorState } = await import('@codemirror/state');
     const { serialize } = await import('node:v8');
-    const { docText } = await import('../src/editor/state.ts');
+    const { EditorReadings } = await import('../src/editor/state.ts');
+    const readings = new EditorReadings();
+    const docText = readings.docText.bind(readings);
     // v8.serialize tags a one-byte string '"' and a two-byte one 'c'.
     const width = (s: string) => (String.fromCharCode(serialize(s)[2]!) === '"' ? 1 : 2);
     const ascii = 'ANIM_RUN_1=HEAD 1,-1;ALL 0,1\n'.repeat(400);

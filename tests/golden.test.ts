@@ -39,7 +39,7 @@ function px(image: RgbaImage, x: number, y: number): Px {
 }
 
 /** §4 steps 1–4 for one frame (or a rest pose when frame is null). */
-function naiveFrame(model: AdlModel, skeletonName: string, moves: { joint: string; dx: number; dy: number }[], images: Map<string, RgbaImage>): Picture {
+function naiveFrame(model: AdlModel, skeletonName: string, moves: readonly { joint: string; dx: number; dy: number }[], images: Map<string, RgbaImage>): Picture {
   const w = model.frameWidth, h = model.frameHeight, originX = model.originX!;
   // 1. The skeleton's joints, reversed.
   const joints = model.skeletons.get(skeletonName)!.joints.map((j) => ({ name: j.name, x: j.x, y: j.y })).reverse();

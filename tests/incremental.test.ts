@@ -6,15 +6,13 @@ import {
   editAdl, inspectModel, inspectProperties, layoutFrame, listViews, loadAdl,
   type AdlDocument, type Piece, type PropEntry, type Span, type TextMap,
 } from '../src/adl/index.ts';
-import { Entry } from '../src/adl/text/entry.ts';
 import { commonPrefix, commonSuffix } from '../src/adl/text/reparse.ts';
 import { EditedDocument } from '../src/adl/model/value-update.ts';
 import { VALID, character, characterNames } from './support/adl.ts';
 import { bigAdl, genModel, renderAdl } from './support/gen.ts';
 
-const RUNS = 300;
-/** Each property stops after this long (fast-check then reports the runs it made). */
-const TIME = 9000;
+// A fixed number of runs (with the suite's fixed seed, tests/support/fixed-seed.ts), the same on any machine.
+const RUNS = 100;
 
 const sp = (s: Span | null) => (s ? [s.from, s.to] : null);
 
@@ -170,7 +168,7 @@ const valid = fc.tuple(genModel, fc.integer()).map(([m, seed]) => renderAdl(m, s
 const damaged = fc.tuple(valid, fc.array(edit, { maxLength: 4 })).map(([t, es]) => es.reduce(apply, t));
 const edits = fc.array(edit, { minLength: 1, maxLength: 4 });
 const peeks = fc.array(fc.boolean(), { minLength: 5, maxLength: 5 });
-const options = { numRuns: RUNS, interruptAfterTimeLimit: TIME };
+const options = { numRuns: RUNS };
 
 describe('loadAdl(text, previous) is loadAdl(text)', () => {
   it('on valid generated files under random edits', () => {
@@ -197,7 +195,7 @@ describe('loadAdl(text, previous) is loadAdl(text)', () => {
       expect(snapshot(loadAdl(b, doc))).toEqual(snapshot(loadAdl(b)));
       expect(snapshot(loadAdl('', doc))).toEqual(snapshot(loadAdl('')));
       expect(snapshot(loadAdl(a, loadAdl('')))).toEqual(snapshot(loadAdl(a)));
-    }), { numRuns: 100, interruptAfterTimeLimit: TIME });
+    }), { numRuns: 60 });
   });
 });
 
@@ -342,7 +340,7 @@ describe('incremental reading', () => {
         while (s < max && x[x.length - 1 - s] === y[y.length - 1 - s]) s++;
         expect([commonPrefix(x, y), commonSuffix(x, y, max)]).toEqual([p, s]);
       }
-    }), { numRuns: 200, interruptAfterTimeLimit: TIME });
+    }), { numRuns: 200 });
   });
 
   it('reads again only the lines around a one-character edit', () => {
@@ -351,7 +349,7 @@ describe('incremental reading', () => {
     const middle = text.indexOf('ANIM_T_5=');
     const edited = text.slice(0, middle + 14) + '1' + text.slice(middle + 14);
     const next = loadAdl(edited, doc);
-    const before = doc.props.entries as Entry[], after = next.props.entries as Entry[];
+    const before = doc.props.entries, after = next.props.entries;
     const fresh = after.filter((e, i) => e.core !== before[i]!.core);
     expect(fresh.map((e) => e.key)).toEqual(['ANIM_T_5']);
     // Lines before the edit are the same objects; lines after it share their core, moved by one.

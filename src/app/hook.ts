@@ -46,8 +46,8 @@ const copy = (img: { width: number; height: number; data: Uint8Array }) => ({ wi
 export function installHook(app: { editor: EditorView; ui: Ui; stage: StageView; commands: Commands }): void {
   const { editor, ui, stage, commands } = app;
   window.__adlStudio = Object.freeze({
-    text: () => docText(editor.state.doc),
-    textsBuilt,
+    text: () => docText(editor.state),
+    textsBuilt: () => textsBuilt(editor.state),
     ui: () => ({ ...ui.get() }),
     frame: () => (stage.drawn ? copy(stage.drawn.frame) : null),
     display: () => (stage.drawn ? copy(stage.drawn.display) : null),

@@ -41,7 +41,7 @@ export function firstEntryFrom(doc: AdlDocument, pos: number): number {
 }
 
 /** The entry's pieces: the model's when it is the winning entry for its key, else split afresh. */
-export function piecesOf(doc: AdlDocument, entry: PropEntry): Piece[] {
+export function piecesOf(doc: AdlDocument, entry: PropEntry): readonly Piece[] {
   const keyed = doc.model.table.get(entry.key.toUpperCase());
   return keyed && keyed.entry === entry ? keyed.pieces : splitPieces(entry);
 }
@@ -66,7 +66,7 @@ export function frameAnimation(key: string): string | null {
 }
 
 /** The piece whose source range contains pos (its end included). */
-export function pieceAt(pieces: Piece[], pos: number): Piece | null {
+export function pieceAt(pieces: readonly Piece[], pos: number): Piece | null {
   for (const p of pieces) {
     if (pos >= p.span.from && pos <= p.span.to) return p;
   }

@@ -84,7 +84,7 @@ export class TextDrag {
 
   constructor(private readonly view: EditorHost) {
     this.doc = view.state.doc;
-    this.snapshot = docText(this.doc);
+    this.snapshot = docText(view.state);
   }
 
   /** Someone else changed the text since the last step: the drag stops writing. */

@@ -6,7 +6,7 @@ import { EditorState, StateEffect, StateField, type ChangeSet, type Extension } 
 import type { AdlDocument, Diagnostic } from '../adl/index.ts';
 import { quickFixes, type ImageSizes, type QuickFix } from '../adl/index.ts';
 import type { EditorView } from '@codemirror/view';
-import { adlOf, assetsField, deriveStudio, setAssets, studioOf, type AssetSet } from './state.ts';
+import { assetsField, readingsOf, setAssets, studioOf, type AssetSet } from './state.ts';
 
 const FIXABLE = new Set<string>([
   'frame-missing', 'reserved-key-case', 'missing-reserved-key', 'empty-piece', 'space-after-semicolon',
@@ -148,8 +148,9 @@ const diagnosticsInTransaction = EditorState.transactionExtender.of((tr) => {
   if (!tr.docChanged && !assetsChanged) return null;
   let assets = tr.startState.field(assetsField);
   for (const e of tr.effects) if (e.is(setAssets)) assets = e.value;
-  const doc = adlOf(tr.newDoc, tr);
-  const studio = deriveStudio(doc, assets);
+  const readings = readingsOf(tr.startState);
+  const doc = readings.adlOf(tr.newDoc, tr);
+  const studio = readings.studio(doc, assets);
   const before = tr.startState.field(shownField, false);
   const marked = studio.diagnostics.length > MARK_LIMIT ? studio.diagnostics.slice(0, MARK_LIMIT) : studio.diagnostics;
   if (!assetsChanged && before && sameMarks(before, marked, tr.changes)) return null;

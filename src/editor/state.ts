@@ -57,60 +57,126 @@ export const assetsField = StateField.define<AssetSet>({
   },
 });
 
-const texts = new WeakMap<Text, string>();
-let last: { doc: Text; text: string } | null = null;
-let built = 0;
-
-/** How many times a document's whole text was built (tests check that drag steps build none). */
-export const textsBuilt = (): number => built;
-
 /** What a transaction changed, for building its new text from the old one. */
 export interface DocUpdate {
   startState: { doc: Text };
   changes: ChangeSet;
 }
 
-/**
- * For documents whose text was not built (drag steps), the last built text before them and the
- * changes since: their text is that one with the changes spliced in, should it be asked for.
- */
-const unbuilt = new WeakMap<Text, { text: string; changes: ChangeSet }>();
-
-/** Notes how `update`'s new document's text can be built from an older one, if it is ever asked for. */
-function track(doc: Text, update: DocUpdate): void {
-  const text = texts.get(update.startState.doc);
-  if (text !== undefined) unbuilt.set(doc, { text, changes: update.changes });
-  else {
-    const older = unbuilt.get(update.startState.doc);
-    if (older) unbuilt.set(doc, { text: older.text, changes: older.changes.compose(update.changes) });
-  }
+/** The document's lines as the core reads an edit: slices, the whole text only when asked. */
+function sourceOf(doc: Text): TextSource {
+  return { length: doc.length, slice: (from, to) => doc.sliceString(from, to) };
 }
 
 /**
- * The document as one string, built once per document version when asked for (a keystroke's
- * full reading, autosave, the unsaved mark after opening). Given the transaction, or after drag
- * steps, an older text with the changes spliced in (a copy, where joining 5,000 lines walks them
- * all and makes the text narrow again).
+ * One editor's memos of its document versions: their texts, the core's readings and the derived
+ * studio, each made once per version (the state carries it: readingsField). The last text and
+ * reading are kept because the lint extender rebuilds each transaction with an equal document.
  */
-export function docText(doc: Text, from?: DocUpdate): string {
-  let s = texts.get(doc);
-  if (s === undefined) {
-    const before = from && texts.get(from.startState.doc);
-    const older = unbuilt.get(doc);
-    // The lint extender rebuilds the transaction, and with it an equal document: comparing shared
-    // lines is cheap, and gives the same string.
-    if (last && last.doc.length === doc.length && last.doc.eq(doc)) s = last.text;
+export class EditorReadings {
+  private readonly texts = new WeakMap<Text, string>();
+  private last: { doc: Text; text: string } | null = null;
+  /** For documents whose text was not built (drag steps), the last built text before them and the changes since. */
+  private readonly unbuilt = new WeakMap<Text, { text: string; changes: ChangeSet }>();
+  private readonly readings = new WeakMap<Text, AdlDocument>();
+  private lastReading: { doc: Text; adl: AdlDocument } | null = null;
+  private lastStudio: Studio | null = null;
+  private versions = 0;
+  private readonly siblings = new WeakMap<SiblingSource, { main: AdlModel; problems: SiblingProblems }>();
+  /** How many times a document's whole text was built (drag steps build none). */
+  textsBuilt = 0;
+
+  /** Notes how `update`'s new document's text can be built from an older one, if it is ever asked for. */
+  private track(doc: Text, update: DocUpdate): void {
+    const text = this.texts.get(update.startState.doc);
+    if (text !== undefined) this.unbuilt.set(doc, { text, changes: update.changes });
     else {
-      built++;
-      if (before !== undefined && from!.changes.length === before.length) s = spliced(before, from!.changes);
-      else if (older) s = spliced(older.text, older.changes);
-      else s = narrow(doc.toJSON().join('\n'));
+      const older = this.unbuilt.get(update.startState.doc);
+      if (older) this.unbuilt.set(doc, { text: older.text, changes: older.changes.compose(update.changes) });
     }
-    texts.set(doc, s);
   }
-  last = { doc, text: s };
-  return s;
+
+  /**
+   * The document as one string, built once per document version when asked for (a keystroke's
+   * full reading, autosave, the unsaved mark after opening). Given the transaction, or after drag
+   * steps, an older text with the changes spliced in (cheaper than joining the lines).
+   */
+  docText(doc: Text, from?: DocUpdate): string {
+    let s = this.texts.get(doc);
+    if (s === undefined) {
+      const before = from && this.texts.get(from.startState.doc);
+      const older = this.unbuilt.get(doc);
+      // An equal document rebuilt by a transaction: comparing shared lines is cheap, and gives the same string.
+      if (this.last && this.last.doc.length === doc.length && this.last.doc.eq(doc)) s = this.last.text;
+      else {
+        this.textsBuilt++;
+        if (before !== undefined && from!.changes.length === before.length) s = spliced(before, from!.changes);
+        else if (older) s = spliced(older.text, older.changes);
+        else s = narrow(doc.toJSON().join('\n'));
+      }
+      this.texts.set(doc, s);
+    }
+    this.last = { doc, text: s };
+    return s;
+  }
+
+  /**
+   * The core's reading of a document version. Given the transaction, an edit of the reading
+   * before it: one change (a drag step, a keystroke) is read from the lines it touched, without
+   * joining the document's lines (which made most of what a drag step allocated).
+   */
+  adlOf(doc: Text, from?: DocUpdate): AdlDocument {
+    let adl = this.readings.get(doc);
+    if (adl) return adl;
+    const last = this.lastReading;
+    if (last && last.doc.length === doc.length && last.doc.eq(doc)) {
+      adl = last.adl;
+      const chain = this.unbuilt.get(last.doc);
+      if (chain) this.unbuilt.set(doc, chain);
+    } else {
+      if (from) this.track(doc, from);
+      const before = from && this.readings.get(from.startState.doc);
+      const change = before ? onlyChange(from!.changes) : null;
+      if (before && change) {
+        // The thunk must not hold the transaction (its start state holds every reading before it).
+        adl = editAdl(before, change.from, change.to, change.inserted, sourceOf(doc), () => this.docText(doc), from!.startState.doc.sliceString(change.from, change.to));
+      } else adl = loadAdl(this.docText(doc, from), before ?? last?.adl);
+    }
+    this.readings.set(doc, adl);
+    this.lastReading = { doc, adl };
+    return adl;
+  }
+
+  /** The studio of a document and images: the same inputs give the same object, a new one the next version. */
+  studio(doc: AdlDocument, assets: AssetSet): Studio {
+    const last = this.lastStudio;
+    if (last && last.doc === doc && last.assets === assets) return last;
+    return (this.lastStudio = deriveStudio(doc, assets, ++this.versions, (s) => this.siblingProblems(s, doc.model, assets.images)));
+  }
+
+  private siblingProblems(s: SiblingSource, main: AdlModel, images: ReadonlyMap<string, RgbaImage>): SiblingProblems {
+    const memo = this.siblings.get(s);
+    if (memo && memo.main === main) return memo.problems;
+    const problems = siblingProblemsOf(s, main, images);
+    this.siblings.set(s, { main, problems });
+    return problems;
+  }
 }
+
+/** Each editor's readings, made with its first state and kept by every later one. */
+export const readingsField = StateField.define<EditorReadings>({
+  create: () => new EditorReadings(),
+  update: (value) => value,
+});
+
+/** The editor's readings (a state made without studioState gets fresh ones, which keep nothing). */
+export const readingsOf = (state: EditorState): EditorReadings => state.field(readingsField, false) ?? new EditorReadings();
+
+/** The current document's text, built once per version. */
+export const docText = (state: EditorState): string => readingsOf(state).docText(state.doc);
+
+/** How many whole texts this editor built (the test probe reports it: drag steps build none). */
+export const textsBuilt = (state: EditorState): number => readingsOf(state).textsBuilt;
 
 /**
  * The same text, one byte per character where it can be. V8 keeps the width a string was made
@@ -134,43 +200,6 @@ function spliced(text: string, changes: ChangeSet): string {
   return parts.join('');
 }
 
-const readings = new WeakMap<Text, AdlDocument>();
-let lastReading: { doc: Text; adl: AdlDocument } | null = null;
-
-/** The document's lines as the core reads an edit: slices, the whole text only when asked. */
-function sourceOf(doc: Text): TextSource {
-  return { length: doc.length, slice: (from, to) => doc.sliceString(from, to) };
-}
-
-/**
- * The core's reading of a document version. Given the transaction, an edit of the reading
- * before it: one change (a drag step, a keystroke) is read from the lines it touched, without
- * joining the document's lines (which made most of what a drag step allocated).
- */
-export function adlOf(doc: Text, from?: DocUpdate): AdlDocument {
-  let adl = readings.get(doc);
-  if (adl) return adl;
-  // The lint extender rebuilds the transaction, and with it an equal document (sharing lines).
-  if (lastReading && lastReading.doc.length === doc.length && lastReading.doc.eq(doc)) {
-    adl = lastReading.adl;
-    const chain = unbuilt.get(lastReading.doc);
-    if (chain) unbuilt.set(doc, chain);
-  } else {
-    if (from) track(doc, from);
-    const before = from && readings.get(from.startState.doc);
-    const change = before ? onlyChange(from!.changes) : null;
-    if (before && change) {
-      // The thunk must not hold the transaction: its start state holds the reading before, whose
-      // thunk holds the one before that, so a drag's every step (and model) would stay alive.
-      // track() has noted how to build this text without them.
-      adl = editAdl(before, change.from, change.to, change.inserted, sourceOf(doc), () => docText(doc), from!.startState.doc.sliceString(change.from, change.to));
-    } else adl = loadAdl(docText(doc, from), before ?? lastReading?.adl);
-  }
-  readings.set(doc, adl);
-  lastReading = { doc, adl };
-  return adl;
-}
-
 /** The transaction's change when it made just one. */
 function onlyChange(changes: ChangeSet): { from: number; to: number; inserted: number } | null {
   let one: { from: number; to: number; inserted: number } | null = null, count = 0;
@@ -183,8 +212,8 @@ function onlyChange(changes: ChangeSet): { from: number; to: number; inserted: n
 
 /** The core's reading of the current text. */
 export const adlField = StateField.define<AdlDocument>({
-  create: (state) => adlOf(state.doc),
-  update: (value, tr) => (tr.docChanged ? adlOf(tr.newDoc, tr) : value),
+  create: (state) => state.field(readingsField).adlOf(state.doc),
+  update: (value, tr) => (tr.docChanged ? tr.startState.field(readingsField).adlOf(tr.newDoc, tr) : value),
 });
 
 /** Everything the editor, stage and panels need, derived from the text and the images. */
@@ -194,7 +223,7 @@ export interface Studio {
   /** Images by BODYPARTS name, as composeFrame wants them. */
   partImages: Map<string, RgbaImage>;
   /** The core's diagnostics plus the ones only the app can know (missing images), sorted. */
-  diagnostics: Diagnostic[];
+  diagnostics: readonly Diagnostic[];
   /** The game would refuse this text. */
   refused: boolean;
   /** Refused, loads but crashes (ADL-ENGINE.md §8), or loads. */
@@ -207,12 +236,8 @@ export interface Studio {
   version: number;
 }
 
-let versions = 0;
-let lastStudio: Studio | null = null;
-
-/** The derived view of a document and images (the same inputs give the same object). */
-export function deriveStudio(doc: AdlDocument, assets: AssetSet): Studio {
-  if (lastStudio && lastStudio.doc === doc && lastStudio.assets === assets) return lastStudio;
+/** The derived view of a document and images; `version` numbers it for its editor. */
+export function deriveStudio(doc: AdlDocument, assets: AssetSet, version = 0, siblingProblems = (s: SiblingSource) => siblingProblemsOf(s, doc.model, assets.images)): Studio {
   const partImages = new Map<string, RgbaImage>();
   const statuses: PartImageStatus[] = [];
   for (const part of doc.model.parts) {
@@ -229,19 +254,15 @@ export function deriveStudio(doc: AdlDocument, assets: AssetSet): Studio {
   const portraitImages = portraitLookup(doc.model, assets.byPart, assets.images);
   extra.push(...gameDiagnostics(doc.model, { fileName: assets.fileName ?? null, images: assets.ready ? portraitImages : null, refused: doc.refused }));
   const diagnostics = extra.length ? mergeSorted(doc.diagnostics, sortDiagnostics(extra)) : doc.diagnostics;
-  const siblingProblems = (assets.siblings ?? []).map((s) => siblingProblemsOf(s, doc.model, assets.images));
-  lastStudio = {
-    doc, assets, partImages, diagnostics, refused: doc.refused, verdict: gameVerdict(doc.refused, diagnostics), portraitImages, siblingProblems, version: ++versions,
+  return {
+    doc, assets, partImages, diagnostics, refused: doc.refused, verdict: gameVerdict(doc.refused, diagnostics), portraitImages,
+    siblingProblems: (assets.siblings ?? []).map(siblingProblems), version,
   };
-  return lastStudio;
 }
 
 const RANK = { error: 0, warning: 1, info: 2 } as const;
 
-/**
- * sortDiagnostics([...a, ...b]) for sorted a and b, in one pass: sorting 100,000 diagnostics
- * again on every keystroke for the few the app adds took longer than the rest of the keystroke.
- */
+/** sortDiagnostics([...a, ...b]) for sorted a and b, in one pass (a keystroke must not sort them all again). */
 export function mergeSorted(a: readonly Diagnostic[], b: readonly Diagnostic[]): Diagnostic[] {
   const out: Diagnostic[] = new Array<Diagnostic>(a.length + b.length);
   let i = 0, j = 0, k = 0;
@@ -261,28 +282,22 @@ export function portraitLookup(model: AdlModel, byPart: ReadonlyMap<string, Rgba
   return (name) => byPart?.get(name) ?? images.get(portraitFile(model, name) ?? '');
 }
 
-const siblingMemo = new WeakMap<SiblingSource, { main: AdlModel; problems: SiblingProblems }>();
-
 /** A sibling's §8 diagnostics (its own ANIM_RUN/ANIM_IDLE, its drift from the document), positioned in its text. */
 function siblingProblemsOf(s: SiblingSource, main: AdlModel, images: ReadonlyMap<string, RgbaImage>): SiblingProblems {
-  const memo = siblingMemo.get(s);
-  if (memo && memo.main === main) return memo.problems;
   const fileName = s.fileName ?? `untitled_${s.kind}.properties`;
   const list = gameDiagnostics(s.model, { fileName: `x_${s.kind}.properties`, main, images: portraitLookup(s.model, s.byPart, images) });
-  const problems = { kind: s.kind, fileName, diagnostics: positionDiagnostics(s.text, sortDiagnostics(list)) };
-  siblingMemo.set(s, { main, problems });
-  return problems;
+  return { kind: s.kind, fileName, diagnostics: positionDiagnostics(s.text, sortDiagnostics(list)) };
 }
 
 export const studioField = StateField.define<Studio>({
-  create: (state) => deriveStudio(state.field(adlField), state.field(assetsField)),
+  create: (state) => state.field(readingsField).studio(state.field(adlField), state.field(assetsField)),
   update(value, tr) {
     const doc = tr.state.field(adlField), assets = tr.state.field(assetsField);
-    return doc === value.doc && assets === value.assets ? value : deriveStudio(doc, assets);
+    return doc === value.doc && assets === value.assets ? value : tr.state.field(readingsField).studio(doc, assets);
   },
 });
 
 /** The fields, in dependency order. */
-export const studioState = [assetsField, adlField, studioField];
+export const studioState = [readingsField, assetsField, adlField, studioField];
 
 export const studioOf = (state: EditorState): Studio => state.field(studioField);

@@ -1,5 +1,5 @@
 // Sorting, checking and naming the files an artist drops or opens. Pure: no DOM.
-import type { View } from '../adl/index.ts';
+import { baseName, type View } from '../adl/index.ts';
 
 /** More files than this in one drop or folder is refused before anything is read. */
 export const MAX_DROP_FILES = 5000;
@@ -28,11 +28,8 @@ export function normalisePath(path: string): string {
   return path.replace(/\\/g, '/').replace(/\/{2,}/g, '/').replace(/^(\.\/)+/, '').replace(/^\//, '');
 }
 
-/** The last path segment. */
-export function baseName(path: string): string {
-  const p = normalisePath(path);
-  return p.slice(p.lastIndexOf('/') + 1);
-}
+/** The last path segment: the core's, which the CLI uses too (here for the app's callers). */
+export { baseName };
 
 /** Everything before the last segment, without the trailing slash ('' for a bare name). */
 export function dirName(path: string): string {

@@ -60,7 +60,7 @@ export function addPart(doc: AdlDocument, part: NewPart): EditResult {
 }
 
 /** appendPiece, but on a line of its own when the entry lists one piece a line. */
-function appendOnOwnLine(text: string, entry: PropEntry, pieces: Piece[], pieceText: string): TextChange {
+function appendOnOwnLine(text: string, entry: PropEntry, pieces: readonly Piece[], pieceText: string): TextChange {
   const n = pieces.length;
   const gap = n >= 2 ? lineGap(text, pieces[n - 2]!, pieces[n - 1]!) : null;
   const c = appendPiece(text, entry, pieces, pieceText);

@@ -24,7 +24,7 @@ function usedJoints(doc: AdlDocument): string[] {
 }
 
 /** True when the file has no BODYPARTS in any spelling (an old-format file). */
-export function lacksBodyparts(doc: AdlDocument): boolean {
+function lacksBodyparts(doc: AdlDocument): boolean {
   return !doc.props.entries.some((e) => {
     const k = e.key.toUpperCase();
     return k === 'BODYPARTS' || k === '\ufeffBODYPARTS';

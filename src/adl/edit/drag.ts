@@ -15,7 +15,7 @@ function findSkeleton(doc: AdlDocument, name: string): Skeleton | string {
 }
 
 /** Pieces of an entry named `joint` (any case) that the loader rejected: their value is unknown. */
-function brokenCopies(pieces: Piece[], healthy: Piece[], joint: string): Piece[] {
+function brokenCopies(pieces: readonly Piece[], healthy: readonly Piece[], joint: string): Piece[] {
   return pieces.filter((p) => p.name.toUpperCase() === joint && !healthy.includes(p));
 }
 
@@ -200,11 +200,6 @@ export function dragEdit(doc: AdlDocument, view: View, target: DragTarget, dx: n
   const joint = target.kind === 'all' ? 'ALL' : target.joint;
   const own = frameOwnMove(found.frame, joint);
   return setFrameMove(doc, view.animation, view.frame, joint, own.dx + dx, own.dy + dy);
-}
-
-/** A joint drag (no modifier) in a view: see dragEdit. */
-export function moveJointInView(doc: AdlDocument, view: View, joint: string, dxTotal: number, dyTotal: number): EditResult {
-  return dragEdit(doc, view, { kind: 'joint', joint }, dxTotal, dyTotal);
 }
 
 /** Pixels an arrow key moves the selection: 1, or 10 with Shift. */

@@ -9,18 +9,18 @@ import { emptySeparator, entryLines, indentOf, lineEnding, lineStart, separatorO
  * Every entry whose key is frame n of the animation, in any case, ignored duplicates included:
  * renumbering only the live one would let an ignored copy take its place.
  */
-export function frameEntries(doc: AdlDocument, anim: string, n: number): PropEntry[] {
+function frameEntries(doc: AdlDocument, anim: string, n: number): PropEntry[] {
   const key = `${anim}_${n}`;
   return doc.props.entries.filter((e) => e.key.toUpperCase() === key);
 }
 
 /** The source span of the number after a key's last `_`. */
-export function keyDigits(entry: PropEntry): Span {
+function keyDigits(entry: PropEntry): Span {
   return entry.keyMap.span(entry.key.lastIndexOf('_') + 1, entry.key.length);
 }
 
 /** Changes giving frames lo..hi of an animation the number m + delta: only the key digits. */
-export function renumberChanges(doc: AdlDocument, anim: string, lo: number, hi: number, delta: number): TextChange[] {
+function renumberChanges(doc: AdlDocument, anim: string, lo: number, hi: number, delta: number): TextChange[] {
   const changes: TextChange[] = [];
   const animation = doc.model.animations.get(anim.toUpperCase());
   const numbers = animation ? frameNumbers(animation).filter((m) => m >= lo && m <= hi) : [];

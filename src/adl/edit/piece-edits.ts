@@ -80,7 +80,7 @@ export function clearValue(text: string, entry: PropEntry): TextChange[] {
  * The changes removing some pieces of an entry with exactly one adjacent `;` each, keeping the
  * continuations around them. Removing every piece empties the value.
  */
-export function removePieces(text: string, entry: PropEntry, pieces: Piece[], remove: Set<number>): TextChange[] {
+export function removePieces(text: string, entry: PropEntry, pieces: readonly Piece[], remove: Set<number>): TextChange[] {
   if (remove.size === 0) return [];
   if (remove.size >= pieces.length) return clearValue(text, entry);
   const map = entry.valueMap;
@@ -118,7 +118,7 @@ export function removePieces(text: string, entry: PropEntry, pieces: Piece[], re
  * The change appending `pieceText` as a new last piece: after the last piece's text, on its
  * physical line and before trailing spaces; into an empty value right after the separator.
  */
-export function appendPiece(text: string, entry: PropEntry, pieces: Piece[], pieceText: string): TextChange {
+export function appendPiece(text: string, entry: PropEntry, pieces: readonly Piece[], pieceText: string): TextChange {
   const lastPiece = pieces[pieces.length - 1]!;
   if (entry.value === '') {
     const at = entry.valueSpan.from;

@@ -15,8 +15,8 @@ export function jointNameProblem(name: string): string | null {
 }
 
 /** Every skeleton entry and every frame entry (frame 0 included) of the live table. */
-function jointEntries(doc: AdlDocument): { entry: PropEntry; pieces: Piece[] }[] {
-  const out: { entry: PropEntry; pieces: Piece[] }[] = [];
+function jointEntries(doc: AdlDocument): { entry: PropEntry; pieces: readonly Piece[] }[] {
+  const out: { entry: PropEntry; pieces: readonly Piece[] }[] = [];
   const frameOf = new Set([...doc.model.animations.keys()]);
   for (const keyed of doc.model.table.values()) {
     const cut = keyed.key.lastIndexOf('_');

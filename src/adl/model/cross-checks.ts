@@ -1,5 +1,5 @@
 import type { DiagnosticSink } from './diagnostics.ts';
-import { coreOf } from '../text/entry.ts';
+import { keyedFor } from './line-memo.ts';
 import { RESERVED_KEYS, type AdlModel } from './model.ts';
 import { printable } from './piece-checks.ts';
 
@@ -25,9 +25,10 @@ export function crossChecks(model: AdlModel, sink: DiagnosticSink): void {
       } else rows.set(anim.row, anim.name);
     }
   }
-  for (const { key, entry } of model.table.values()) {
+  for (const keyed of model.table.values()) {
+    const { key, entry } = keyed;
     // A frame of an animation: readFrames took every frame key from 1 to the highest number.
-    const scan = coreOf(entry).scan;
+    const scan = keyedFor(keyed).memo.scan;
     if (scan?.frame && scan.n >= 1 && model.animations.has(scan.anim)) continue;
     // A reserved key behind a byte-order mark already has its error.
     if (usedKeys.has(key) || (key.charCodeAt(0) === 0xfeff && usedKeys.has(key.slice(1)))) continue;

@@ -27,7 +27,7 @@ export function gameDiagnostics(model: AdlModel, context: GameContext): Diagnost
 }
 
 /** A document's diagnostics with the §8 ones added, sorted; the same list when there are none. */
-export function withGameDiagnostics(doc: AdlDocument, context: GameContext): Diagnostic[] {
+export function withGameDiagnostics(doc: AdlDocument, context: GameContext): readonly Diagnostic[] {
   const extra = gameDiagnostics(doc.model, { ...context, refused: doc.refused });
   return extra.length ? sortDiagnostics([...doc.diagnostics, ...extra]) : doc.diagnostics;
 }

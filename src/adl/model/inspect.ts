@@ -1,5 +1,6 @@
 import type { Diagnostic, Severity } from './diagnostics.ts';
 import type { AdlDocument } from './model.ts';
+import { LineFinder } from '../text/lines.ts';
 
 /** A diagnostic with 1-based line and column positions, as the CLI prints it. */
 export interface PositionedDiagnostic {
@@ -25,31 +26,12 @@ export interface InspectModel {
   animations: Record<string, { delay: number; row: number; frames: number; skeleton: string }>;
 }
 
-/** Returns a converter from source offsets to 1-based line and column (UTF-16 columns). */
-export function positioner(text: string): (offset: number) => { line: number; column: number } {
-  // Line starts once, then a binary search per offset: a 5 MB line with many marks stays fast.
-  const starts = [0];
-  for (let i = 0; i < text.length; i++) {
-    const c = text.charCodeAt(i);
-    if (c === 10 || (c === 13 && text.charCodeAt(i + 1) !== 10)) starts.push(i + 1);
-  }
-  return (offset: number) => {
-    let lo = 0, hi = starts.length - 1;
-    while (lo < hi) {
-      const mid = (lo + hi + 1) >> 1;
-      if (starts[mid]! <= offset) lo = mid;
-      else hi = mid - 1;
-    }
-    return { line: lo + 1, column: offset - starts[lo]! + 1 };
-  };
-}
-
 /** Adds line/column positions to diagnostics. */
-export function positionDiagnostics(text: string, list: Diagnostic[]): PositionedDiagnostic[] {
-  const pos = positioner(text);
+export function positionDiagnostics(text: string, list: readonly Diagnostic[]): PositionedDiagnostic[] {
+  const lines = new LineFinder(text);
   return list.map((d) => {
-    const a = pos(d.from);
-    const b = pos(d.to);
+    const a = lines.position(d.from);
+    const b = lines.position(d.to);
     return { severity: d.severity, code: d.code, message: d.message, line: a.line, column: a.column, endLine: b.line, endColumn: b.column };
   });
 }
@@ -87,7 +69,7 @@ export function inspectModel(doc: AdlDocument): InspectModel | null {
 }
 
 /** The shortest decimal that reads back as the same 32-bit float, as Java prints a Float. */
-export function shortestFloat32(f: number): number {
+function shortestFloat32(f: number): number {
   for (let p = 1; p <= 9; p++) {
     const v = Number(f.toPrecision(p));
     if (Math.fround(v) === f) return v;

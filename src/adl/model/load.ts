@@ -1,10 +1,12 @@
 import { readAnimations, readUnusedSkeletons } from './read-animations.ts';
 import { DiagnosticSink, sortDiagnostics, type Diagnostic } from './diagnostics.ts';
-import { RESERVED_KEYS, type AdlDocument, type AdlModel, type Part } from './model.ts';
-import { keyedOf, type Entry } from '../text/entry.ts';
+import type { ModelDraft } from './draft.ts';
+import { keyedOf } from './line-memo.ts';
+import { RESERVED_KEYS, type AdlDocument, type Part } from './model.ts';
 import { movedOnly, reparseEdit, reparseProperties, type TextSource } from '../text/reparse.ts';
 import { floatToInt } from '../text/pieces.ts';
 import { parseProperties, type PropEntry, type PropertiesResult } from '../text/properties.ts';
+import { LineFinder } from '../text/lines.ts';
 import type { Span } from '../text/span.ts';
 import { checkVectorPiece, printable } from './piece-checks.ts';
 import { crossChecks } from './cross-checks.ts';
@@ -39,18 +41,18 @@ export function editAdl(previous: AdlDocument, from: number, to: number, inserte
 /**
  * An edit that changed no entry but moved those after it (typing in a comment, spaces between
  * lines): the model is read again from the table alone, whose winners stay the same, and the
- * diagnostics move with the entries, without the per-entry checks (a file with 100,000 repeated
- * keys spent seconds on them). Null when the edit may change anything else: an entry, the line
+ * diagnostics move with the entries, without the per-entry checks (slow
+ * with many repeated keys). Null when the edit may change anything else: an entry, the line
  * numbers the messages name (a line break removed or added), or the first character (a BOM).
  * `removed` is the old [from, to), read from `previous` when not given.
  */
 function movedEdit(previous: AdlDocument, props: PropertiesResult, from: number, to: number, inserted: number, source: TextSource, whole: () => string, removed?: string): AdlDocument | null {
   const delta = inserted - (to - from);
-  const olds = previous.props.entries as Entry[], news = props.entries as Entry[];
+  const olds = previous.props.entries, news = props.entries;
   if (from === 0 || !movedOnly(olds, news, to, delta)) return null;
   const gone = removed ?? previous.text.slice(from, to);
   if (breaks(gone) || breaks(source.slice(from, from + inserted)) || source.slice(from - 1, from) === '\r') return null;
-  const table: AdlModel['table'] = new Map();
+  const table: ModelDraft['table'] = new Map();
   for (const [key, keyed] of previous.model.table) {
     const e = news[keyed.entry.index]!;
     table.set(key, e === keyed.entry ? keyed : keyedOf(e));
@@ -61,7 +63,7 @@ function movedEdit(previous: AdlDocument, props: PropertiesResult, from: number,
   return new EditedDocument(source.length, whole, props, model, diagnostics, previous.refused);
 }
 
-/** A diagnostic `delta` further on (a literal of the sink's shape: spreading 100,000 of them took a second). */
+/** A diagnostic `delta` further on, as a literal of the sink's shape (spreading many is slow). */
 function moved(d: Diagnostic, delta: number): Diagnostic {
   const m: Diagnostic = { severity: d.severity, code: d.code, message: d.message, from: d.from + delta, to: d.to + delta };
   if (d.subject !== undefined) m.subject = d.subject;
@@ -75,12 +77,13 @@ function readDocument(text: string, props: PropertiesResult): AdlDocument {
   const sink = new DiagnosticSink();
   for (const e of props.errors) sink.add(e.code, e.span, e.message);
   const model = emptyModel();
-  const lineOf = lineFinder(text);
+  const lines = new LineFinder(text);
+  const lineOf = (offset: number) => lines.line(offset);
 
   // The engine's propTable: upper-cased keys. Usually no key repeats, even in upper case.
   const table = model.table;
   let distinct = true;
-  for (const entry of props.entries as Entry[]) {
+  for (const entry of props.entries) {
     const keyed = keyedOf(entry);
     const size = table.size;
     if (table.set(keyed.key, keyed).size === size) {
@@ -104,7 +107,7 @@ function readDocument(text: string, props: PropertiesResult): AdlDocument {
 }
 
 /** The model from its table, and the checks that come with reading it. */
-function readModel(model: AdlModel, sink: DiagnosticSink) {
+function readModel(model: ModelDraft, sink: DiagnosticSink) {
   readHeader(model, sink);
   readBodyparts(model, sink);
   readAnimations(model, scanFrameKeys(model, sink), sink);
@@ -118,8 +121,8 @@ function readModel(model: AdlModel, sink: DiagnosticSink) {
  * engine; the later one in the text is taken here, and both are flagged. (A key's slot in the
  * table is where its first variant was met.)
  */
-function readRepeatedKeys(props: PropertiesResult, table: AdlModel['table'], sink: DiagnosticSink, lineOf: (offset: number) => number) {
-  for (const entry of props.entries as Entry[]) {
+function readRepeatedKeys(props: PropertiesResult, table: ModelDraft['table'], sink: DiagnosticSink, lineOf: (offset: number) => number) {
+  for (const entry of props.entries) {
     const winner = props.map.get(entry.key);
     if (winner !== entry) {
       sink.add('duplicate-key', entry.keySpan,
@@ -137,7 +140,7 @@ function readRepeatedKeys(props: PropertiesResult, table: AdlModel['table'], sin
   }
 }
 
-function emptyModel(): AdlModel {
+function emptyModel(): ModelDraft {
   return {
     spritesheet: null, extension: null, sizeW: null, sizeH: null, originX: null,
     frameWidth: 0, frameHeight: 0, parts: [], partByName: new Map(), skeletons: new Map(),
@@ -145,29 +148,8 @@ function emptyModel(): AdlModel {
   };
 }
 
-/** Returns a function from source offset to 1-based line number. */
-export function lineFinder(text: string): (offset: number) => number {
-  let starts: number[] | null = null;
-  return (offset: number) => {
-    if (!starts) {
-      starts = [0];
-      for (let i = 0; i < text.length; i++) {
-        const c = text.charCodeAt(i);
-        if (c === 10 || (c === 13 && text.charCodeAt(i + 1) !== 10)) starts.push(i + 1);
-      }
-    }
-    let lo = 0, hi = starts.length - 1;
-    while (lo < hi) {
-      const mid = (lo + hi + 1) >> 1;
-      if (starts[mid]! <= offset) lo = mid;
-      else hi = mid - 1;
-    }
-    return lo + 1;
-  };
-}
-
 /** The loader first demands the four reserved keys, spelled exactly in upper case. */
-function checkReserved(entries: PropEntry[], exact: (key: string) => boolean, sink: DiagnosticSink, text: string) {
+function checkReserved(entries: readonly PropEntry[], exact: (key: string) => boolean, sink: DiagnosticSink, text: string) {
   for (const name of RESERVED_KEYS) {
     if (exact(name)) continue;
     const variant = entries.find((e) => e.key.toUpperCase() === name);
@@ -200,7 +182,7 @@ function sinkHasBomError(sink: DiagnosticSink): boolean {
 }
 
 /** Where a missing reserved key would go: the first entry that is not one of the others. */
-function placeForMissing(entries: PropEntry[], name: string): Span {
+function placeForMissing(entries: readonly PropEntry[], name: string): Span {
   const order = RESERVED_KEYS.indexOf(name as (typeof RESERVED_KEYS)[number]);
   const later = entries.find((e) => {
     const k = e.key.toUpperCase();
@@ -211,7 +193,7 @@ function placeForMissing(entries: PropEntry[], name: string): Span {
   return at ? at.keySpan : { from: 0, to: 0 };
 }
 
-function readHeader(model: AdlModel, sink: DiagnosticSink) {
+function readHeader(model: ModelDraft, sink: DiagnosticSink) {
   const sheet = model.table.get('SPRITESHEET');
   if (sheet) model.spritesheet = sheet.pieces[0]!.name;
   const ext = model.table.get('EXTENSION');
@@ -266,7 +248,7 @@ function nonEmpty(entry: PropEntry): Span {
   return entry.valueSpan.from < entry.valueSpan.to ? entry.valueSpan : entry.keySpan;
 }
 
-function readBodyparts(model: AdlModel, sink: DiagnosticSink) {
+function readBodyparts(model: ModelDraft, sink: DiagnosticSink) {
   const bp = model.table.get('BODYPARTS');
   if (!bp) return;
   bp.pieces.forEach((p, i) => {

@@ -1,6 +1,5 @@
-// A map that is another map with a few keys' values replaced, without copying it. A drag step
-// changes one entry of a 5,000-entry table on every move, and the copy was a large object that
-// lived until the next full garbage collection. Every layer reads one plain map (the root) and
+// A map that is another map with a few keys' values replaced, without copying it (a drag step's
+// copy of a large table was garbage for the old generation: bench/NOTES.md). Every layer reads one plain map (the root) and
 // its own few replaced values: a lookup is two, iteration walks the root once, and a layer keeps
 // no older layer alive. Past LIMIT distinct replaced keys the next map is a plain copy. Read-only,
 // like every map of a loaded model: set, delete and clear throw.
@@ -67,7 +66,7 @@ class OverlayMap<K, V> extends Map<K, V> {
  * `base` with `key` set to `value`: the same entries in the same order as a copy with set() would
  * have. A key `base` lacks gives a plain copy (it would go last).
  */
-export function withEntry<K, V>(base: ReadonlyMap<K, V>, key: K, value: V): Map<K, V> {
+export function withEntry<K, V>(base: ReadonlyMap<K, V>, key: K, value: V): ReadonlyMap<K, V> {
   if (base.has(key) && typeof key === 'string') {
     if (!(base instanceof OverlayMap)) return new OverlayMap(base, new Map([[key, value]]));
     const o = base as OverlayMap<K, V>;

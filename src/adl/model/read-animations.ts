@@ -1,9 +1,10 @@
 // Animations and the skeletons they name (ADL-ENGINE.md §3). What an animation's own value says
 // is kept on its entry's core; the references between keys are resolved for each loaded text.
 import { Recorder, type DiagnosticSink } from './diagnostics.ts';
-import { coreOf, shiftOf, type AnimMemo, type EntryCore } from '../text/entry.ts';
+import type { AnimationDraft, ModelDraft } from './draft.ts';
+import { keyedFor, type AnimMemo } from './line-memo.ts';
 import { firstWithPrefix, readFrames, type FrameScan } from './read-frames.ts';
-import type { AdlModel, Animation, Joint, KeyedEntry, Skeleton } from './model.ts';
+import type { Joint, KeyedEntry, Skeleton } from './model.ts';
 import { floatToInt, type Piece } from '../text/pieces.ts';
 import { checkVectorPiece, printable } from './piece-checks.ts';
 
@@ -29,8 +30,8 @@ export function hasSkeletonPiece(v: string): boolean {
 }
 
 /** An animation's reading of its own value: any key with a piece named SKELETON is one. */
-function animMemo(core: EntryCore, keyed: KeyedEntry, shift: number): AnimMemo | false {
-  if (!hasSkeletonPiece(core.value)) return false;
+function animMemo(keyed: KeyedEntry, shift: number): AnimMemo | false {
+  if (!hasSkeletonPiece(keyed.entry.value)) return false;
   const pieces = keyed.pieces;
   // The engine keeps the last piece of each name (any case).
   const byName = new Map<string, number>();
@@ -62,13 +63,13 @@ function animMemo(core: EntryCore, keyed: KeyedEntry, shift: number): AnimMemo |
   return { skeleton, ref, delay, row, reports: sink.reports };
 }
 
-export function readAnimations(model: AdlModel, scan: FrameScan, sink: DiagnosticSink) {
+export function readAnimations(model: ModelDraft, scan: FrameScan, sink: DiagnosticSink) {
   for (const keyed of model.table.values()) {
-    const core = coreOf(keyed.entry);
-    const shift = shiftOf(keyed.entry);
-    const memo = (core.anim ??= animMemo(core, keyed, shift));
+    const line = keyedFor(keyed).memo;
+    const shift = keyed.entry.shift;
+    const memo = (line.anim ??= animMemo(keyed, shift));
     if (!memo) continue;
-    const anim: Animation = {
+    const anim: AnimationDraft = {
       name: keyed.key, entry: keyed.entry, delay: memo.delay, row: memo.row, skeleton: null,
       frameCount: 0, frames: new Map(),
     };
@@ -96,7 +97,7 @@ export function readAnimations(model: AdlModel, scan: FrameScan, sink: Diagnosti
 /** A skeleton's joint read from its piece (NAME x,y). */
 export const jointOf = (p: Piece): Joint => ({ name: p.name.toUpperCase(), x: p.x, y: p.y, piece: p });
 
-function readSkeletonRef(model: AdlModel, anim: Animation, animKeyed: KeyedEntry, memo: AnimMemo, sink: DiagnosticSink) {
+function readSkeletonRef(model: ModelDraft, anim: AnimationDraft, animKeyed: KeyedEntry, memo: AnimMemo, sink: DiagnosticSink) {
   const name = memo.ref;
   if (name === null) {
     const skel = animKeyed.pieces[memo.skeleton]!;
@@ -111,16 +112,17 @@ function readSkeletonRef(model: AdlModel, anim: Animation, animKeyed: KeyedEntry
   }
   anim.skeleton = name;
   if (model.skeletons.has(name)) return;
-  const skeleton: Skeleton = { name, entry: keyed.entry, joints: [], used: true };
+  const joints: Joint[] = [];
   keyed.pieces.forEach((p, i) => {
     if (!checkVectorPiece(p, i === keyed.pieces.length - 1, () => `skeleton ${printable(keyed.entry.key)}`, sink)) return;
-    skeleton.joints.push(jointOf(p));
+    joints.push(jointOf(p));
   });
+  const skeleton: Skeleton = { name, entry: keyed.entry, joints, used: true };
   model.skeletons.set(name, skeleton);
 }
 
 /** Keys named SKELETON_* that no animation uses still get a rest pose in the editor. */
-export function readUnusedSkeletons(model: AdlModel) {
+export function readUnusedSkeletons(model: ModelDraft) {
   for (const keyed of model.table.values()) {
     if (!keyed.key.startsWith('SKELETON') || model.skeletons.has(keyed.key) || model.animations.has(keyed.key)) continue;
     const joints: Joint[] = [];

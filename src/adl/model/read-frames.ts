@@ -1,5 +1,6 @@
 import { Recorder, type DiagnosticSink, type Reporter } from './diagnostics.ts';
-import { coreOf, shiftOf, type EntryCore, type Keyed } from '../text/entry.ts';
+import type { AnimationDraft, ModelDraft } from './draft.ts';
+import { keyedFor, type FrameKeyInfo } from './line-memo.ts';
 import type { AdlModel, Animation, Frame, FrameMove, KeyedEntry, Skeleton } from './model.ts';
 import { plainVectorName } from '../text/pieces.ts';
 import type { PropEntry } from '../text/properties.ts';
@@ -26,17 +27,6 @@ export interface FrameScan {
   table: AdlModel['table'];
 }
 
-/** What a key says as a frame key; it depends on the key alone, so it is kept on the entry's core. */
-export interface FrameKeyInfo {
-  /** No `_digits`: not scanned; `bad`: the tail after the last `_` is not an int. */
-  kind: 'none' | 'bad' | 'number';
-  n: number;
-  /** The animation the number counts for (the key itself when it is not ANIM_ + letters + _n). */
-  anim: string;
-  /** A frame as the engine looks it up (`ANIM_RUN_1`, not `_01`). */
-  frame: boolean;
-}
-
 const NOT_SCANNED: FrameKeyInfo = { kind: 'none', n: 0, anim: '', frame: false };
 const BAD_NUMBER: FrameKeyInfo = { kind: 'bad', n: 0, anim: '', frame: false };
 
@@ -52,12 +42,12 @@ function frameKeyInfo(key: string): FrameKeyInfo {
 }
 
 /** Every key with `_digits` is scanned for a frame number; this sets cols and frame counts. */
-export function scanFrameKeys(model: AdlModel, sink: DiagnosticSink): FrameScan {
+export function scanFrameKeys(model: ModelDraft, sink: DiagnosticSink): FrameScan {
   const scan: FrameScan = { anims: new Map(), sorted: null, table: model.table };
   for (const keyed of model.table.values()) {
     const { key, entry } = keyed;
-    const core = coreOf(entry);
-    const info = (core.scan ??= frameKeyInfo(key));
+    const memo = keyedFor(keyed).memo;
+    const info = (memo.scan ??= frameKeyInfo(key));
     if (info.kind === 'none') continue;
     if (info.kind === 'bad') {
       const cut = key.lastIndexOf('_');
@@ -78,7 +68,7 @@ export function scanFrameKeys(model: AdlModel, sink: DiagnosticSink): FrameScan 
 
 /** The first scanned key starting with `prefix`, by binary search. */
 export function firstWithPrefix(scan: FrameScan, prefix: string): string | undefined {
-  const sorted = (scan.sorted ??= [...scan.table.values()].filter((k) => coreOf(k.entry).scan?.kind === 'number').map((k) => k.key).sort());
+  const sorted = (scan.sorted ??= [...scan.table.values()].filter((k) => keyedFor(k).memo.scan?.kind === 'number').map((k) => k.key).sort());
   let lo = 0, hi = sorted.length;
   while (lo < hi) {
     const mid = (lo + hi) >> 1;
@@ -150,7 +140,7 @@ function jointSet(skeleton: Skeleton): JointSet {
   return set;
 }
 
-const numberOf = (keyed: KeyedEntry) => coreOf(keyed.entry).scan!.n;
+const numberOf = (keyed: KeyedEntry) => keyedFor(keyed).memo.scan!.n;
 
 /** The frames numbered from 1 to count, ascending (usually they already are). */
 function frameOrder(found: readonly KeyedEntry[] | null, count: number): KeyedEntry[] {
@@ -173,14 +163,14 @@ export function jointsOf(model: AdlModel, anim: Animation): JointSet {
 
 /** Checks one frame of `anim` (its report replayed into sink) and returns it; the checks are kept on its core. */
 export function readFrame(anim: Animation, k: KeyedEntry, joints: JointSet, sink: DiagnosticSink): Frame {
-  const keyed = k as Keyed;
-  const n = numberOf(keyed);
-  const core = coreOf(keyed.entry);
-  const shift = shiftOf(keyed.entry);
-  let memo = core.frame;
+  const keyed = keyedFor(k);
+  const line = keyed.memo;
+  const n = line.scan!.n;
+  const shift = keyed.entry.shift;
+  let memo = line.frame;
   if (!memo || memo.context !== joints.context) {
     const rec = new Recorder(shift);
-    memo = core.frame = { context: joints.context, accepted: checkFrame(core, keyed, anim, joints.names, rec), reports: rec.reports };
+    memo = line.frame = { context: joints.context, accepted: checkFrame(keyed, anim, joints.names, rec), reports: rec.reports };
   }
   sink.replay(memo.reports, shift);
   let frame = keyed.frame;
@@ -191,7 +181,7 @@ export function readFrame(anim: Animation, k: KeyedEntry, joints: JointSet, sink
 }
 
 /** Reads an animation's frames 1..frameCount, checking each move against its skeleton. */
-export function readFrames(model: AdlModel, anim: Animation, found: readonly KeyedEntry[] | null, sink: DiagnosticSink) {
+export function readFrames(model: AdlModel, anim: AnimationDraft, found: readonly KeyedEntry[] | null, sink: DiagnosticSink) {
   const joints = jointsOf(model, anim);
   // Walk the frames that exist, not 1..count: a stray `_2147483647` makes the count huge.
   const frames = frameOrder(found, anim.frameCount);
@@ -209,8 +199,8 @@ export function readFrames(model: AdlModel, anim: Animation, found: readonly Key
 }
 
 /** A frame's checks; returns the indices of the accepted pieces (null: all). */
-function checkFrame(core: EntryCore, keyed: KeyedEntry, anim: Animation, jointNames: ReadonlyMap<string, string> | null, sink: Reporter): readonly number[] | null {
-  const v = core.value;
+function checkFrame(keyed: KeyedEntry, anim: Animation, jointNames: ReadonlyMap<string, string> | null, sink: Reporter): readonly number[] | null {
+  const v = keyed.entry.value;
   // One piece with an empty name is no change; otherwise each must be JOINT dx,dy or ALL dx,dy.
   if (!v.includes(';') && (v === '' || v.charCodeAt(0) === 0x20)) return NONE;
   const label = () => `frame ${printable(keyed.entry.key)}`;

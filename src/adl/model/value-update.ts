@@ -3,7 +3,8 @@
 // everything else in the model is the previous one's.
 import { hasSkeletonPiece, jointOf } from './read-animations.ts';
 import { DiagnosticSink, sortDiagnostics, type Diagnostic } from './diagnostics.ts';
-import { keyedOf, type Entry, type Keyed } from '../text/entry.ts';
+import type { Entry } from '../text/entry.ts';
+import { keyedOf, memoOf, type Keyed } from './line-memo.ts';
 import { jointsOf, readFrame } from './read-frames.ts';
 import { RESERVED_KEYS, type AdlDocument, type AdlModel, type KeyedEntry, type Skeleton } from './model.ts';
 import { withEntry } from './overlay-map.ts';
@@ -12,11 +13,7 @@ import type { PropertiesResult } from '../text/properties.ts';
 
 const idOf = (code: string, from: number, to: number) => `${code}@${from}:${to}`;
 
-/**
- * A document made by one of these edits. Its text is built when first read: the editor keeps
- * its own lines, and joining 5,000 of them on every step of a drag made most of what a step
- * allocated, all of it garbage for the old generation.
- */
+/** A document made by one of these edits; its text is built when first read (a drag step never joins the lines: bench/NOTES.md). */
 export class EditedDocument implements AdlDocument {
   private built: string | null = null;
 
@@ -26,7 +23,7 @@ export class EditedDocument implements AdlDocument {
     private readonly whole: () => string,
     readonly props: PropertiesResult,
     readonly model: AdlModel,
-    readonly diagnostics: Diagnostic[],
+    readonly diagnostics: readonly Diagnostic[],
     readonly refused: boolean,
   ) {}
 
@@ -40,7 +37,7 @@ const lengthOf = (doc: AdlDocument) => (doc instanceof EditedDocument ? doc.leng
 /** The one entry an edit of the same length changed (new and old), when it kept its key and has no lexer error. */
 function changedEntry(length: number, previous: AdlDocument, props: PropertiesResult): { e: Entry; o: Entry; keyed: KeyedEntry } | null {
   if (length !== lengthOf(previous)) return null;
-  const olds = previous.props.entries as Entry[], news = props.entries as Entry[];
+  const olds = previous.props.entries, news = props.entries;
   const m = previous.model;
   // Repeated keys make the table something other than one entry per key.
   if (olds.length !== news.length || m.table.size !== olds.length || props.comments.length !== previous.props.comments.length) return null;
@@ -53,7 +50,7 @@ function changedEntry(length: number, previous: AdlDocument, props: PropertiesRe
   if (at < 0) return null;
   const e = news[at]!, o = olds[at]!;
   if (e.core.key !== o.core.key || e.core.errors || o.core.errors) return null;
-  const keyed = m.table.get(o.core.upperKey);
+  const keyed = m.table.get(memoOf(o).upper);
   return keyed && keyed.entry === o ? { e, o, keyed } : null;
 }
 
@@ -66,7 +63,7 @@ function changedEntry(length: number, previous: AdlDocument, props: PropertiesRe
 export function valueEdit(length: number, text: () => string, previous: AdlDocument, props: PropertiesResult): AdlDocument | null {
   const changed = changedEntry(length, previous, props);
   if (!changed) return null;
-  const key = changed.o.core.upperKey;
+  const key = memoOf(changed.o).upper;
   // A key read as more than one thing (an animation, a skeleton, a reserved key, a frame) is left to the full load.
   if (hasSkeletonPiece(changed.e.core.value) || hasSkeletonPiece(changed.o.core.value) || previous.model.animations.has(key)) return null;
   return frameValueEdit(length, text, previous, props, changed) ?? skeletonValueEdit(length, text, previous, props, changed);
@@ -75,24 +72,25 @@ export function valueEdit(length: number, text: () => string, previous: AdlDocum
 /** A frame's value: that frame is checked again against its skeleton. */
 function frameValueEdit(length: number, text: () => string, previous: AdlDocument, props: PropertiesResult, { e, o }: { e: Entry; o: Entry }): AdlDocument | null {
   const m = previous.model;
-  const key = o.core.upperKey;
-  const info = o.core.scan;
+  const old = memoOf(o);
+  const key = old.upper;
+  const info = old.scan;
   if (!info || info.kind !== 'number' || !info.frame) return null;
   const anim = m.animations.get(info.anim);
   if (!anim || anim.frames.get(info.n)?.entry !== o) return null;
   if (m.skeletons.has(key) || key.startsWith('SKELETON')) return null;
   const joints = jointsOf(m, anim);
-  const oldMemo = o.core.frame;
+  const oldMemo = old.frame;
   if (!oldMemo || oldMemo.context !== joints.context) return null;
 
-  e.core.scan = info;
+  memoOf(e).scan = info;
   const next = keyedOf(e);
   const sink = new DiagnosticSink();
   const frame = readFrame(anim, next, joints, sink);
   // The old frame's own reports leave; every other diagnostic stays where it is.
   const gone = new Set(oldMemo.reports.map((r) => idOf(r.code, r.from + o.shift, r.to + o.shift)));
   const kept = gone.size ? previous.diagnostics.filter((d) => !gone.has(idOf(d.code, d.from, d.to))) : previous.diagnostics;
-  const diagnostics: Diagnostic[] = sink.list.length || gone.size ? sortDiagnostics([...kept, ...sink.list]) : previous.diagnostics;
+  const diagnostics: readonly Diagnostic[] = sink.list.length || gone.size ? sortDiagnostics([...kept, ...sink.list]) : previous.diagnostics;
   const table = withEntry(m.table, key, next);
   const animations = withEntry(m.animations, anim.name, { ...anim, frames: withEntry(anim.frames, info.n, frame) });
   return new EditedDocument(length, text, props, { ...m, table, animations }, diagnostics, diagnostics.some((d) => d.severity === 'error'));
@@ -108,9 +106,10 @@ const plainJoint = (p: Piece) => p.kind === 'ivec2' && !Number.isNaN(p.x) && !Nu
  */
 function skeletonValueEdit(length: number, text: () => string, previous: AdlDocument, props: PropertiesResult, { e, o, keyed }: { e: Entry; o: Entry; keyed: KeyedEntry }): AdlDocument | null {
   const m = previous.model;
-  const key = o.core.upperKey;
+  const old = memoOf(o);
+  const key = old.upper;
   const skeleton = m.skeletons.get(key);
-  if (!skeleton || !skeleton.used || skeleton.entry !== o || o.core.scan?.kind !== 'none' || (RESERVED_KEYS as readonly string[]).includes(key)) return null;
+  if (!skeleton || !skeleton.used || skeleton.entry !== o || old.scan?.kind !== 'none' || (RESERVED_KEYS as readonly string[]).includes(key)) return null;
   // Only the value's text changed: the key, the separator and the line stay where they were.
   if (e.keySpan.from !== o.keySpan.from || e.valueSpan.from !== o.valueSpan.from || e.valueSpan.to !== o.valueSpan.to) return null;
   const before = keyed.pieces;
@@ -121,8 +120,9 @@ function skeletonValueEdit(length: number, text: () => string, previous: AdlDocu
     const a = after[i]!, b = before[i]!;
     if (a.name !== b.name || a.nameSpan.from !== b.nameSpan.from) return null;
   }
-  e.core.scan = o.core.scan;
-  e.core.anim = false;
+  const line = memoOf(e);
+  line.scan = old.scan;
+  line.anim = false;
   const moved: Skeleton = { ...skeleton, entry: e, joints: after.map(jointOf) };
   const table = withEntry(m.table, key, next);
   const skeletons = withEntry(m.skeletons, key, moved);

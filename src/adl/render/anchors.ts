@@ -10,7 +10,7 @@ export interface ImageSize {
 }
 
 /** True when the anchor is one of the image's pixels (from its top-left, y down). */
-export function anchorInside(part: Part, size: ImageSize): boolean {
+function anchorInside(part: Part, size: ImageSize): boolean {
   return part.anchorX >= 0 && part.anchorY >= 0 && part.anchorX < size.width && part.anchorY < size.height;
 }
 

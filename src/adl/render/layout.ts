@@ -46,7 +46,7 @@ export function layoutFrame(model: AdlModel, view: View, options: LayoutOptions 
   const originX = model.originX ?? 0;
   if (frameWidth <= 0 || frameHeight <= 0) return null;
   let skeletonName: string | null;
-  let moves: { joint: string; dx: number; dy: number }[] = [];
+  let moves: readonly { joint: string; dx: number; dy: number }[] = [];
   if (view.kind === 'animation') {
     const anim = model.animations.get(view.animation);
     if (!anim) return null;

@@ -1,44 +1,35 @@
 // Entries as the lexer hands them out. What the lexer read from one logical line (an EntryCore)
 // never changes, so after an edit every unchanged line keeps its core: a later document only
-// wraps it in a new Entry with the offset it moved by, and the model layer memoises its per-line
-// results on the core (see loadAdl's `previous`).
-import type { Recorded } from '../model/diagnostics.ts';
-import type { FrameKeyInfo } from '../model/read-frames.ts';
-import type { Frame, KeyedEntry } from '../model/model.ts';
+// wraps it in a new Entry with the offset it moved by. The model layer keeps its own readings
+// of a line by its core (model/line-memo.ts); nothing of the model lives here.
 import { splitPieces, type Piece } from './pieces.ts';
-import type { PropEntry, PropError } from './properties.ts';
 import { TextMap, type Span } from './span.ts';
 
-/** A frame's checks against one skeleton, kept for the next document with the same joints. */
-export interface FrameMemo {
-  /** The skeleton and its joint names the checks ran against. */
-  context: string;
-  /** What the checks reported, in the core's own offsets. */
-  reports: readonly Recorded[];
-  /** Indices of the pieces accepted as moves; null: all of them. */
-  accepted: readonly number[] | null;
+/** One `key=value` entry of a .properties text, as java.util.Properties.load reads it. */
+export interface PropEntry {
+  /** Key after escapes are resolved (case kept). */
+  readonly key: string;
+  /** Value after escapes and continuations are resolved. */
+  readonly value: string;
+  readonly keyMap: TextMap;
+  readonly valueMap: TextMap;
+  readonly keySpan: Span;
+  readonly valueSpan: Span;
+  /** The whole logical line: its first character to its last (a final continuation `\` included). */
+  readonly span: Span;
+  /** Position among all entries, in source order. */
+  readonly index: number;
 }
 
-/** What an animation's own value says (its SKELETON reference is resolved per document). */
-export interface AnimMemo {
-  /** Index of the piece named SKELETON (the last, in any case). */
-  skeleton: number;
-  /** The reference upper-cased; null when it is not a name. */
-  ref: string | null;
-  delay: number | null;
-  row: number | null;
-  /** The DELAY and ROW checks' reports, in the core's own offsets. */
-  reports: readonly Recorded[];
+/** A defect of the properties layer itself (the JVM's load throws on it). */
+export interface PropError {
+  readonly code: 'bad-unicode-escape';
+  readonly message: string;
+  readonly span: Span;
 }
 
 /** One logical line as read, in the offsets of the text it was read from. */
 export class EntryCore {
-  /** Memos of the model layer: the upper-cased key, its frame-key reading, its animation reading (false: none), a frame's checks. */
-  upper: string | null = null;
-  scan: FrameKeyInfo | null = null;
-  anim: AnimMemo | false | null = null;
-  frame: FrameMemo | null = null;
-
   constructor(
     readonly key: string,
     readonly value: string,
@@ -54,12 +45,8 @@ export class EntryCore {
     /** Where the reader started and stopped for this line (comments and blank lines before it included). */
     readonly readFrom: number,
     readonly readTo: number,
-    readonly errors: PropError[] | null,
+    readonly errors: readonly PropError[] | null,
   ) {}
-
-  get upperKey(): string {
-    return (this.upper ??= this.key.toUpperCase());
-  }
 }
 
 /** An entry of one document: a core placed `shift` characters from where it was read. */
@@ -69,8 +56,6 @@ export class Entry implements PropEntry {
   private kmap: TextMap | null = null;
   private vmap: TextMap | null = null;
   private split: Piece[] | null = null;
-  /** The model's table entry for this entry, made once. */
-  keyed: Keyed | null = null;
 
   constructor(
     readonly core: EntryCore,
@@ -115,33 +100,6 @@ export class Entry implements PropEntry {
   get pieces(): Piece[] {
     return (this.split ??= splitPieces(this));
   }
-}
-
-/** An entry of the model's table; its pieces are split when first read. */
-export class Keyed implements KeyedEntry {
-  /** The frame made of it by the last load, reused when nothing it depends on changed. */
-  frame: Frame | null = null;
-
-  constructor(readonly key: string, readonly entry: Entry) {}
-
-  get pieces(): Piece[] {
-    return this.entry.pieces;
-  }
-}
-
-/** The table's entry for a winning entry, made once per entry (its key is the entry's, upper-cased). */
-export function keyedOf(entry: Entry): Keyed {
-  return (entry.keyed ??= new Keyed(entry.core.upperKey, entry));
-}
-
-/** The core of an entry of a loaded document (all of them come from the lexer). */
-export function coreOf(entry: PropEntry): EntryCore {
-  return (entry as Entry).core;
-}
-
-/** How far an entry of a loaded document sits from where its core was read. */
-export function shiftOf(entry: PropEntry): number {
-  return (entry as Entry).shift;
 }
 
 /** Whether two entries are one logical line read once, perhaps moved since (a re-read kept it). */

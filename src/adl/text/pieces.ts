@@ -1,4 +1,3 @@
-import type { PropEntry } from './properties.ts';
 import type { Span, TextMap } from './span.ts';
 
 /** How the engine types a piece's input (ADPropertyObject). */
@@ -45,7 +44,7 @@ export function floatToInt(f: number): number {
 }
 
 /** Splits an entry's value into pieces on every `;`, as the engine does. */
-export function splitPieces(entry: PropEntry): Piece[] {
+export function splitPieces(entry: { readonly value: string; readonly valueMap: TextMap }): Piece[] {
   const v = entry.value;
   const map = entry.valueMap;
   const pieces: Piece[] = [];
@@ -114,10 +113,8 @@ function int32End(s: string, i: number, end: number): number {
 }
 
 /**
- * A piece that keeps only its text and a few offsets, computing its parts when asked: a large file
- * has hundreds of thousands of pieces, and holding each part and span as its own object made
- * loading several times slower (nearly all of it garbage collection). Reading a span returns a
- * fresh object; reading a string part slices it anew.
+ * A piece that keeps only its text and a few offsets and computes its parts when asked: objects
+ * per part and span made large files slow to load (bench/NOTES.md). A span read is a fresh object.
  */
 class ParsedPiece implements Piece {
   readonly kind: InputKind;
@@ -174,11 +171,6 @@ class ParsedPiece implements Piece {
 
   get text(): string {
     return this.value.slice(this.from, this.to);
-  }
-
-  /** The first UTF-16 unit of the text, NaN when empty, without slicing. */
-  firstCode(): number {
-    return this.from < this.to ? this.value.charCodeAt(this.from) : NaN;
   }
 
   get name(): string {
@@ -282,9 +274,4 @@ function makePiece(v: string, from: number, to: number, map: TextMap): Piece {
   let inEnd = inStart;
   while (inEnd < to && v.charCodeAt(inEnd) !== 0x20) inEnd++;
   return new ParsedPiece(v, from, to, map, sp - from, ivec2Comma(v, inStart, inEnd), inStart, inEnd);
-}
-
-/** A piece's first UTF-16 unit (NaN when empty), without slicing its text when it can. */
-export function firstCode(p: Piece): number {
-  return p instanceof ParsedPiece ? p.firstCode() : p.text.charCodeAt(0);
 }

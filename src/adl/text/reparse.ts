@@ -1,10 +1,10 @@
 // Re-reading a text after an edit: only the lines around the change are read again; the others
 // keep their cores (entry.ts), moved by the edit's length where they come after it.
 import { Entry } from './entry.ts';
-import { finish, lex, parseProperties, type PropertiesResult } from './properties.ts';
+import { finish, lex, type PropertiesResult } from './properties.ts';
 import type { Span } from './span.ts';
 
-/** Whether a[i, i+len) equals b[j, j+len), compared natively (a character loop is 100x slower). */
+/** Whether a[i, i+len) equals b[j, j+len), compared natively (far faster than a character loop). */
 function same(a: string, i: number, b: string, j: number, len: number): boolean {
   return a.slice(i, i + len) === b.slice(j, j + len);
 }
@@ -42,7 +42,7 @@ export function commonSuffix(a: string, b: string, max: number): number {
 }
 
 /** First index in [lo, hi) whose entry fails `before`, for entries in text order. */
-function firstNot(olds: Entry[], lo: number, hi: number, before: (e: Entry) => boolean): number {
+function firstNot(olds: readonly Entry[], lo: number, hi: number, before: (e: Entry) => boolean): number {
   while (lo < hi) {
     const mid = (lo + hi) >> 1;
     if (before(olds[mid]!)) lo = mid + 1;
@@ -59,9 +59,7 @@ function firstNot(olds: Entry[], lo: number, hi: number, before: (e: Entry) => b
  * there on it would read what it read before.
  */
 export function reparseProperties(text: string, prevText: string, prev: PropertiesResult): PropertiesResult {
-  const old = prev.entries;
-  if (!old.every((e) => e instanceof Entry)) return parseProperties(text);
-  const olds = old as Entry[];
+  const olds = prev.entries;
   const p = commonPrefix(prevText, text);
   const s = commonSuffix(prevText, text, Math.min(prevText.length, text.length) - p);
   const delta = text.length - prevText.length;
@@ -94,11 +92,10 @@ export function reparseProperties(text: string, prevText: string, prev: Properti
  * from old entry `j` on (none when j < 0) the old ones moved by `delta`, with the old comments
  * from `resumeAt` (old offsets) on. `comments` holds those before and among the fresh entries.
  */
-function assemble(olds: Entry[], kept: number, fresh: Entry[], j: number, delta: number, oldComments: readonly Span[], comments: Span[], resumeAt: number): PropertiesResult {
+function assemble(olds: readonly Entry[], kept: number, fresh: Entry[], j: number, delta: number, oldComments: readonly Span[], comments: Span[], resumeAt: number): PropertiesResult {
   let entries: Entry[];
   if (j >= 0 && delta === 0 && kept + fresh.length === j) {
-    // As many entries as before and none moved (a drag step): one copy, the re-read ones in place.
-    // Growing an array of 5,000 by pushes allocated it two or three times over.
+    // As many entries as before and none moved (a drag step): one copy (pushes reallocate), the re-read ones in place.
     entries = olds.slice();
     for (let i = 0; i < fresh.length; i++) entries[kept + i] = fresh[i]!;
   } else {
@@ -135,9 +132,7 @@ export interface TextSource {
  * entry's (a comment is read with the entry after it).
  */
 export function reparseEdit(text: TextSource, prev: PropertiesResult, from: number, to: number, inserted: number): PropertiesResult | null {
-  const old = prev.entries;
-  if (!old.every((e) => e instanceof Entry)) return null;
-  const olds = old as Entry[];
+  const olds = prev.entries;
   const delta = inserted - (to - from);
   const kept = firstNot(olds, 0, olds.length, (e) => e.readTo < from);
   const restart = kept > 0 ? olds[kept - 1]!.readTo : 0;

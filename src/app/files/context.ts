@@ -88,8 +88,8 @@ export function createContext(host: FilesHost, notices: Notices, held: HeldImage
   // share) instead of joining them on every keystroke and drag step: after opening or saving it is
   // the document itself.
   let saved: { text: string; doc: Text } | null = null;
-  const savedDoc = (text: string, now: Text): Text => {
-    if (saved?.text !== text) saved = { text, doc: docText(now) === text ? now : Text.of(text.split('\n')) };
+  const savedDoc = (text: string, now: EditorState): Text => {
+    if (saved?.text !== text) saved = { text, doc: docText(now) === text ? now.doc : Text.of(text.split('\n')) };
     return saved.doc;
   };
   const ctx: FilesContext = {
@@ -105,12 +105,12 @@ export function createContext(host: FilesHost, notices: Notices, held: HeldImage
     },
     model: () => studioOf(ctx.editor().state).doc.model,
     studio: () => studioOf(ctx.editor().state),
-    text: () => docText(ctx.editor().state.doc),
+    text: () => docText(ctx.editor().state),
     dirty() {
       const e = host.editor();
       if (!e) return false;
       const saved = ctx.doc.lastSavedText;
-      return saved === null ? e.state.doc.length > 0 : !e.state.doc.eq(savedDoc(saved, e.state.doc));
+      return saved === null ? e.state.doc.length > 0 : !e.state.doc.eq(savedDoc(saved, e.state));
     },
     displayName: () => ctx.doc.fileName ?? UNTITLED,
     setHeld(next) {
@@ -120,7 +120,7 @@ export function createContext(host: FilesHost, notices: Notices, held: HeldImage
     },
     openDocument(raw, id, next) {
       const state = EditorState.create({ doc: raw, extensions: ctx.extensions ?? [] });
-      const doc: DocIdentity = { fileName: id.fileName, handle: id.handle, lastSavedText: docText(state.doc), lineEnding: lineEnding(raw) };
+      const doc: DocIdentity = { fileName: id.fileName, handle: id.handle, lastSavedText: docText(state), lineEnding: lineEnding(raw) };
       ctx.installState(state, doc, next);
       const ui = host.ui;
       ui.set({ picked: defaultView(studioOf(state).doc.model), selectedPart: null, run: ui.get().playing ? { startedAt: performance.now(), startFrame: 1 } : null });

@@ -40,7 +40,7 @@ function restoredState(record: SessionRecord, extensions: Extension): EditorStat
   if (record.history) {
     try {
       const state = EditorState.fromJSON(record.history, { extensions }, { history: historyField });
-      const had = docText(state.doc);
+      const had = docText(state);
       if (had === record.text) return state;
       // Newer text from the fallback: the history's own text plus one step to it, so undo still works.
       let from = 0, end = 0;
@@ -175,7 +175,7 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
     return buildSessionRecord({
       revision,
       fileName: ctx.doc.fileName,
-      text: docText(state.doc),
+      text: docText(state),
       // Images not restored yet (after a failed restore) stay in the session until the artist decides.
       images: kept ? kept.images : ctx.held.parts.files,
       history: state.toJSON({ history: historyField }),
