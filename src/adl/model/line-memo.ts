@@ -1,7 +1,7 @@
-// What the model layer read from one logical line, kept with the line's core while it lives: an
-// edit keeps the core of every line it did not touch (text/entry.ts), so the next load finds
-// these readings again instead of redoing them. The lexer's entries know nothing of them.
-import type { Entry, EntryCore } from '../text/entry.ts';
+// What the model layer read from one logical line, kept in the memo slot of the line's core while
+// it lives: an edit keeps the core of every line it did not touch (text/entry.ts), so the next
+// load finds these readings again instead of redoing them. The lexer only holds the slot.
+import type { Entry } from '../text/entry.ts';
 import type { Piece } from '../text/pieces.ts';
 import type { Recorded } from './diagnostics.ts';
 import type { Frame, KeyedEntry } from './model.ts';
@@ -51,13 +51,11 @@ export class LineMemo {
   }
 }
 
-const memos = new WeakMap<EntryCore, LineMemo>();
-
 /** The memo of an entry's line, made when first asked for. */
 export function memoOf(entry: Entry): LineMemo {
-  let memo = memos.get(entry.core);
-  if (!memo) memos.set(entry.core, (memo = new LineMemo(entry.core.key)));
-  return memo;
+  const core = entry.core;
+  const memo = core.memo;
+  return memo instanceof LineMemo ? memo : (core.memo = new LineMemo(core.key));
 }
 
 /** An entry of the model's table; its pieces are split when first read. */
@@ -72,16 +70,12 @@ export class Keyed implements KeyedEntry {
   }
 }
 
-const keyeds = new WeakMap<Entry, Keyed>();
-
 /** The table's entry for a winning entry, made once per entry (its key is the entry's, upper-cased). */
 export function keyedOf(entry: Entry): Keyed {
-  let keyed = keyeds.get(entry);
-  if (!keyed) {
-    const memo = memoOf(entry);
-    keyeds.set(entry, (keyed = new Keyed(memo.upper, entry, memo)));
-  }
-  return keyed;
+  const keyed = entry.memo;
+  if (keyed instanceof Keyed) return keyed;
+  const memo = memoOf(entry);
+  return (entry.memo = new Keyed(memo.upper, entry, memo));
 }
 
 /** The Keyed of a table entry (every one is, but the model's public type does not say so). */

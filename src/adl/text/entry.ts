@@ -1,7 +1,8 @@
 // Entries as the lexer hands them out. What the lexer read from one logical line (an EntryCore)
 // never changes, so after an edit every unchanged line keeps its core: a later document only
-// wraps it in a new Entry with the offset it moved by. The model layer keeps its own readings
-// of a line by its core (model/line-memo.ts); nothing of the model lives here.
+// wraps it in a new Entry with the offset it moved by. Each has a slot (`memo`) where a reader of
+// the line keeps what it derived from it (the model layer: model/line-memo.ts); the text layer
+// never reads it and knows nothing of what is in it.
 import { splitPieces, type Piece } from './pieces.ts';
 import { TextMap, type Span } from './span.ts';
 
@@ -30,6 +31,9 @@ export interface PropError {
 
 /** One logical line as read, in the offsets of the text it was read from. */
 export class EntryCore {
+  /** A reader's memo of this line (a property, not a WeakMap: a load touches every line). */
+  memo: unknown = null;
+
   constructor(
     readonly key: string,
     readonly value: string,
@@ -56,6 +60,8 @@ export class Entry implements PropEntry {
   private kmap: TextMap | null = null;
   private vmap: TextMap | null = null;
   private split: Piece[] | null = null;
+  /** A reader's memo of this entry, as the core's. */
+  memo: unknown = null;
 
   constructor(
     readonly core: EntryCore,
