@@ -1,7 +1,7 @@
 // Animation edits with the mouse and keyboard: the timeline's Delay field (seconds, the game's
 // 1/16 s minimum said when it applies), Delete animation (asked first, one undo step), and a
 // pose copied with Ctrl+C on the stage and pasted with Ctrl+V into another frame.
-import { expect, test, type Page } from './support/test.ts';
+import { expect, test, type Locator, type Page } from './support/test.ts';
 import type { View } from '../src/adl/index.ts';
 import { demoText } from './support/core.ts';
 import { clickPixel, expectStageShows, expectText, pixelOf, showFrame, swap, swapLine, undoSteps } from './support/drag.ts';
@@ -12,6 +12,15 @@ test.use({ permissions: ['clipboard-read', 'clipboard-write'] });
 const line = (text: string, key: string) => text.split('\n').find((l) => l.startsWith(key + '='))!;
 /** Focuses the stage with a click on its empty corner (which also clears the selection). */
 const focusStage = (page: Page) => stage(page).click({ position: { x: 4, y: 4 } });
+/**
+ * Types a value into a field as an artist does (select all, type). Not locator.fill: over
+ * WebDriver BiDi, Playwright's fill leaves a number field empty in Firefox and fires no change.
+ */
+async function typeValue(field: Locator, value: string): Promise<void> {
+  await field.click();
+  await field.press('Control+a');
+  await field.pressSequentially(value);
+}
 
 test('Delay in the timeline writes DELAY in seconds, says when the 1/16 s minimum applies, and is one undo step', async ({ page }) => {
   const { problems } = await openStudio(page);
@@ -23,7 +32,7 @@ test('Delay in the timeline writes DELAY in seconds, says when the 1/16 s minimu
   const note = page.locator('#delay-note');
   await expect(note).toBeHidden();
   const before = await undoSteps(page);
-  await delay.fill('0.05');
+  await typeValue(delay, '0.05');
   await delay.press('Enter');
   let want = swap(text, 'ANIM_RUN=DELAY 0.08;', 'ANIM_RUN=DELAY 0.05;');
   await expectText(page, want);
@@ -32,7 +41,7 @@ test('Delay in the timeline writes DELAY in seconds, says when the 1/16 s minimu
   // The text is the truth: typing there moves the field.
   await pickAnimation(page, 'ANIM_IDLE');
   await expect(delay).toHaveValue('0.3');
-  await delay.fill('0.25');
+  await typeValue(delay, '0.25');
   await delay.press('Tab');
   want = swap(want, 'ANIM_IDLE=DELAY 0.3;', 'ANIM_IDLE=DELAY 0.25;');
   await expectText(page, want);

@@ -140,14 +140,20 @@ test('the whole window is a drop target with a visible overlay, and a drop on th
   await openStudio(page);
   const overlay = page.locator('.drop-overlay');
   await expect(overlay).toBeHidden();
+  // A drag held over the editor: dragover repeats (every 100 ms here) as the browser sends it
+  // while the pointer is over the window. A single event would leave the overlay up for 400 ms
+  // only, which a loaded machine's first look can miss.
   await editorContent(page).evaluate((el) => {
     const dt = new DataTransfer();
     dt.items.add(new File(['x'], 'fox_head.tga'));
-    el.dispatchEvent(new DragEvent('dragover', { bubbles: true, cancelable: true, composed: true, dataTransfer: dt }));
+    const over = () => el.dispatchEvent(new DragEvent('dragover', { bubbles: true, cancelable: true, composed: true, dataTransfer: dt }));
+    over();
+    (window as unknown as { dragging: ReturnType<typeof setInterval> }).dragging = setInterval(over, 100);
   });
   await expect(overlay).toBeVisible();
   await expect(overlay).toContainText('Drop to open');
-  // It goes away by itself when the drag leaves.
+  // It goes away by itself when the drag leaves (dragover stops).
+  await page.evaluate(() => clearInterval((window as unknown as { dragging: ReturnType<typeof setInterval> }).dragging));
   await expect(overlay).toBeHidden();
   const text = await hook(page, 'text');
   await dropFiles(page, [{ path: 'fox.properties', bytes: foxText() }], editorContent(page));

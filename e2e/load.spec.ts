@@ -54,10 +54,13 @@ test('exposes the named controls the tests and screen readers rely on', async ({
   await expect(page.getByRole('region', { name: 'Problems' }).getByRole('listitem')).toHaveCount(1);
 });
 
-test('has no serious accessibility violations', async ({ page }) => {
+test('has no serious accessibility violations', async ({ page, browserName }) => {
   await openStudio(page);
   // @axe-core/playwright types its page with its own copy of playwright-core: same object.
-  const result = await new AxeBuilder({ page: page as unknown as ConstructorParameters<typeof AxeBuilder>[0]['page'] }).analyze();
+  // In Firefox axe runs in the page itself (legacy mode; the app has no frames): its default
+  // finishes in a second, blank tab, which over Firefox's BiDi hung past the test's time limit.
+  const result = await new AxeBuilder({ page: page as unknown as ConstructorParameters<typeof AxeBuilder>[0]['page'] })
+    .setLegacyMode(browserName === 'firefox').analyze();
   const serious = result.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
   expect(serious.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`)).toEqual([]);
 });

@@ -141,13 +141,21 @@ export function lastNotice(page: Page): Locator {
   return page.locator('.file-notice').last();
 }
 
-/** Writes the whole editor text through the hook-free path a user has: select all, paste. */
+/**
+ * Writes the whole editor text through the hook-free path a user has: select all, paste. The
+ * paste event carries the text itself (the editor reads event.clipboardData), so no clipboard
+ * permission is needed: granting one after the page has loaded fails over Firefox's BiDi
+ * ("'clipboard-read' is not a valid value for enumeration PermissionName").
+ */
 export async function replaceEditorText(page: Page, text: string): Promise<void> {
-  await page.context().grantPermissions(['clipboard-read', 'clipboard-write']);
-  await page.getByRole('region', { name: 'ADL source' }).locator('.cm-content').click();
+  const content = page.getByRole('region', { name: 'ADL source' }).locator('.cm-content');
+  await content.click();
   await page.keyboard.press('Control+a');
-  await page.evaluate((t) => navigator.clipboard.writeText(t), text);
-  await page.keyboard.press('Control+v');
+  await content.evaluate((el, t) => {
+    const data = new DataTransfer();
+    data.setData('text/plain', t);
+    el.dispatchEvent(new ClipboardEvent('paste', { clipboardData: data, bubbles: true, cancelable: true }));
+  }, text);
 }
 
 /**
