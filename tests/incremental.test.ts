@@ -3,12 +3,13 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
-  editAdl, inspectModel, inspectProperties, layoutFrame, listViews, loadAdl,
+  countDiagnostics, diagnosticCounts, diagnosticsHead, editAdl, inspectModel, inspectProperties, layoutFrame, listViews, loadAdl,
   type AdlDocument, type Piece, type PropEntry, type Span, type TextMap,
 } from '../src/adl/index.ts';
 import { Entry } from '../src/adl/entry.ts';
 import { commonPrefix, commonSuffix } from '../src/adl/incremental.ts';
 import { EditedDocument } from '../src/adl/frame-edit.ts';
+import { MovedDiagnostics } from '../src/adl/diagnostic-list.ts';
 import { VALID, character, characterNames } from './support/adl.ts';
 import { bigAdl, genModel, renderAdl } from './support/gen.ts';
 
@@ -443,5 +444,49 @@ describe('editAdl: edits that only move entries', () => {
     const broken = text.slice(0, at) + '\n' + text.slice(at);
     const source2 = { length: broken.length, slice: (x: number, y: number) => broken.slice(x, y) };
     expect(snapshot(editAdl(doc, at, at, 1, source2, () => broken, ''))).toEqual(snapshot(loadAdl(broken)));
+  });
+
+  it('keeps moved diagnostics, their counts and their first ones as a full read gives them, through chained edits (fixed seed)', () => {
+    // Repeated keys (a warning each) between comment lines; edits mostly in the comments, so the
+    // diagnostics are only moved, and they are noted as moves, not listed again.
+    const lines = fc.array(fc.constantFrom('ANIM_RUN_2=HEAD 1,-1', 'ANIM_RUN_2=HEAD 0,1;TAIL 1,1', '# note', '! other', '', '  # indented'), { minLength: 5, maxLength: 40 });
+    const step = fc.record({ line: fc.nat(), at: fc.nat(), del: fc.integer({ min: 0, max: 3 }), text: fc.constantFrom('', 'x', 'ab', ' '), head: fc.integer({ min: 0, max: 30 }) });
+    let noted = 0, total = 0;
+    fc.assert(fc.property(lines, fc.array(step, { minLength: 1, maxLength: 12 }), (body, steps) => {
+      let text = '# top\n' + VALID + body.join('\n') + '\n';
+      let doc = loadAdl(text);
+      for (const st of steps) {
+        const starts = [0];
+        for (let i = 0; i < text.length; i++) if (text[i] === '\n') starts.push(i + 1);
+        const n = st.line % (starts.length - 1);
+        const a = starts[n]!, b = starts[n + 1]! - 1;
+        const marker = text.slice(a, b).search(/[#!]/);
+        // After a comment's marker, else anywhere in the line (an entry changed: a full reading).
+        const lo = marker >= 0 ? a + marker + 1 : a;
+        const from = lo + (st.at % (b - lo + 1));
+        const to = Math.min(b, from + st.del);
+        const next = text.slice(0, from) + st.text + text.slice(to);
+        const source = { length: next.length, slice: (x: number, y: number) => next.slice(x, y) };
+        const edited = editAdl(doc, from, to, st.text.length, source, () => next);
+        const fresh = loadAdl(next);
+        // The first ones and the counts before the whole list is asked for (which lists it).
+        expect(diagnosticsHead(edited, st.head)).toEqual(fresh.diagnostics.slice(0, st.head));
+        const { errorCodes, ...counts } = diagnosticCounts(edited);
+        const full = countDiagnostics(fresh.diagnostics);
+        expect(counts).toEqual({ total: full.total, errors: full.errors, warnings: full.warnings, infos: full.infos });
+        expect([...errorCodes].sort()).toEqual([...full.errorCodes].sort());
+        if (st.text.length !== to - from) {
+          total++;
+          if (edited instanceof EditedDocument && edited.listed instanceof MovedDiagnostics) noted++;
+        }
+        // Every other step lists them all before the next edit, the others leave the moves noted.
+        if (st.head % 2 === 0) expect(edited.diagnostics).toEqual(fresh.diagnostics);
+        expect(snapshot(edited)).toEqual(snapshot(fresh));
+        doc = edited;
+        text = next;
+      }
+    }), { seed: 2112, numRuns: 120 });
+    // The noted path must be taken, not only be right when it is.
+    expect(noted).toBeGreaterThan(total / 4);
   });
 });

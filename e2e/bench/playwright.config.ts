@@ -12,4 +12,7 @@ export default defineConfig({
   fullyParallel: false,
   workers: 1,
   timeout: 180000,
+  // No trace: recording one snapshots the page's DOM around every action, in the page's own main
+  // thread, and a keystroke's figure then counted that (most of it, with 1,000 lint marks drawn).
+  use: { ...base.use, trace: 'off' },
 });

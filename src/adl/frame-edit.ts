@@ -2,6 +2,7 @@
 // skeleton's joint positions, changes and no offset moves. Only that entry is read again;
 // everything else in the model is the previous one's.
 import { hasSkeletonPiece, jointOf } from './animations.ts';
+import { MovedDiagnostics } from './diagnostic-list.ts';
 import { DiagnosticSink, sortDiagnostics, type Diagnostic } from './diagnostics.ts';
 import { keyedOf, type Entry, type Keyed } from './entry.ts';
 import { jointsOf, readFrame } from './frame-scan.ts';
@@ -26,12 +27,17 @@ export class EditedDocument implements AdlDocument {
     private readonly whole: () => string,
     readonly props: PropertiesResult,
     readonly model: AdlModel,
-    readonly diagnostics: Diagnostic[],
+    /** The diagnostics, or (after an edit that only moved them) how they moved, listed when first read. */
+    readonly listed: Diagnostic[] | MovedDiagnostics,
     readonly refused: boolean,
   ) {}
 
   get text(): string {
     return (this.built ??= this.whole());
+  }
+
+  get diagnostics(): Diagnostic[] {
+    return this.listed instanceof MovedDiagnostics ? this.listed.all() : this.listed;
   }
 }
 

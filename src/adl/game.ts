@@ -1,5 +1,6 @@
 // The checks of ADL-ENGINE.md §8 for one file, given what is known about it besides its text:
 // its name (main file or layer), its images, the main file beside a layer.
+import { countDiagnostics, type DiagnosticCounts } from './diagnostic-list.ts';
 import { sortDiagnostics, type Diagnostic } from './diagnostics.ts';
 import { layerDriftDiagnostics } from './layers.ts';
 import type { AdlDocument, AdlModel } from './model.ts';
@@ -41,9 +42,10 @@ export type GameVerdict =
  * What the game does with a file: refuses it (a loader error), loads it but crashes later (a §8
  * error only), or loads it. `refused` is the loader's verdict (AdlDocument.refused).
  */
-export function gameVerdict(refused: boolean, diagnostics: readonly Diagnostic[]): GameVerdict {
+export function gameVerdict(refused: boolean, diagnostics: readonly Diagnostic[] | DiagnosticCounts): GameVerdict {
   if (refused) return { kind: 'refused' };
-  const codes = new Set(diagnostics.filter((d) => d.severity === 'error').map((d) => d.code));
+  // The counts carry the error codes: a list of 100,000 is not filtered on every keystroke.
+  const codes = 'errorCodes' in diagnostics ? diagnostics.errorCodes : countDiagnostics(diagnostics).errorCodes;
   if (codes.has('player-run-missing')) return { kind: 'crashes', when: 'when the player walks' };
   if (codes.has('portrait-part-missing')) return { kind: 'crashes', when: 'when the player\'s sprite is created' };
   return { kind: 'loads' };

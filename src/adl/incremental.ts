@@ -1,7 +1,7 @@
 // Re-reading a text after an edit: only the lines around the change are read again; the others
 // keep their cores (entry.ts), moved by the edit's length where they come after it.
 import { Entry } from './entry.ts';
-import { finish, lex, parseProperties, type PropertiesResult } from './properties.ts';
+import { finish, lex, parseProperties, type PropEntry, type PropertiesResult } from './properties.ts';
 import type { Span } from './span.ts';
 
 /** Whether a[i, i+len) equals b[j, j+len), compared natively (a character loop is 100x slower). */
@@ -41,6 +41,24 @@ export function commonSuffix(a: string, b: string, max: number): number {
   return i;
 }
 
+/** Entry lists known to hold Entry objects only (checking 100,000 on every keystroke showed). */
+const allEntries = new WeakSet<readonly PropEntry[]>();
+
+/** The result's entries as Entry objects, or null when some are not (a hand-made result). */
+function entriesOf(result: PropertiesResult): Entry[] | null {
+  const list = result.entries;
+  if (allEntries.has(list)) return list as Entry[];
+  if (!list.every((e) => e instanceof Entry)) return null;
+  allEntries.add(list);
+  return list as Entry[];
+}
+
+/**
+ * For lists assemble() made: from index `start` on, the entries of `olds` at the same index
+ * moved by `delta`, each of them read from at or after old offset `after` (movedOnly skips them).
+ */
+const movedTails = new WeakMap<readonly Entry[], { olds: readonly Entry[]; start: number; delta: number; after: number }>();
+
 /** First index in [lo, hi) whose entry fails `before`, for entries in text order. */
 function firstNot(olds: Entry[], lo: number, hi: number, before: (e: Entry) => boolean): number {
   while (lo < hi) {
@@ -59,9 +77,8 @@ function firstNot(olds: Entry[], lo: number, hi: number, before: (e: Entry) => b
  * there on it would read what it read before.
  */
 export function reparseProperties(text: string, prevText: string, prev: PropertiesResult): PropertiesResult {
-  const old = prev.entries;
-  if (!old.every((e) => e instanceof Entry)) return parseProperties(text);
-  const olds = old as Entry[];
+  const olds = entriesOf(prev);
+  if (!olds) return parseProperties(text);
   const p = commonPrefix(prevText, text);
   const s = commonSuffix(prevText, text, Math.min(prevText.length, text.length) - p);
   const delta = text.length - prevText.length;
@@ -105,12 +122,15 @@ function assemble(olds: Entry[], kept: number, fresh: Entry[], j: number, delta:
     entries = olds.slice(0, kept);
     for (const e of fresh) entries.push(e);
     if (j >= 0) {
+      const start = entries.length;
       for (let k = j; k < olds.length; k++) {
         const e = olds[k]!;
         entries.push(delta === 0 && e.index === entries.length ? e : new Entry(e.core, e.shift + delta, entries.length));
       }
+      if (start === j && j < olds.length) movedTails.set(entries, { olds, start, delta, after: olds[j]!.readFrom });
     }
   }
+  allEntries.add(entries);
   if (j >= 0) {
     for (const c of oldComments) {
       if (c.from >= resumeAt) comments.push(delta === 0 ? c : { from: c.from + delta, to: c.to + delta });
@@ -135,9 +155,8 @@ export interface TextSource {
  * entry's (a comment is read with the entry after it).
  */
 export function reparseEdit(text: TextSource, prev: PropertiesResult, from: number, to: number, inserted: number): PropertiesResult | null {
-  const old = prev.entries;
-  if (!old.every((e) => e instanceof Entry)) return null;
-  const olds = old as Entry[];
+  const olds = entriesOf(prev);
+  if (!olds) return null;
   const delta = inserted - (to - from);
   const kept = firstNot(olds, 0, olds.length, (e) => e.readTo < from);
   const restart = kept > 0 ? olds[kept - 1]!.readTo : 0;
@@ -164,9 +183,12 @@ export function reparseEdit(text: TextSource, prev: PropertiesResult, from: numb
  */
 export function movedOnly(olds: readonly Entry[], news: readonly Entry[], to: number, delta: number): boolean {
   if (olds.length !== news.length) return false;
+  // The tail assemble() moved as a whole needs no look: only the lines read again do.
+  const tail = movedTails.get(news);
+  const end = tail && tail.olds === olds && tail.delta === delta && tail.after >= to ? tail.start : news.length;
   let i = 0;
-  while (i < news.length && news[i] === olds[i]) i++;
-  for (; i < news.length; i++) {
+  while (i < end && news[i] === olds[i]) i++;
+  for (; i < end; i++) {
     const e = news[i]!, o = olds[i]!;
     const a = e.core, b = o.core, s = e.shift, t = o.shift + delta;
     if (b.from + o.shift < to) return false;

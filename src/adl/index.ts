@@ -3,6 +3,7 @@ export * from './span.ts';
 export * from './properties.ts';
 export * from './pieces.ts';
 export * from './diagnostics.ts';
+export * from './diagnostic-list.ts';
 export * from './model.ts';
 export * from './load.ts';
 export type { TextSource } from './incremental.ts';

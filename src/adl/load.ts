@@ -1,4 +1,5 @@
 import { readAnimations, readUnusedSkeletons } from './animations.ts';
+import { countDiagnostics, MovedDiagnostics, movedDiagnostic, type DiagnosticCounts } from './diagnostic-list.ts';
 import { DiagnosticSink, sortDiagnostics, type Diagnostic } from './diagnostics.ts';
 import { RESERVED_KEYS, type AdlDocument, type AdlModel, type Part } from './model.ts';
 import { keyedOf, type Entry } from './entry.ts';
@@ -57,15 +58,34 @@ function movedEdit(previous: AdlDocument, props: PropertiesResult, from: number,
   }
   const model = { ...emptyModel(), table };
   readModel(model, new DiagnosticSink());
-  const diagnostics = delta === 0 ? previous.diagnostics : previous.diagnostics.map((d) => (d.from >= to ? moved(d, delta) : d));
-  return new EditedDocument(source.length, whole, props, model, diagnostics, previous.refused);
+  return new EditedDocument(source.length, whole, props, model, delta === 0 ? listedOf(previous) : movedAfter(previous, to, delta), previous.refused);
 }
 
-/** A diagnostic `delta` further on (a literal of the sink's shape: spreading 100,000 of them took a second). */
-function moved(d: Diagnostic, delta: number): Diagnostic {
-  const m: Diagnostic = { severity: d.severity, code: d.code, message: d.message, from: d.from + delta, to: d.to + delta };
-  if (d.subject !== undefined) m.subject = d.subject;
-  return m;
+/** The first `count` diagnostics of a document, without listing them all after edits that only moved them. */
+export function diagnosticsHead(doc: AdlDocument, count: number): Diagnostic[] {
+  const listed = listedOf(doc);
+  if (listed instanceof MovedDiagnostics) return listed.head(count);
+  return listed.length > count ? listed.slice(0, count) : listed;
+}
+
+/** The counts of a document's diagnostics (the same after edits that only moved them). */
+export function diagnosticCounts(doc: AdlDocument): DiagnosticCounts {
+  const listed = listedOf(doc);
+  return listed instanceof MovedDiagnostics ? listed.counts : countDiagnostics(listed);
+}
+
+/** A document's diagnostics as they are held (the moves not yet applied, after edits that only moved them). */
+function listedOf(doc: AdlDocument): Diagnostic[] | MovedDiagnostics {
+  return doc instanceof EditedDocument ? doc.listed : doc.diagnostics;
+}
+
+/**
+ * The diagnostics at or after `to` moved by `delta`: noted, not done (100,000 of them moved on
+ * every keystroke), unless the list's order would change; then moved one by one.
+ */
+function movedAfter(previous: AdlDocument, to: number, delta: number): Diagnostic[] | MovedDiagnostics {
+  const list = MovedDiagnostics.of(listedOf(previous))?.moveAfter(to, delta);
+  return list ?? previous.diagnostics.map((d) => (d.from >= to ? movedDiagnostic(d, delta) : d));
 }
 
 const breaks = (s: string) => s.includes('\n') || s.includes('\r');

@@ -100,10 +100,10 @@ export async function startApp(parent: HTMLElement): Promise<void> {
     updateToolbar(s);
     tools.update(s);
     updateTimeline(st, s, res);
-    updateProblems(st.diagnostics, (pos) => editor!.state.doc.lineAt(Math.min(pos, editor!.state.doc.length)).number);
+    updateProblems(st, (pos) => editor!.state.doc.lineAt(Math.min(pos, editor!.state.doc.length)).number);
     updateLayerProblems(st.siblingProblems);
     updateStatus(st, s);
-    const errors = st.diagnostics.filter((d) => d.severity === 'error').length;
+    const errors = st.counts.errors;
     // Refused by the loader, or loaded and crashing later (ADL-ENGINE.md §8): told apart.
     const verdict = st.verdict;
     setProp(shell.loadState, 'className', `load-state ${verdict.kind === 'refused' ? 'refused' : verdict.kind === 'crashes' ? 'crashes' : 'ok'}`);

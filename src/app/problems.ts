@@ -1,6 +1,7 @@
 // The Problems panel: every diagnostic with severity, line and message; clicking one puts the
 // editor's cursor on it.
 import type { EditorView } from '@codemirror/view';
+import type { DiagnosticCounts } from '../adl/diagnostic-list.ts';
 import type { Diagnostic } from '../adl/diagnostics.ts';
 import { applyFix, fixesOf } from '../editor/lint.ts';
 import { studioOf } from '../editor/state.ts';
@@ -12,11 +13,18 @@ const LIMIT = 400;
 const FIX_ROWS = 100;
 const SEVERITY_LABEL = { error: 'Error', warning: 'Warning', info: 'Info' } as const;
 
+/** What the panel lists: the counts, and the first problems in the text (the editor's Studio). */
+export interface ProblemSource {
+  counts: DiagnosticCounts;
+  head(count: number): readonly Diagnostic[];
+}
+
 export function mountProblems(el: HTMLElement, editor: () => EditorView) {
   const count = h('span', { class: 'count' });
   const list = h('ul', { class: 'problem-list' });
   const empty = h('p', { class: 'problems-empty', text: 'No problems: the game loads this file as it is.' });
   el.append(h('div', { class: 'pane-head' }, h('h2', { text: 'Problems' }), count), list, empty);
+  let shownFrom: ProblemSource | null = null;
   let shown: readonly Diagnostic[] | null = null;
   let shownKey: string | null = null;
 
@@ -28,23 +36,20 @@ export function mountProblems(el: HTMLElement, editor: () => EditorView) {
     view.focus();
   }
 
-  return (diagnostics: readonly Diagnostic[], lineOf: (pos: number) => number) => {
-    if (diagnostics === shown) return;
-    shown = diagnostics;
-    let errors = 0, warnings = 0;
-    for (const d of diagnostics) {
-      if (d.severity === 'error') errors++;
-      else if (d.severity === 'warning') warnings++;
-    }
-    const infos = diagnostics.length - errors - warnings;
-    const listed = diagnostics.slice(0, LIMIT);
+  return (source: ProblemSource, lineOf: (pos: number) => number) => {
+    if (source === shownFrom) return;
+    shownFrom = source;
+    // The counts and the first LIMIT only: a keystroke in a file with 100,000 problems lists none of the others.
+    const { errors, warnings, infos, total } = source.counts;
+    const listed = source.head(LIMIT);
+    shown = listed;
     const lines = listed.map((d) => lineOf(d.from));
     // A drag or a keystroke elsewhere keeps the same counts and problems at the same lines: keep the list.
     const key = `${errors}|${warnings}|${infos}\n` + listed.map((d, i) => `${d.severity}|${lines[i]}|${d.code}|${d.message}`).join('\n');
     if (key === shownKey) return;
     shownKey = key;
     const studio = studioOf(editor().state);
-    setProp(count, 'textContent', diagnostics.length === 0 ? 'none'
+    setProp(count, 'textContent', total === 0 ? 'none'
       : [errors && `${errors} error${errors > 1 ? 's' : ''}`, warnings && `${warnings} warning${warnings > 1 ? 's' : ''}`, infos && `${infos} info`]
         .filter(Boolean).join(' · '));
     setProp(count, 'className', `count ${errors ? 'has-error' : warnings ? 'has-warning' : ''}`);
@@ -77,10 +82,10 @@ export function mountProblems(el: HTMLElement, editor: () => EditorView) {
         }));
       return h('li', { class: `problem-item sev-${d.severity}` }, b, row);
     });
-    if (diagnostics.length > LIMIT) {
-      items.push(h('li', { class: 'problem-more', text: `Showing first ${LIMIT.toLocaleString('en-US')} of ${diagnostics.length.toLocaleString('en-US')}` }));
+    if (total > LIMIT) {
+      items.push(h('li', { class: 'problem-more', text: `Showing first ${LIMIT.toLocaleString('en-US')} of ${total.toLocaleString('en-US')}` }));
     }
     list.replaceChildren(...items);
-    setProp(empty, 'hidden', diagnostics.length > 0);
+    setProp(empty, 'hidden', total > 0);
   };
 }

@@ -151,7 +151,7 @@ const diagnosticsInTransaction = EditorState.transactionExtender.of((tr) => {
   const doc = adlOf(tr.newDoc, tr);
   const studio = deriveStudio(doc, assets);
   const before = tr.startState.field(shownField, false);
-  const marked = studio.diagnostics.length > MARK_LIMIT ? studio.diagnostics.slice(0, MARK_LIMIT) : studio.diagnostics;
+  const marked = studio.head(MARK_LIMIT);
   if (!assetsChanged && before && sameMarks(before, marked, tr.changes)) return null;
   return { effects: [setDiagnosticsEffect.of(toLintDiagnostics(tr.newDoc.length, doc, marked, assets)), shown.of(marked)] };
 });

@@ -2,8 +2,8 @@
 // stays the single source of truth and undo covers everything that edits it.
 import { StateEffect, StateField, type ChangeSet, type EditorState, type Text } from '@codemirror/state';
 import {
-  anchorDiagnostics, editAdl, gameDiagnostics, gameVerdict, loadAdl, partImageDiagnostics, portraitFile, positionDiagnostics, sortDiagnostics,
-  type AdlDocument, type AdlModel, type Diagnostic, type GameVerdict, type PartImageStatus, type PortraitImages, type PositionedDiagnostic,
+  anchorDiagnostics, countDiagnostics, diagnosticCounts, diagnosticsHead, editAdl, gameDiagnostics, gameVerdict, loadAdl, partImageDiagnostics, portraitFile, positionDiagnostics, sortDiagnostics,
+  type AdlDocument, type AdlModel, type Diagnostic, type DiagnosticCounts, type GameVerdict, type PartImageStatus, type PortraitImages, type PositionedDiagnostic,
   type RgbaImage, type TextSource,
 } from '../adl/index.ts';
 import type { PreviewExtras } from '../io/preview.ts';
@@ -193,8 +193,12 @@ export interface Studio {
   assets: AssetSet;
   /** Images by BODYPARTS name, as composeFrame wants them. */
   partImages: Map<string, RgbaImage>;
-  /** The core's diagnostics plus the ones only the app can know (missing images), sorted. */
-  diagnostics: Diagnostic[];
+  /** The core's diagnostics plus the ones only the app can know (missing images), sorted; listed when first read. */
+  readonly diagnostics: Diagnostic[];
+  /** Their counts, known without listing them (100,000 of them, moved by a keystroke). */
+  counts: DiagnosticCounts;
+  /** The first `count` of them, without listing them all. */
+  head(count: number): Diagnostic[];
   /** The game would refuse this text. */
   refused: boolean;
   /** Refused, loads but crashes (ADL-ENGINE.md §8), or loads. */
@@ -228,12 +232,24 @@ export function deriveStudio(doc: AdlDocument, assets: AssetSet): Studio {
   extra.push(...anchorDiagnostics(doc.model, (p) => partImages.get(p.name)));
   const portraitImages = portraitLookup(doc.model, assets.byPart, assets.images);
   extra.push(...gameDiagnostics(doc.model, { fileName: assets.fileName ?? null, images: assets.ready ? portraitImages : null, refused: doc.refused }));
-  const diagnostics = extra.length ? mergeSorted(doc.diagnostics, sortDiagnostics(extra)) : doc.diagnostics;
+  const added = sortDiagnostics(extra);
+  const counts = addCounts(diagnosticCounts(doc), countDiagnostics(added));
   const siblingProblems = (assets.siblings ?? []).map((s) => siblingProblemsOf(s, doc.model, assets.images));
+  let listed: Diagnostic[] | null = null;
   lastStudio = {
-    doc, assets, partImages, diagnostics, refused: doc.refused, verdict: gameVerdict(doc.refused, diagnostics), portraitImages, siblingProblems, version: ++versions,
+    doc, assets, partImages, refused: doc.refused, verdict: gameVerdict(doc.refused, counts), portraitImages, siblingProblems, version: ++versions, counts,
+    get diagnostics() {
+      return (listed ??= added.length ? mergeSorted(doc.diagnostics, added) : doc.diagnostics);
+    },
+    // The first `count` of the merged list are among the first `count` of each.
+    head: (count) => (listed ? listed.slice(0, count) : added.length ? mergeSorted(diagnosticsHead(doc, count), added).slice(0, count) : diagnosticsHead(doc, count)),
   };
   return lastStudio;
+}
+
+function addCounts(a: DiagnosticCounts, b: DiagnosticCounts): DiagnosticCounts {
+  if (b.total === 0) return a;
+  return { total: a.total + b.total, errors: a.errors + b.errors, warnings: a.warnings + b.warnings, infos: a.infos + b.infos, errorCodes: new Set([...a.errorCodes, ...b.errorCodes]) };
 }
 
 const RANK = { error: 0, warning: 1, info: 2 } as const;
