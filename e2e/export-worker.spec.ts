@@ -75,6 +75,31 @@ test('a large sheet exports in a worker: the page draws on and the progress show
   await expect(progress).toBeHidden();
 });
 
+test('the progress bar shows a percentage that rises while a large sheet is encoded', async ({ page }) => {
+  await openBig(page);
+  // Every value the bar takes, seen by the page itself (a poll from here could miss the short export).
+  await page.evaluate(() => {
+    const w = window as unknown as { __values: number[] };
+    w.__values = [];
+    new MutationObserver(() => {
+      const bar = document.querySelector<HTMLProgressElement>('progress.export-progress');
+      if (bar && bar.hasAttribute('value')) w.__values.push(bar.value / bar.max);
+    }).observe(document.body, { subtree: true, childList: true, attributes: true, attributeFilter: ['value', 'aria-valuetext'] });
+  });
+  const download = page.waitForEvent('download', { timeout: 120_000 });
+  await startSheetPng(page);
+  const progress = page.getByRole('progressbar', { name: 'Exporting sheet' });
+  // A real percentage while it runs: more than zero, less than all.
+  await expect(progress).toHaveAttribute('aria-valuetext', /^([1-9]|[1-9][0-9])%$/, { timeout: 60_000 });
+  await download;
+  const values = await page.evaluate(() => (window as unknown as { __values: number[] }).__values);
+  console.log(`[export-worker] progress values seen: ${values.length}, from ${values[0]} to ${values[values.length - 1]}`);
+  const between = values.filter((v) => v > 0 && v < 1);
+  expect(new Set(between).size).toBeGreaterThanOrEqual(3);
+  for (let i = 1; i < values.length; i++) expect(values[i]).toBeGreaterThanOrEqual(values[i - 1]!);
+  await expect(progress).toBeHidden();
+});
+
 test('Cancel ends the export: no download, and the user is told', async ({ page }) => {
   await openBig(page);
   let downloads = 0;

@@ -67,6 +67,32 @@ describe('decodePng: every colour type and bit depth, plain and Adam7', () => {
   }
 });
 
+describe('encodePng: a large image in bands', () => {
+  it('tells the rows done after each band, and the bands make the same pixels', () => {
+    // 1024 × 1024 RGBA: 4 MB of filtered rows, compressed about 1 MB at a time.
+    const w = 1024, h = 1024;
+    const data = new Uint8Array(w * h * 4);
+    for (let i = 0; i < data.length; i++) data[i] = (i & 3) === 3 ? (i >> 12) & 255 : (Math.imul(i, 2654435761) >>> 27) + ((i >> 14) & 63);
+    const steps: [number, number][] = [];
+    const png = encodePng({ width: w, height: h, data }, (done, total) => steps.push([done, total]));
+    expect(steps.length).toBeGreaterThanOrEqual(4);
+    expect(steps[steps.length - 1]).toEqual([h, h]);
+    for (let i = 1; i < steps.length; i++) expect(steps[i]![0]).toBeGreaterThan(steps[i - 1]![0]);
+    const back = decodePng(png);
+    expect(back.width).toBe(w);
+    expect(Buffer.from(back.data).equals(Buffer.from(data))).toBe(true);
+    // As an independent decoder reads it.
+    expect(Buffer.from(fastPngDecode(png).data as Uint8Array).equals(Buffer.from(data))).toBe(true);
+  });
+
+  it('tells one step for a small image, whose bytes are those of one deflate', () => {
+    const steps: number[] = [];
+    const small = { width: 3, height: 2, data: new Uint8Array(24).fill(7) };
+    expect(encodePng(small, (done) => steps.push(done))).toEqual(encodePng(small));
+    expect(steps).toEqual([2]);
+  });
+});
+
 describe('decodePng: stb_image details', () => {
   it('turns 16-bit samples into 8 bits with >> 8 (0x12FF → 0x12, not rounded)', () => {
     const img = decodePng(writePng({ width: 1, height: 1, colorType: 6, depth: 16, samples: [[0x12ff, 0x0080, 0xffff, 0x00ff]] }));

@@ -91,6 +91,15 @@ const layouts = [false, true].flatMap((rle) => [false, true].flatMap((topLeft) =
 const name = (l: { rle: boolean; topLeft: boolean; id: boolean }) =>
   `${l.rle ? 'RLE' : 'plain'}, ${l.topLeft ? 'top-left' : 'bottom-left'} origin${l.id ? ', with image ID' : ''}`;
 
+describe('encodeTga: progress', () => {
+  it('tells the rows done every 256 rows and at the end, and writes the same bytes', () => {
+    const image = { width: 5, height: 600, data: new Uint8Array(5 * 600 * 4).map((_, k) => k & 255) };
+    const steps: [number, number][] = [];
+    expect(encodeTga(image, (done, total) => steps.push([done, total]))).toEqual(encodeTga(image));
+    expect(steps).toEqual([[256, 600], [512, 600], [600, 600]]);
+  });
+});
+
 describe('decodeTga: true-colour and grey (types 2, 3, 10, 11)', () => {
   for (const kind of ['bgra', 'bgr', 'rgb16', 'grey', 'greyAlpha'] as Kind[]) {
     for (const l of layouts) {

@@ -49,6 +49,19 @@ describe('export job', () => {
     });
   }
 
+  for (const request of REQUESTS) {
+    it(`${request.kind}: tells the share encoded, rising to all of it`, () => {
+      const shares: number[] = [];
+      const job = runExportJob({ text: ADL, images, adlFileName: 'kit.properties', request }, (s) => shares.push(s));
+      expect(job.ok).toBe(true);
+      expect(shares.length).toBeGreaterThan(0);
+      expect(shares[shares.length - 1]).toBe(1);
+      for (let i = 1; i < shares.length; i++) expect(shares[i]).toBeGreaterThan(shares[i - 1]!);
+      // An animation tells each frame: ANIM_RUN has 3.
+      if (request.kind.startsWith('animation')) expect(shares).toEqual([1 / 3, 2 / 3, 1]);
+    });
+  }
+
   it('says why when the file cannot be exported', () => {
     const r = runExportJob({ text: ADL, images, adlFileName: null, request: { kind: 'animation-gif', animation: 'ANIM_NOPE' } });
     expect(r.ok).toBe(false);
@@ -69,9 +82,11 @@ describe('export worker script', () => {
     await import('../src/io/export-worker.ts');
     const request: ExportRequest = { kind: 'sheet-png' };
     fake.onmessage!({ data: { text: ADL, images, adlFileName: 'kit.properties', request } });
-    expect(posted).toHaveLength(1);
-    const r = posted[0]!.message as ExportResult;
+    // The progress first (this small sheet is encoded in one step), then the result.
+    expect(posted.map((p) => p.message).slice(0, -1)).toEqual([{ progress: 1 }]);
+    const last = posted[posted.length - 1]!;
+    const r = last.message as ExportResult;
     expect(bytesOf(r)).toEqual(bytesOf(buildExport(loadAdl(ADL).model, images, 'kit.properties', request)));
-    expect(posted[0]!.transfer).toEqual([bytesOf(r).buffer]);
+    expect(last.transfer).toEqual([bytesOf(r).buffer]);
   });
 });

@@ -5,6 +5,7 @@ import { encodeGif, type GifOptions } from './gif.ts';
 import type { RgbaImage } from './image.ts';
 import { frameNumbers, frameSeconds } from './layout.ts';
 import type { AdlModel } from './model.ts';
+import type { EncodeProgress } from './codecs/png-encode.ts';
 
 export { apngDelay, encodeApng, type ApngOptions } from './apng.ts';
 export { encodeGif, gifDelays, type GifOptions } from './gif.ts';
@@ -41,13 +42,13 @@ export type AnimationFormat = 'gif' | 'apng';
 /** The animation as GIF or APNG bytes, ready to download, or why it cannot be made. */
 export function encodeAnimation(
   model: AdlModel, animation: string, images: PartImages, format: AnimationFormat,
-  options: ComposeOptions & GifOptions & ApngOptions = {},
+  options: ComposeOptions & GifOptions & ApngOptions = {}, progress?: EncodeProgress,
 ): { ok: true; bytes: Uint8Array } | { ok: false; error: string } {
   const result = exportAnimation(model, animation, images, options);
   if (!result.ok) return result;
   const loop = options.loop ?? true;
   const bytes = format === 'gif'
-    ? encodeGif(result.frames, result.delaysSec, { loop })
-    : encodeApng(result.frames, result.delaysSec, { loop });
+    ? encodeGif(result.frames, result.delaysSec, { loop }, progress)
+    : encodeApng(result.frames, result.delaysSec, { loop }, progress);
   return { ok: true, bytes };
 }

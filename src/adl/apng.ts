@@ -1,7 +1,7 @@
 // An animated PNG writer: full RGBA frames, exact alpha, delays as exact fractions of a second.
 import { zlibSync } from 'fflate';
 import { PNG_SIGNATURE } from './codecs/png.ts';
-import { pngChunk as chunk } from './codecs/png-encode.ts';
+import { pngChunk as chunk, type EncodeProgress } from './codecs/png-encode.ts';
 import type { RgbaImage } from './image.ts';
 
 export interface ApngOptions {
@@ -51,7 +51,7 @@ function imageData(image: RgbaImage): Uint8Array {
  * Frame 1 is also the default image (IDAT), so viewers without APNG show it. Every frame covers
  * the canvas with dispose op NONE and blend op SOURCE: it replaces the last one, alpha included.
  */
-export function encodeApng(frames: readonly RgbaImage[], delaysSec: readonly number[], options: ApngOptions = {}): Uint8Array {
+export function encodeApng(frames: readonly RgbaImage[], delaysSec: readonly number[], options: ApngOptions = {}, progress?: EncodeProgress): Uint8Array {
   if (frames.length === 0) throw new RangeError('an APNG needs at least one frame');
   if (delaysSec.length !== frames.length) throw new RangeError(`${frames.length} frames but ${delaysSec.length} delays`);
   const { width, height } = frames[0]!;
@@ -90,6 +90,7 @@ export function encodeApng(frames: readonly RgbaImage[], delaysSec: readonly num
       body.set(data, 4);
       parts.push(chunk('fdAT', body));
     }
+    progress?.(n + 1, frames.length);
   });
   parts.push(chunk('IEND', new Uint8Array(0)));
   const out = new Uint8Array(parts.reduce((n, p) => n + p.length, 0));

@@ -1,4 +1,5 @@
 // An animated GIF writer: palette (exact, or median cut), LZW, and the game's frame timing.
+import type { EncodeProgress } from './codecs/png-encode.ts';
 import type { RgbaImage } from './image.ts';
 
 export interface GifOptions {
@@ -205,7 +206,7 @@ function indexFrame(image: RgbaImage, palette: Palette): Uint8Array {
  * when all frames together have at most 255 colours; else a local palette per frame, exact up to
  * 255 colours, median cut beyond. Every frame replaces the last (disposal: restore background).
  */
-export function encodeGif(frames: readonly RgbaImage[], delaysSec: readonly number[], options: GifOptions = {}): Uint8Array {
+export function encodeGif(frames: readonly RgbaImage[], delaysSec: readonly number[], options: GifOptions = {}, progress?: EncodeProgress): Uint8Array {
   if (frames.length === 0) throw new RangeError('a GIF needs at least one frame');
   if (delaysSec.length !== frames.length) throw new RangeError(`${frames.length} frames but ${delaysSec.length} delays`);
   const { width, height } = frames[0]!;
@@ -252,6 +253,7 @@ export function encodeGif(frames: readonly RgbaImage[], delaysSec: readonly numb
     out.push(global ? 0 : 0x80 | (lBits - 1));
     if (!global) writeTable(out, palette.colours, lBits);
     lzwEncode(indexFrame(frame, palette), Math.max(2, global ? gBits : lBits), out);
+    progress?.(n + 1, frames.length);
   });
   out.push(0x3b);
   return out.bytes();

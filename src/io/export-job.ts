@@ -11,7 +11,12 @@ export interface ExportJob {
   request: ExportRequest;
 }
 
-/** Builds the export from the text, as the page would from its model. */
-export function runExportJob(job: ExportJob): ExportResult {
-  return buildExport(loadAdl(job.text).model, job.images, job.adlFileName, job.request);
+/** How far an export is, as the worker tells the page: the share done, from 0 to 1. */
+export interface ExportProgress {
+  progress: number;
+}
+
+/** Builds the export from the text, as the page would from its model; `progress` hears the share encoded. */
+export function runExportJob(job: ExportJob, progress?: (share: number) => void): ExportResult {
+  return buildExport(loadAdl(job.text).model, job.images, job.adlFileName, job.request, progress && ((done, total) => progress(done / total)));
 }

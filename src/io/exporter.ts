@@ -1,6 +1,6 @@
 // The editor's exports, built by the same core calls as `adl export`, so the bytes are the CLI's.
 import { encodeAnimation } from '../adl/animexport.ts';
-import { encodePng, encodeTga } from '../adl/codecs/index.ts';
+import { encodePng, encodeTga, type EncodeProgress } from '../adl/codecs/index.ts';
 import { composeFrame, type PartImages } from '../adl/compose.ts';
 import type { View } from '../adl/layout.ts';
 import type { AdlModel } from '../adl/model.ts';
@@ -24,8 +24,11 @@ const MIME: Record<ExportKind, string> = {
   'animation-apng': 'image/png',
 };
 
-/** Builds one export's bytes and download name (after the ADL file), or says why it cannot. */
-export function buildExport(model: AdlModel, images: PartImages, adlFileName: string | null, request: ExportRequest): ExportResult {
+/**
+ * Builds one export's bytes and download name (after the ADL file), or says why it cannot.
+ * `progress` hears how far the encoding is (rows of a picture, frames of an animation).
+ */
+export function buildExport(model: AdlModel, images: PartImages, adlFileName: string | null, request: ExportRequest, progress?: EncodeProgress): ExportResult {
   const name = (view?: View): string => exportFileName(adlFileName, request.kind, view);
   const mime = MIME[request.kind];
   try {
@@ -36,16 +39,16 @@ export function buildExport(model: AdlModel, images: PartImages, adlFileName: st
         if (problem) return { ok: false, error: `No sheet can be built: ${problem}.` };
         const sheet = composeSheet(model, images);
         if (!sheet) return { ok: false, error: 'No sheet can be built from this file.' };
-        return { ok: true, name: name(), mime, bytes: request.kind === 'sheet-tga' ? encodeTga(sheet) : encodePng(sheet) };
+        return { ok: true, name: name(), mime, bytes: request.kind === 'sheet-tga' ? encodeTga(sheet, progress) : encodePng(sheet, progress) };
       }
       case 'frame-png': {
         const frame = composeFrame(model, request.view, images);
         if (!frame) return { ok: false, error: 'This frame cannot be built (its animation or skeleton is broken).' };
-        return { ok: true, name: name(request.view), mime, bytes: encodePng(frame) };
+        return { ok: true, name: name(request.view), mime, bytes: encodePng(frame, progress) };
       }
       case 'animation-gif':
       case 'animation-apng': {
-        const r = encodeAnimation(model, request.animation, images, request.kind === 'animation-gif' ? 'gif' : 'apng');
+        const r = encodeAnimation(model, request.animation, images, request.kind === 'animation-gif' ? 'gif' : 'apng', {}, progress);
         if (!r.ok) return { ok: false, error: `${request.animation} cannot be exported: ${r.error}.` };
         return { ok: true, name: name({ kind: 'animation', animation: request.animation, frame: 1 }), mime, bytes: r.bytes };
       }

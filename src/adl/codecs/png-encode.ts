@@ -1,4 +1,4 @@
-import { zlibSync } from 'fflate';
+import { Zlib, zlibSync } from 'fflate';
 import type { RgbaImage } from '../image.ts';
 import { PNG_SIGNATURE } from './png.ts';
 
@@ -40,12 +40,12 @@ function paeth(a: number, b: number, c: number): number {
 /**
  * Each row gets the filter with the smallest sum of absolute bytes (libpng's heuristic); on
  * sprite sheets this compresses far better than no filtering. One pass scores all five.
+ * Rows [y0, y1) are written to `out` from its start.
  */
-function filterRows(data: Uint8Array, width: number, height: number): Uint8Array {
+function filterRows(data: Uint8Array, width: number, y0: number, y1: number, out: Uint8Array): void {
   const stride = width * 4;
-  const out = new Uint8Array(height * (stride + 1));
   const zero = new Uint8Array(stride);
-  for (let y = 0; y < height; y++) {
+  for (let y = y0; y < y1; y++) {
     const r = y * stride;
     const prev = y === 0 ? zero : data.subarray(r - stride, r);
     let s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0;
@@ -60,7 +60,7 @@ function filterRows(data: Uint8Array, width: number, height: number): Uint8Array
     }
     const scores = [s0, s1, s2, s3, s4];
     const f = scores.indexOf(Math.min(...scores));
-    const o = y * (stride + 1);
+    const o = (y - y0) * (stride + 1);
     out[o] = f;
     for (let i = 0; i < stride; i++) {
       const x = data[r + i]!, b = prev[i]!;
@@ -69,11 +69,45 @@ function filterRows(data: Uint8Array, width: number, height: number): Uint8Array
       out[o + 1 + i] = x - p;
     }
   }
+}
+
+/** Told how far a long encoding is: `done` of `total` steps (rows or frames). */
+export type EncodeProgress = (done: number, total: number) => void;
+
+/** Filtered bytes compressed at a time: an image of up to this many goes through deflate at once. */
+const BAND_BYTES = 1 << 20;
+
+/**
+ * The zlib stream of the filtered rows. A larger image is filtered and compressed a band of rows
+ * at a time (one stream), telling `progress` the rows done after each band.
+ */
+function compressRows(data: Uint8Array, width: number, height: number, progress?: EncodeProgress): Uint8Array {
+  const stride = width * 4 + 1;
+  if (stride * height <= BAND_BYTES) {
+    const out = new Uint8Array(stride * height);
+    filterRows(data, width, 0, height, out);
+    progress?.(height, height);
+    return zlibSync(out, { level: 6 });
+  }
+  const rows = Math.max(1, Math.floor(BAND_BYTES / stride));
+  const chunks: Uint8Array[] = [];
+  const z = new Zlib({ level: 6 }, (chunk) => chunks.push(chunk));
+  const band = new Uint8Array(rows * stride);
+  for (let y = 0; y < height; y += rows) {
+    const end = Math.min(height, y + rows);
+    filterRows(data, width, y, end, band);
+    // The stream may keep a view of what it is given: each band is its own copy.
+    z.push(band.slice(0, (end - y) * stride), end === height);
+    progress?.(end, height);
+  }
+  const out = new Uint8Array(chunks.reduce((n, c) => n + c.length, 0));
+  let o = 0;
+  for (const c of chunks) { out.set(c, o); o += c.length; }
   return out;
 }
 
-/** An 8-bit RGBA PNG holding exactly these pixels (colour under alpha 0 included). */
-export function encodePng(image: RgbaImage): Uint8Array {
+/** An 8-bit RGBA PNG holding exactly these pixels (colour under alpha 0 included); `progress` hears of the rows done. */
+export function encodePng(image: RgbaImage, progress?: EncodeProgress): Uint8Array {
   const { width, height, data } = image;
   if (!Number.isInteger(width) || !Number.isInteger(height) || width < 1 || height < 1 || width > 0x7fffffff || height > 0x7fffffff) {
     throw new RangeError(`a PNG must be at least 1 × 1 pixels, not ${width} × ${height}`);
@@ -90,7 +124,7 @@ export function encodePng(image: RgbaImage): Uint8Array {
   const parts = [
     new Uint8Array(PNG_SIGNATURE),
     pngChunk('IHDR', ihdr),
-    pngChunk('IDAT', zlibSync(filterRows(data, width, height), { level: 6 })),
+    pngChunk('IDAT', compressRows(data, width, height, progress)),
     pngChunk('IEND', new Uint8Array(0)),
   ];
   const out = new Uint8Array(parts.reduce((n, p) => n + p.length, 0));

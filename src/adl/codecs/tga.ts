@@ -1,6 +1,7 @@
 // TGA reading mirrors stb_image's stbi__tga_test / stbi__tga_load (what the game uses), so the
 // editor shows a body part exactly as the engine will; writing matches the engine's sheet exporter.
 import type { RgbaImage } from '../image.ts';
+import type { EncodeProgress } from './png-encode.ts';
 import { checkImageSize, fail, truncatedPixels } from './errors.ts';
 
 const HEADER_SIZE = 18;
@@ -193,7 +194,7 @@ const SIGNATURE = 'TerrarumHappyTGA';
  * The engine's sheet TGA, byte for byte: uncompressed 32-bit BGRA, bottom row first, descriptor
  * 0x08 (8 alpha bits), then the TGA 2.0 footer slot holding the engine's own signature.
  */
-export function encodeTga(image: RgbaImage): Uint8Array {
+export function encodeTga(image: RgbaImage, progress?: EncodeProgress): Uint8Array {
   const { width, height, data } = image;
   if (!Number.isInteger(width) || !Number.isInteger(height) || width < 1 || height < 1 || width > 0xffff || height > 0xffff) {
     throw new RangeError(`a TGA must be 1 to 65535 pixels on each side, not ${width} × ${height}`);
@@ -217,6 +218,8 @@ export function encodeTga(image: RgbaImage): Uint8Array {
       out[o + 2] = data[i]!;
       out[o + 3] = data[i + 3]!;
     }
+    // Every 256 rows: telling more often would cost more than the rows.
+    if (progress && ((y & 255) === 255 || y === height - 1)) progress(y + 1, height);
   }
   let f = HEADER_SIZE + pixelBytes + 8;
   for (let k = 0; k < SIGNATURE.length; k++) out[f++] = SIGNATURE.charCodeAt(k);

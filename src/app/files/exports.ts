@@ -1,7 +1,7 @@
 // The export menu: the sheet (TGA as the engine writes it, or PNG), the frame on stage, and the
 // animation on stage as GIF or APNG, all built by the same core calls as `adl export`. The
 // equipment preview and sibling layers are never part of an export.
-import type { ExportJob } from '../../io/export-job.ts';
+import type { ExportJob, ExportProgress } from '../../io/export-job.ts';
 import type { ExportRequest, ExportResult } from '../../io/exporter.ts';
 import { h } from '../dom.ts';
 import type { FilesContext } from './context.ts';
@@ -84,14 +84,22 @@ async function inWorker(ctx: FilesContext, item: ExportItem, job: ExportJob): Pr
       kind: 'info', key: 'export', sticky: true, title: `Exporting ${what}…`,
       actions: [{ label: 'Cancel', run: () => finish(null) }],
     });
-    // Indeterminate: the encoders report no steps; it says the export is running.
-    el.append(h('progress', { class: 'export-progress', 'aria-label': `Exporting ${what}` }));
+    // Indeterminate until the encoder tells its first step (rows or frames done), then the percentage.
+    const bar = h('progress', { class: 'export-progress', 'aria-label': `Exporting ${what}` });
+    el.append(bar);
     function finish(r: ExportResult | null) {
       worker.terminate();
       ctx.notices.dismiss('export');
       resolve(r);
     }
-    worker.onmessage = (e: MessageEvent<ExportResult>) => finish(e.data);
+    worker.onmessage = (e: MessageEvent<ExportResult | ExportProgress>) => {
+      const m = e.data;
+      if ('progress' in m) {
+        bar.max = 100;
+        bar.value = Math.round(m.progress * 100);
+        bar.setAttribute('aria-valuetext', `${bar.value}%`);
+      } else finish(m);
+    };
     worker.onerror = (e) => {
       e.preventDefault();
       finish({ ok: false, error: `The export failed: ${e.message || 'the export worker stopped'}.` });
