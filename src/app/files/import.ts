@@ -86,8 +86,8 @@ export function createImporter(ctx: FilesContext): Importer {
     return { kept, lines };
   }
 
-  const keptLine = (n: number): NoticeLine => ({
-    text: `${n === 1 ? 'It is' : `${n} images are`} kept under Unused images in the Parts panel: matched again when SPRITESHEET, EXTENSION or a part's name changes, or used from there for a part.`,
+  const keptLine = (kept: readonly UnusedImage[]): NoticeLine => ({
+    text: `${kept.length === 1 ? `${baseName(kept[0]!.name)} is` : `${kept.length} images are`} kept under Unused images in the Parts panel: matched again when SPRITESHEET, EXTENSION or a part's name changes, or used from there for a part.`,
   });
 
   /** Reads a sibling layer's text and its images; null (and a line) when it cannot be used. */
@@ -140,7 +140,7 @@ export function createImporter(ctx: FilesContext): Importer {
     const partNames = uniqueParts(model);
     const found = partNames.filter((p) => ctx.studio().partImages.has(p)).length;
     lines.unshift(...matchLines(set, partNames));
-    lines.push(...unmatchedLines(leftover), ...keep.lines, ...(keep.kept.length ? [keptLine(keep.kept.length)] : []), ...unmatchedLines(other), ...unmatchedLines(problems));
+    lines.push(...unmatchedLines(leftover), ...keep.lines, ...(keep.kept.length ? [keptLine(keep.kept)] : []), ...unmatchedLines(other), ...unmatchedLines(problems));
     const layerWords = layers.length ? `; ${layers.map((l) => `${LAYER_LABEL[l.kind]} layer ${l.fileName}`).join(' and ')} can be shown from the Preview panel` : '';
     const summary = partNames.length ? `${found} of ${partNames.length} part images found${layerWords}.` : `No BODYPARTS to find images for${layerWords}.`;
     report(lines.length ? 'warning' : 'ok', `Opened ${name}`, [{ text: summary }, ...lines]);
@@ -175,10 +175,10 @@ export function createImporter(ctx: FilesContext): Importer {
       const keep = await keepLeftovers(leftover, images, ledger);
       const title = images.length === 1 ? 'The image was not used' : 'No image was used';
       if (keep.kept.length === 0) report('error', title, [...lines, ...keep.lines, { text: 'The part images are unchanged.' }]);
-      else report(keep.lines.length ? 'error' : 'warning', title, [...lines, ...keep.lines, keptLine(keep.kept.length)]);
+      else report(keep.lines.length ? 'error' : 'warning', title, [...lines, ...keep.lines, keptLine(keep.kept)]);
     } else {
       const keep = await keepLeftovers(leftover, images, ledger);
-      const more = [...keep.lines, ...(keep.kept.length ? [keptLine(keep.kept.length)] : [])];
+      const more = [...keep.lines, ...(keep.kept.length ? [keptLine(keep.kept)] : [])];
       report(lines.length ? 'warning' : 'ok', `${count} part image${count === 1 ? '' : 's'} loaded`, [...lines, ...more]);
     }
   }

@@ -4,6 +4,7 @@
 import { isolateHistory } from '@codemirror/commands';
 import { addPart } from '../../adl/edit/index.ts';
 import type { AdlModel } from '../../adl/model.ts';
+import { PORTRAIT_PARTS } from '../../adl/portrait.ts';
 import { expectedImage } from '../../io/match.ts';
 import {
   assignUnused, defaultAnchor, matchKey, newPartName, rematch, removeUnused, renameNote, unusedItems, type ImagePool, type UnusedItem,
@@ -28,8 +29,23 @@ export function installUnused(ctx: FilesContext): UnusedImages {
   let lastHeld = ctx.held;
   let queued = false;
 
+  /**
+   * Whether anything could be listed or matched: kept images, or part images under a name the text
+   * lacks. Checked first on every change, so typing in a huge file pays for nothing more.
+   */
+  function anyCandidates(): boolean {
+    if ((ctx.held.unused ?? []).length > 0) return true;
+    const model = ctx.model();
+    return ctx.held.parts.files.some((f) => !model.partByName.has(f.part) && !(PORTRAIT_PARTS as readonly string[]).includes(f.part));
+  }
+
   /** Matches the pool to the current text; the stage and the list follow at once. */
   function rematchNow() {
+    if (!anyCandidates()) {
+      lastKey = '';
+      lastHeld = ctx.held;
+      return;
+    }
     const model = withPortraitFiles(ctx.model());
     const key = matchKey(model);
     if (key === lastKey && ctx.held === lastHeld) return;
@@ -57,7 +73,7 @@ export function installUnused(ctx: FilesContext): UnusedImages {
   }
 
   return {
-    items: () => unusedItems(withPortraitFiles(ctx.model()), poolOf(ctx)),
+    items: () => (anyCandidates() ? unusedItems(withPortraitFiles(ctx.model()), poolOf(ctx)) : []),
 
     async useForPart(item) {
       const model = ctx.model();
