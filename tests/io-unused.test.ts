@@ -142,3 +142,13 @@ describe('the session record', () => {
     expect(bad.ok && bad.record.unused).toEqual([{ name: 'y.png', bytes: new Uint8Array(1) }]);
   });
 });
+
+describe('the decoded-image budget', () => {
+  it('counts the kept images, each image once', async () => {
+    const { heldImageBytes } = await import('../src/app/files/budget.ts');
+    const { emptyHeld } = await import('../src/app/files/assets.ts');
+    const a = unused('a.png', img(4, 4)), b = unused('b.png', img(2, 3));
+    const held = { ...emptyHeld(), parts: partsWith([{ part: 'HEAD', name: 'a.png', image: a.image }]), unused: [a, b] };
+    expect(heldImageBytes(held)).toBe(4 * 4 * 4 + 2 * 3 * 4);
+  });
+});
