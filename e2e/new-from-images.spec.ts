@@ -161,12 +161,14 @@ test('Escape and Cancel write nothing; images dropped on a document that is not 
   expect(await hook(page, 'text')).toBe(NEW_TEMPLATE);
 });
 
-test('TGA and PNG mixed: the majority is EXTENSION, the others are named, and every image is a part', async ({ page }) => {
+test('TGA and PNG mixed: the majority is EXTENSION, the others are named, every image is a part, one that cannot be read is left out', async ({ page }) => {
   await newDocument(page);
   const mix = bobFiles('', ['head', 'torso', 'leg_left', 'leg_right']);
-  await dropFiles(page, mix);
+  await dropFiles(page, [...mix, { path: 'bob_tail.png', bytes: 'not a PNG' }]);
   const d = dialog(page);
   await expect(d.locator('dd').nth(1)).toHaveText('.tga');
+  await expect(d).toContainText('bob_tail.png is not used');
+  await expect(d.getByLabel('bob_tail.png')).toHaveCount(0);
   await expect(d).toContainText('Not .tga, so the game would not open them as they are: bob_arm_left.png, bob_arm_right.png');
   expect(countColours(await previewPixels(page))).toEqual(BOB.map((p) => p.width * p.height));
   await d.getByRole('button', { name: 'Create character' }).click();

@@ -52,7 +52,11 @@ export async function newFromImages(ctx: FilesContext, sources: readonly SourceF
     if (r.ok) decoded.push({ path: s.path, image: r.image, bytes: r.bytes });
     else unreadable.push({ path: s.path, error: r.error });
   }
-  if (decoded.length === 0) return false;
+  if (decoded.length === 0) {
+    ctx.notices.show({ kind: 'error', key: 'import', title: 'No character could be made: no image could be read',
+      lines: [...unreadable.map((u) => ({ path: u.path, text: u.error })), { text: 'Nothing was changed.' }] });
+    return false;
+  }
   const proposal = await proposalDialog(decoded, unreadable);
   if (!proposal) return false;
   // It replaces the document, as Open does: unsaved text and images dropped on parts are asked about.
@@ -176,6 +180,7 @@ function proposalDialog(images: readonly Decoded[], unreadable: readonly { path:
       form);
 
     let result: Proposal | null = null;
+    const returnFocus = document.activeElement instanceof HTMLElement ? document.activeElement : null;
     cancel.addEventListener('click', () => dialog.close());
     form.addEventListener('submit', (e) => {
       e.preventDefault();
@@ -184,6 +189,7 @@ function proposalDialog(images: readonly Decoded[], unreadable: readonly { path:
     });
     dialog.addEventListener('close', () => {
       dialog.remove();
+      if (returnFocus?.isConnected) returnFocus.focus({ preventScroll: true });
       resolve(result);
     });
     update();
