@@ -45,7 +45,11 @@ export default defineConfig({
   fullyParallel: true,
   // One worker per core of the 2-core CI machine (each runs its own Chromium).
   workers: 2,
-  retries: 0,
+  // Recording a trace costs about half again a test's CPU time (bench/e2e-cost.sh), so a test
+  // that fails runs once more with its trace on (below); a test that then passes still fails the
+  // run (failOnFlakyTests): a retry finds what failed, it never turns a failure into a pass.
+  retries: 1,
+  failOnFlakyTests: true,
   // Generous for a loaded two-core machine; waits are on conditions, so a pass is never slower.
   timeout: 60000,
   expect: { timeout: 10000 },
@@ -55,8 +59,9 @@ export default defineConfig({
     browserName: 'chromium',
     viewport: { width: 1280, height: 800 },
     acceptDownloads: true,
-    // A failed test leaves its trace and a screenshot in test-results/ (npx playwright show-trace).
-    trace: 'retain-on-failure',
+    // A failed test leaves a screenshot of its failure and the trace of its second run in
+    // test-results/ (npx playwright show-trace); a test that passes records no trace at all.
+    trace: 'on-first-retry',
     screenshot: 'only-on-failure',
     launchOptions: {
       executablePath: chromiumPath(),

@@ -1,6 +1,7 @@
 // Keyboard access: Tab reaches every control on the page, in turn, and each one shows that it has
 // the focus (pixels around it change on screen, whatever draws the indicator: an outline, a box
 // shadow, the label of a hidden file input, the editor's own focus ring).
+import { decode } from 'fast-png';
 import { expect, test, type Page } from './support/test.ts';
 import { openStudio, pause, shootOnce, type Shot } from './support/studio.ts';
 
@@ -28,10 +29,10 @@ async function listControls(page: Page): Promise<string[]> {
   });
 }
 
-/** Where the focus is after a Tab. */
-async function focused(page: Page): Promise<Stop> {
-  return page.evaluate(() => {
-    const e = document.activeElement as HTMLElement;
+/** Where the focus is after a Tab; given an index, that control as if it had the focus. */
+async function focused(page: Page, index?: number): Promise<Stop> {
+  return page.evaluate((k) => {
+    const e = k === undefined ? document.activeElement as HTMLElement : (window as unknown as { __controls: HTMLElement[] }).__controls[k]!;
     const rects = [e, ...((e as HTMLInputElement).labels ?? [])].map((x) => x.getBoundingClientRect());
     const pad = 4;
     const left = Math.max(0, Math.min(...rects.map((r) => r.left)) - pad), top = Math.max(0, Math.min(...rects.map((r) => r.top)) - pad);
@@ -41,18 +42,51 @@ async function focused(page: Page): Promise<Stop> {
       name: e.getAttribute('aria-label') ?? e.textContent?.trim().slice(0, 40) ?? e.tagName,
       box: { x: left, y: top, width: right - left, height: bottom - top },
     };
-  });
+  }, index);
 }
 
-/** Device pixels inside a CSS box that differ between two shots. */
-function changed(a: Shot, b: Shot, box: Stop['box'], dpr: number): number {
-  let n = 0;
+/** The device pixels a CSS box covers. */
+function devicePixels(a: Shot, box: Stop['box'], dpr: number) {
   const x0 = Math.floor(box.x * dpr), y0 = Math.floor(box.y * dpr);
   const x1 = Math.min(a.width, Math.ceil((box.x + box.width) * dpr)), y1 = Math.min(a.height, Math.ceil((box.y + box.height) * dpr));
-  for (let y = y0; y < y1; y++) {
-    for (let x = x0; x < x1; x++) {
-      const i = (y * a.width + x) * 4;
-      if (a.data[i] !== b.data[i] || a.data[i + 1] !== b.data[i + 1] || a.data[i + 2] !== b.data[i + 2]) n++;
+  return { x0, y0, width: x1 - x0, height: y1 - y0 };
+}
+
+/**
+ * A CSS box grown to whole CSS pixels that are also whole device pixels (at 1.5, even CSS
+ * pixels), so a shot of it lines up with the whole-page shot: screenshots clip in CSS pixels.
+ */
+function aligned(a: Shot, box: Stop['box'], dpr: number) {
+  let step = 1;
+  while (step < 8 && !Number.isInteger(step * dpr)) step++;
+  const x = Math.floor(box.x / step) * step, y = Math.floor(box.y / step) * step;
+  const right = Math.min(a.width / dpr, Math.ceil((box.x + box.width) / step) * step);
+  const bottom = Math.min(a.height / dpr, Math.ceil((box.y + box.height) / step) * step);
+  return { css: { x, y, width: right - x, height: bottom - y }, x0: x * dpr, y0: y * dpr, width: (right - x) * dpr, height: (bottom - y) * dpr };
+}
+
+/**
+ * Device pixels inside a CSS box that differ between the whole-page shot without focus and the
+ * screen now. `clip`: only the box is shot (a whole page per control makes this walk slow).
+ */
+async function changed(page: Page, unfocused: Shot, box: Stop['box'], dpr: number, clip: boolean): Promise<number> {
+  const grown = aligned(unfocused, box, dpr);
+  const r = clip ? grown : devicePixels(unfocused, box, dpr);
+  if (r.width <= 0 || r.height <= 0) return 0;
+  let now: { width: number; data: ArrayLike<number>; channels: number; x0: number; y0: number };
+  if (clip) {
+    const png = decode(await page.screenshot({ clip: grown.css, animations: 'disabled', caret: 'hide' }));
+    expect([png.width, png.height], 'a shot of the box in whole device pixels').toEqual([r.width, r.height]);
+    now = { width: png.width, data: png.data, channels: png.channels, x0: r.x0, y0: r.y0 };
+  } else {
+    const shot = await shootOnce(page);
+    now = { width: shot.width, data: shot.data, channels: 4, x0: 0, y0: 0 };
+  }
+  let n = 0;
+  for (let y = r.y0; y < r.y0 + r.height; y++) {
+    for (let x = r.x0; x < r.x0 + r.width; x++) {
+      const i = (y * unfocused.width + x) * 4, j = ((y - now.y0) * now.width + x - now.x0) * now.channels;
+      if (unfocused.data[i] !== now.data[j] || unfocused.data[i + 1] !== now.data[j + 1] || unfocused.data[i + 2] !== now.data[j + 2]) n++;
     }
   }
   return n;
@@ -60,7 +94,7 @@ function changed(a: Shot, b: Shot, box: Stop['box'], dpr: number): number {
 
 test('Tab reaches every control in turn, and each shows its focus', { tag: '@display' }, async ({ page }) => {
   // One screenshot per control: the Parts rows alone hold three buttons each (Hide, Solo, Delete).
-  test.setTimeout(480000);
+  test.setTimeout(240000);
   await openStudio(page);
   await pause(page);
   await page.mouse.move(0, 0);
@@ -69,6 +103,13 @@ test('Tab reaches every control in turn, and each shows its focus', { tag: '@dis
   await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
   const dpr = await page.evaluate(() => devicePixelRatio);
   const unfocused = await shootOnce(page);
+  // Boxes are shot alone where such a shot lines up with the whole-page shot (without focus,
+  // nothing in it differs); where it does not (Chromium at 1.5 draws a clipped shot afresh), the
+  // whole page is shot for each control.
+  let clip = true;
+  for (let k = 0; k < controls.length && clip; k += 7) {
+    if (await changed(page, unfocused, (await focused(page, k)).box, dpr, true) !== 0) clip = false;
+  }
 
   const reached = new Set<number>();
   const unseen: string[] = [];
@@ -83,7 +124,7 @@ test('Tab reaches every control in turn, and each shows its focus', { tag: '@dis
     reached.add(stop.index);
     // At least a one-pixel ring's worth of the box changes when it has the focus.
     const ring = (stop.box.width + stop.box.height) * dpr;
-    if (changed(unfocused, await shootOnce(page), stop.box, dpr) < ring) unseen.push(stop.name);
+    if (await changed(page, unfocused, stop.box, dpr, clip) < ring) unseen.push(stop.name);
   }
   expect(controls.filter((_, i) => !reached.has(i)), 'controls Tab never reached').toEqual([]);
   expect(unseen, 'controls that show no focus').toEqual([]);

@@ -1,0 +1,69 @@
+// npx tsx bench/test-cost.ts [URL] [runs]
+// What one browser test costs before it checks anything: a new context, the page load up to the
+// first drawn frame (PixiJS on SwiftShader in the stage worker, the demo), with and without the
+// service worker and trace recording. CPU time of the whole process tree is summed from /proc,
+// so a loaded machine shows in wall time but less in CPU time.
+// Serve a build first (vite preview --outDir dist-X --port N).
+import { chromium } from '@playwright/test';
+import { readFileSync, readdirSync } from 'node:fs';
+import { CHROMIUM_ARGS, chromiumPath } from '../e2e/support/browsers.ts';
+
+const url = process.argv[2] ?? 'http://127.0.0.1:4173/';
+const runs = Number(process.argv[3] ?? 5);
+const tick = 100; // USER_HZ
+
+/** User + system CPU seconds of every process (this machine is shared: only relative figures). */
+function cpuOfTree(root: number): number {
+  const kids = new Map<number, number[]>();
+  const stat = new Map<number, number>();
+  for (const d of readdirSync('/proc')) {
+    if (!/^\d+$/.test(d)) continue;
+    try {
+      const s = readFileSync(`/proc/${d}/stat`, 'utf8');
+      const f = s.slice(s.lastIndexOf(')') + 2).split(' ');
+      const ppid = Number(f[1]);
+      stat.set(Number(d), (Number(f[11]) + Number(f[12]) + Number(f[13]) + Number(f[14])) / tick);
+      if (!kids.has(ppid)) kids.set(ppid, []);
+      kids.get(ppid)!.push(Number(d));
+    } catch { /* gone */ }
+  }
+  let sum = 0;
+  const walk = (p: number): void => { sum += stat.get(p) ?? 0; for (const k of kids.get(p) ?? []) walk(k); };
+  walk(root);
+  return sum;
+}
+
+const browser = await chromium.launch({ executablePath: chromiumPath(), args: CHROMIUM_ARGS });
+const variants: Record<string, { serviceWorkers?: 'block' | 'allow'; trace?: { screenshots: boolean; snapshots: boolean } }> = {
+  'plain': {},
+  'sw blocked': { serviceWorkers: 'block' },
+  'trace on': { trace: { screenshots: true, snapshots: true } },
+  'trace, no screencast': { trace: { screenshots: false, snapshots: true } },
+  'trace, screencast only': { trace: { screenshots: true, snapshots: false } },
+};
+const results: Record<string, Record<string, number>[]> = {};
+for (let r = 0; r < runs; r++) {
+  for (const [name, opt] of Object.entries(variants)) {
+    const cpu0 = cpuOfTree(process.pid);
+    const t0 = performance.now();
+    const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, serviceWorkers: opt.serviceWorkers ?? 'allow' });
+    if (opt.trace) await context.tracing.start({ ...opt.trace, sources: true });
+    const page = await context.newPage();
+    const t1 = performance.now();
+    await page.goto(url);
+    await page.waitForFunction(() => (window.__adlStudio?.draws() ?? 0) > 0 && window.__adlStudio?.frame() !== null);
+    const t2 = performance.now();
+    if (opt.trace) await context.tracing.stop({ path: '/tmp/test-cost-trace.zip' });
+    await context.close();
+    const t3 = performance.now();
+    const cpu = cpuOfTree(process.pid) - cpu0;
+    (results[name] ??= []).push({ context: t1 - t0, boot: t2 - t1, close: t3 - t2, total: t3 - t0, cpu: cpu * 1000 });
+  }
+}
+await browser.close();
+const median = (xs: number[]) => xs.slice().sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+console.log(`median of ${runs} runs, ms (load average at the end ${(await import('node:os')).loadavg()[0].toFixed(2)})`);
+console.log('variant'.padEnd(24), 'context', 'boot', 'close', 'total', 'cpu');
+for (const [name, rs] of Object.entries(results)) {
+  console.log(name.padEnd(24), ...['context', 'boot', 'close', 'total', 'cpu'].map((k) => String(Math.round(median(rs.map((x) => x[k])))).padStart(6)));
+}
