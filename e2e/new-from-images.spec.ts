@@ -130,6 +130,9 @@ test('the created character is on the stage on screen', { tag: '@display' }, asy
   await dropFiles(page, bobFiles());
   await dialog(page).getByRole('button', { name: 'Create character' }).click();
   await expectWholeCharacterOnStage(page);
+  // The notice saying it was created sits over the stage's foot: out of the way first.
+  await page.getByRole('log', { name: 'File messages' }).getByRole('button', { name: 'Dismiss message' }).click();
+  await expect(page.locator('.file-notice')).toHaveCount(0);
   const px = stagePixels(await screenshot(page));
   const seen = BOB.map((p) => {
     for (let i = 0; i < px.length; i += 3) if (px[i] === p.rgb[0] && px[i + 1] === p.rgb[1] && px[i + 2] === p.rgb[2]) return true;
