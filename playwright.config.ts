@@ -9,12 +9,14 @@ const DIST = process.env.E2E_DIST ?? 'dist';
 // Every browser test runs on a plain desktop; those tagged '@display' (pixels, device-pixel
 // rounding, layout at a small window, pointer geometry) also on high-density displays and in a
 // small window (`npm test`). `--project=desktop` (npm run test:e2e:desktop) takes the desktop only.
+// A test that sets its own pixel ratio and depends on the window's size is tagged '@window': the
+// high-density set-ups would run it as the desktop does, so it runs on the desktop and in the small window.
 const DISPLAY = /@display/;
 const DISPLAYS = [
   { name: 'desktop', use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 } },
   { name: 'dpr-1.5', grep: DISPLAY, use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1.5 } },
   { name: 'dpr-2', grep: DISPLAY, use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 2 } },
-  { name: 'small-window', grep: DISPLAY, use: { viewport: { width: 1024, height: 700 }, deviceScaleFactor: 1 } },
+  { name: 'small-window', grep: /@display|@window/, use: { viewport: { width: 1024, height: 700 }, deviceScaleFactor: 1 } },
 ];
 
 // Firefox, asked for with E2E_FIREFOX=1 (npm run test:e2e:firefox) where it is installed

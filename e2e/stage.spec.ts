@@ -33,10 +33,12 @@ test('the stage shows the core\'s composed frame pixel for pixel at zoom 1 and 3
   }
 });
 
+// These set their own pixel ratio: at the high-density set-ups they would run as on the desktop
+// again, so they are '@window' tests (the desktop and the small window).
 for (const dpr of [1.25, 1.5]) {
   test.describe(`at devicePixelRatio ${dpr}`, () => {
     test.use({ deviceScaleFactor: dpr });
-    test('every frame pixel is a whole block of device pixels of one colour', { tag: '@display' }, async ({ page }) => {
+    test('every frame pixel is a whole block of device pixels of one colour', { tag: '@window' }, async ({ page }) => {
       await openStudio(page);
       await pause(page);
       await plainStage(page);

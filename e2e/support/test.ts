@@ -1,7 +1,9 @@
 // The one entry point for browser specs: `import { test, expect } from './support/test.ts'`.
 // Tags: '@display' for a test that depends on the display (pixels, device-pixel rounding, layout
 // at a small window, pointer geometry): it runs at every display set-up, the rest on the desktop
-// only. '@chromium' for a test that needs a Chromium-only means (CDP, worker.evaluate, ...).
+// only. '@window' for one that sets its own pixel ratio and depends on the window's size: the
+// desktop and the small window. '@chromium' for a test that needs a Chromium-only means (CDP,
+// worker.evaluate, ...).
 //
 // Every test fails after it ends if any page it opened logged a console error, threw an uncaught
 // error or hit a Content-Security-Policy violation. A test that provokes one says which:
