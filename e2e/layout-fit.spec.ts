@@ -14,7 +14,6 @@ const thumbs = (page: Page) => page.getByRole('region', { name: 'Timeline' }).ge
 
 async function withText(page: Page, text: string) {
   const opened = await openStudio(page);
-  await page.context().grantPermissions(['clipboard-read', 'clipboard-write']);
   await pause(page);
   await pasteText(page, text);
   return opened;
@@ -27,7 +26,6 @@ test('a missing skeleton: thumbnails keep their size and say why they are empty;
   const normal = (await thumbs(page).first().boundingBox())!;
   const timeline = (await page.getByRole('region', { name: 'Timeline' }).boundingBox())!;
   const zoom = await level(page);
-  await page.context().grantPermissions(['clipboard-read', 'clipboard-write']);
   await pasteText(page, swap(demo, 'ANIM_WALK=DELAY 0.1;ROW 2;SKELETON SKELETON_STAND', 'ANIM_WALK=DELAY 0.1;ROW 2;SKELETON SKELETON_WALK'));
   await pickAnimation(page, 'ANIM_WALK');
   await expect(thumbs(page)).toHaveCount(8);

@@ -12,7 +12,6 @@ const WALK1 = 'ANIM_WALK_1=LEG_FRONT 2,0;LEG_BACK -2,0';
 
 async function start(page: Page, text: string) {
   const opened = await openStudio(page);
-  await page.context().grantPermissions(['clipboard-read', 'clipboard-write']);
   await pause(page);
   await pasteText(page, text);
   return opened;

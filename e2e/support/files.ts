@@ -5,6 +5,7 @@ import { test as base, expect, type Locator, type Page } from './test.ts';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import type { FilesHook } from '../../src/app/files/hook.ts';
+import { hook } from './studio.ts';
 
 const PUBLIC = fileURLToPath(new URL('../../public/', import.meta.url));
 
@@ -154,8 +155,12 @@ export async function replaceEditorText(page: Page, text: string): Promise<void>
   await content.evaluate((el, t) => {
     const data = new DataTransfer();
     data.setData('text/plain', t);
-    el.dispatchEvent(new ClipboardEvent('paste', { clipboardData: data, bubbles: true, cancelable: true }));
+    // Set on the event itself: Firefox's ClipboardEvent constructor ignores clipboardData.
+    const paste = new ClipboardEvent('paste', { bubbles: true, cancelable: true });
+    Object.defineProperty(paste, 'clipboardData', { value: data });
+    el.dispatchEvent(paste);
   }, text);
+  await expect.poll(() => hook(page, 'text')).toBe(text);
 }
 
 /**
