@@ -47,7 +47,8 @@ test(`keystrokes in a 5 MB file with ~107,000 diagnostics (${LABEL})`, async ({ 
       requestAnimationFrame(() => setTimeout(() => resolve(performance.now() - (window as unknown as { __keyStart: number }).__keyStart), 0));
     })));
   }
-  const shownMarks = await editorContent(page).evaluate(() => document.querySelectorAll('.cm-lintRange').length);
+  // The marks drawn in the editor (its content may sit in a shadow root: asked of the element itself).
+  const shownMarks = await editorContent(page).evaluate((el) => el.querySelectorAll('.cm-lintRange').length);
   const summary = await page.getByRole('region', { name: 'Problems' }).locator('.problem-more').textContent().catch(() => null);
   const count = await page.getByRole('region', { name: 'Problems' }).locator('.count').textContent();
   const result = { label: LABEL, date: new Date().toISOString(), bytes: text.length, diagnostics, pasteMs, keystrokeMs: stats(ms), all: ms.map((v) => Math.round(v * 10) / 10), shownMarks, problemsCount: count, problemsSummary: summary };
