@@ -109,11 +109,14 @@ test('the status bar\'s Part field names the selected part or "none", never text
   await pause(page);
   const part = page.getByLabel('Selected part');
   await expect(part).toHaveText('none');
-  // The demo's last lines: Ctrl+End draws them.
+  // To the end of ANIM_RUN_2's line with the keyboard, through the starts of the lines below it:
+  // a click there could fall on a joint's name, which rightly selects it (in Firefox the line's
+  // middle was WISP).
   await editorContent(page).locator('.cm-line').first().click();
   await page.keyboard.press('Control+End');
-  const line = editorContent(page).locator('.cm-line', { hasText: 'ANIM_RUN_2=' });
-  await line.click();
+  await page.keyboard.press('Home');
+  const lines = demo.split('\n');
+  for (let i = lines.findIndex((l) => l.startsWith('ANIM_RUN_2=')); i < lines.length - 1; i++) await page.keyboard.press('ArrowUp');
   await page.keyboard.press('End');
   await page.keyboard.type(';AL');
   await expect.poll(() => hook(page, 'text')).toContain('WISP -1,1;AL');
