@@ -40,8 +40,9 @@ test('hostile texts never throw, and the stage never goes blank', async ({ page,
   expect(problems).toEqual([]);
 });
 
-test('without the demo files the editor opens on the template and says why', async ({ page, expectConsole }) => {
-  expectConsole(/^console error: Failed to load resource: the server responded with a status of 404/);
+test('without the demo files the editor opens on the template and says why', async ({ page, expectConsole, browserName }) => {
+  // Chromium logs the refused request itself; Firefox logs nothing for a fetch answered 404.
+  if (browserName === 'chromium') expectConsole(/^console error: Failed to load resource: the server responded with a status of 404/);
   await page.route('**/demo/demo.json', (r) => r.fulfill({ status: 404, body: 'not here' }));
   const { problems } = await openStudio(page);
   await expect(page.locator('.stage-banner')).toContainText('The demo could not be loaded');
