@@ -22,6 +22,6 @@ for (const r of rows) {
   for (const file of ['demo', 'lines5000']) {
     const f = r[file];
     if (!f) continue;
-    console.log(`| ${r.label} (×${r.cpuSlowdown}) | ${file} | ${f.keyToMarkerMs.p50} ms | ${f.keyToMarkerMs.p95} ms | ${f.drag.fps} | ${f.playback.longestTaskMs} ms | ${f.playback.longTasks} | ${f.playback.fps} | ${f.load.join(' → ')} |`);
+    console.log(`| ${r.label} (×${r.cpuSlowdown}) | ${file} | ${f.keyToMarkerMs.p50} ms | ${f.keyToMarkerMs.p95} ms | ${f.drag.fps} | ${f.playback.longestTaskMs ?? f.playback} ms | ${f.playback.longTasks ?? '–'} | ${f.playback.fps ?? '–'} | ${f.load.join(' → ')} |`);
   }
 }

@@ -16,7 +16,7 @@ const SLOWDOWN = Number(process.env.FIRST_CPU_SLOWDOWN ?? 4);
 const KEYS = Number(process.env.BENCH_KEYS ?? 20);
 /** Moves of the measured drag (one frame pixel each); slowed 4× on a shared machine, 120 took minutes. */
 const MOVES = Number(process.env.BENCH_MOVES ?? 60);
-const PLAY_MS = 5000;
+const PLAY_MS = Number(process.env.BENCH_PLAY_MS ?? 5000);
 
 const results: Record<string, unknown> = { label: LABEL, date: new Date().toISOString(), cpuSlowdown: SLOWDOWN };
 const load = () => Math.round(loadavg()[0]! * 100) / 100;
@@ -97,7 +97,7 @@ async function dragFps(page: Page, text: string): Promise<Record<string, unknown
 
 /** Plays the animation for PLAY_MS with a long-task observer: the longest, how many, and the frame rate. */
 async function playback(page: Page): Promise<Record<string, unknown>> {
-  await page.getByRole('button', { name: 'Play', exact: true }).click();
+  await page.getByRole('button', { name: 'Play', exact: true }).click({ timeout: 30_000 });
   const r = await page.evaluate((ms) => new Promise<{ long: number[]; frames: number }>((resolve) => {
     const long: number[] = [];
     let frames = 0;
@@ -108,7 +108,7 @@ async function playback(page: Page): Promise<Record<string, unknown>> {
     requestAnimationFrame(tick);
     setTimeout(() => { stop = true; observer.disconnect(); resolve({ long, frames }); }, ms);
   }), PLAY_MS);
-  await page.getByRole('button', { name: 'Pause', exact: true }).click();
+  await page.getByRole('button', { name: 'Pause', exact: true }).click({ timeout: 30_000 });
   return { longTasks: r.long.length, longestTaskMs: Math.round(Math.max(0, ...r.long)), fps: Math.round((r.frames / (PLAY_MS / 1000)) * 10) / 10 };
 }
 
@@ -134,7 +134,8 @@ for (const [name, big] of [['demo', false], ['lines5000', true]] as const) {
     out.keysMissed = keys.missed;
     out.drag = await dragFps(page, text);
     console.log(`[first-session] ${name}: drag measured`);
-    out.playback = await playback(page);
+    // Bounded: a page slowed this much on a loaded machine may not answer; the figure then says so.
+    out.playback = await Promise.race([playback(page), new Promise<string>((r) => setTimeout(() => r('not measured (no answer within 60 s)'), 60_000))]);
     out.load = [loadBefore, load()];
     results[name] = out;
   });
