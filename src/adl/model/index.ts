@@ -3,6 +3,7 @@
 // the checks of ADL-ENGINE.md §8 (player, layers, the whole game) and the CLI's inspection.
 // Its caches of per-line readings are its own (line-memo.ts), keyed by the lexer's entries.
 export * from './diagnostics.ts';
+export * from './diagnostic-list.ts';
 export * from './model.ts';
 export * from './load.ts';
 export * from './inspect.ts';

@@ -2,6 +2,7 @@
 // skeleton's joint positions, changes and no offset moves. Only that entry is read again;
 // everything else in the model is the previous one's.
 import { hasSkeletonPiece, jointOf } from './read-animations.ts';
+import { MovedDiagnostics } from './diagnostic-list.ts';
 import { DiagnosticSink, sortDiagnostics, type Diagnostic } from './diagnostics.ts';
 import type { Entry } from '../text/entry.ts';
 import { keyedOf, memoOf, type Keyed } from './line-memo.ts';
@@ -23,12 +24,17 @@ export class EditedDocument implements AdlDocument {
     private readonly whole: () => string,
     readonly props: PropertiesResult,
     readonly model: AdlModel,
-    readonly diagnostics: readonly Diagnostic[],
+    /** The diagnostics, or (after an edit that only moved them) how they moved, listed when first read. */
+    readonly listed: readonly Diagnostic[] | MovedDiagnostics,
     readonly refused: boolean,
   ) {}
 
   get text(): string {
     return (this.built ??= this.whole());
+  }
+
+  get diagnostics(): readonly Diagnostic[] {
+    return this.listed instanceof MovedDiagnostics ? this.listed.all() : this.listed;
   }
 }
 

@@ -41,6 +41,12 @@ export function commonSuffix(a: string, b: string, max: number): number {
   return i;
 }
 
+/**
+ * For lists assemble() made: from index `start` on, the entries of `olds` at the same index
+ * moved by `delta`, each of them read from at or after old offset `after` (movedOnly skips them).
+ */
+const movedTails = new WeakMap<readonly Entry[], { olds: readonly Entry[]; start: number; delta: number; after: number }>();
+
 /** First index in [lo, hi) whose entry fails `before`, for entries in text order. */
 function firstNot(olds: readonly Entry[], lo: number, hi: number, before: (e: Entry) => boolean): number {
   while (lo < hi) {
@@ -102,10 +108,12 @@ function assemble(olds: readonly Entry[], kept: number, fresh: Entry[], j: numbe
     entries = olds.slice(0, kept);
     for (const e of fresh) entries.push(e);
     if (j >= 0) {
+      const start = entries.length;
       for (let k = j; k < olds.length; k++) {
         const e = olds[k]!;
         entries.push(delta === 0 && e.index === entries.length ? e : new Entry(e.core, e.shift + delta, entries.length));
       }
+      if (start === j && j < olds.length) movedTails.set(entries, { olds, start, delta, after: olds[j]!.readFrom });
     }
   }
   if (j >= 0) {
@@ -159,9 +167,12 @@ export function reparseEdit(text: TextSource, prev: PropertiesResult, from: numb
  */
 export function movedOnly(olds: readonly Entry[], news: readonly Entry[], to: number, delta: number): boolean {
   if (olds.length !== news.length) return false;
+  // The tail assemble() moved as a whole needs no look: only the lines read again do.
+  const tail = movedTails.get(news);
+  const end = tail && tail.olds === olds && tail.delta === delta && tail.after >= to ? tail.start : news.length;
   let i = 0;
-  while (i < news.length && news[i] === olds[i]) i++;
-  for (; i < news.length; i++) {
+  while (i < end && news[i] === olds[i]) i++;
+  for (; i < end; i++) {
     const e = news[i]!, o = olds[i]!;
     const a = e.core, b = o.core, s = e.shift, t = o.shift + delta;
     if (b.from + o.shift < to) return false;
