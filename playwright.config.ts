@@ -18,12 +18,14 @@ if (existsSync(ASSETS) && !readdirSync(ASSETS).some((f) => f.endsWith('.js') && 
 // Every browser test runs on a plain desktop; those tagged '@display' (pixels, device-pixel
 // rounding, layout at a small window, pointer geometry) also on high-density displays and in a
 // small window (`npm test`). `--project=desktop` (npm run test:e2e:desktop) takes the desktop only.
+// A test that sets its own pixel ratio and depends on the window's size is tagged '@window': the
+// high-density set-ups would run it as the desktop does, so it runs on the desktop and in the small window.
 const DISPLAY = /@display/;
 const DISPLAYS = [
   { name: 'desktop', use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 } },
   { name: 'dpr-1.5', grep: DISPLAY, use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1.5 } },
   { name: 'dpr-2', grep: DISPLAY, use: { viewport: { width: 1280, height: 800 }, deviceScaleFactor: 2 } },
-  { name: 'small-window', grep: DISPLAY, use: { viewport: { width: 1024, height: 700 }, deviceScaleFactor: 1 } },
+  { name: 'small-window', grep: /@display|@window/, use: { viewport: { width: 1024, height: 700 }, deviceScaleFactor: 1 } },
 ];
 
 // Firefox, asked for with E2E_FIREFOX=1 (npm run test:e2e:firefox) where it is installed
@@ -54,7 +56,11 @@ export default defineConfig({
   fullyParallel: true,
   // One worker per core of the 2-core CI machine (each runs its own Chromium).
   workers: 2,
-  retries: 0,
+  // Recording a trace costs about half again a test's CPU time (bench/e2e-cost.sh), so a test
+  // that fails runs once more with its trace on (below); a test that then passes still fails the
+  // run (failOnFlakyTests): a retry finds what failed, it never turns a failure into a pass.
+  retries: 1,
+  failOnFlakyTests: true,
   // Generous for a loaded two-core machine; waits are on conditions, so a pass is never slower.
   timeout: 60000,
   expect: { timeout: 10000 },
@@ -64,8 +70,9 @@ export default defineConfig({
     browserName: 'chromium',
     viewport: { width: 1280, height: 800 },
     acceptDownloads: true,
-    // A failed test leaves its trace and a screenshot in test-results/ (npx playwright show-trace).
-    trace: 'retain-on-failure',
+    // A failed test leaves a screenshot of its failure and the trace of its second run in
+    // test-results/ (npx playwright show-trace); a test that passes records no trace at all.
+    trace: 'on-first-retry',
     screenshot: 'only-on-failure',
     launchOptions: {
       executablePath: chromiumPath(),

@@ -130,6 +130,9 @@ test('the created character is on the stage on screen', { tag: '@display' }, asy
   await dropFiles(page, bobFiles());
   await dialog(page).getByRole('button', { name: 'Create character' }).click();
   await expectWholeCharacterOnStage(page);
+  // The notice saying it was created sits over the stage's foot: out of the way first.
+  await page.getByRole('log', { name: 'File messages' }).getByRole('button', { name: 'Dismiss message' }).click();
+  await expect(page.locator('.file-notice')).toHaveCount(0);
   const px = stagePixels(await screenshot(page));
   const seen = BOB.map((p) => {
     for (let i = 0; i < px.length; i += 3) if (px[i] === p.rgb[0] && px[i + 1] === p.rgb[1] && px[i + 2] === p.rgb[2]) return true;
@@ -161,12 +164,14 @@ test('Escape and Cancel write nothing; images dropped on a document that is not 
   expect(await hook(page, 'text')).toBe(NEW_TEMPLATE);
 });
 
-test('TGA and PNG mixed: the majority is EXTENSION, the others are named, and every image is a part', async ({ page }) => {
+test('TGA and PNG mixed: the majority is EXTENSION, the others are named, every image is a part, one that cannot be read is left out', async ({ page }) => {
   await newDocument(page);
   const mix = bobFiles('', ['head', 'torso', 'leg_left', 'leg_right']);
-  await dropFiles(page, mix);
+  await dropFiles(page, [...mix, { path: 'bob_tail.png', bytes: 'not a PNG' }]);
   const d = dialog(page);
   await expect(d.locator('dd').nth(1)).toHaveText('.tga');
+  await expect(d).toContainText('bob_tail.png is not used');
+  await expect(d.getByLabel('bob_tail.png')).toHaveCount(0);
   await expect(d).toContainText('Not .tga, so the game would not open them as they are: bob_arm_left.png, bob_arm_right.png');
   expect(countColours(await previewPixels(page))).toEqual(BOB.map((p) => p.width * p.height));
   await d.getByRole('button', { name: 'Create character' }).click();

@@ -16,7 +16,7 @@ export function mountStageNotes(shell: Shell, stage: StageView): StageNotes {
   const notes: StageNotes = {
     startupNote: '',
     update(st, res) {
-      const errors = st.diagnostics.filter((d) => d.severity === 'error').length;
+      const errors = st.counts.errors;
       // Refused by the loader, or loaded and crashing later (ADL-ENGINE.md §8): told apart.
       const verdict = st.verdict;
       setProp(shell.loadState, 'className', `load-state ${verdict.kind === 'refused' ? 'refused' : verdict.kind === 'crashes' ? 'crashes' : 'ok'}`);
