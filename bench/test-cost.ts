@@ -51,19 +51,21 @@ for (let r = 0; r < runs; r++) {
     const page = await context.newPage();
     const t1 = performance.now();
     await page.goto(url);
-    await page.waitForFunction(() => (window.__adlStudio?.draws() ?? 0) > 0 && window.__adlStudio?.frame() !== null);
+    const drawnAt = await (await page.waitForFunction(() => (window.__adlStudio?.draws() ?? 0) > 0 && window.__adlStudio?.frame() !== null && performance.now())).jsonValue() as number;
     const t2 = performance.now();
+    // In the page's clock: the document's scripts ran (DOMContentLoaded), then the first frame was drawn.
+    const nav = await page.evaluate(() => (performance.getEntriesByType('navigation')[0] as PerformanceNavigationTiming).domContentLoadedEventEnd);
     if (opt.trace) await context.tracing.stop({ path: '/tmp/test-cost-trace.zip' });
     await context.close();
     const t3 = performance.now();
     const cpu = cpuOfTree(process.pid) - cpu0;
-    (results[name] ??= []).push({ context: t1 - t0, boot: t2 - t1, close: t3 - t2, total: t3 - t0, cpu: cpu * 1000 });
+    (results[name] ??= []).push({ context: t1 - t0, boot: t2 - t1, dcl: nav, drawn: drawnAt, close: t3 - t2, total: t3 - t0, cpu: cpu * 1000 });
   }
 }
 await browser.close();
 const median = (xs: number[]) => xs.slice().sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 console.log(`median of ${runs} runs, ms (load average at the end ${(await import('node:os')).loadavg()[0].toFixed(2)})`);
-console.log('variant'.padEnd(24), 'context', 'boot', 'close', 'total', 'cpu');
+console.log('variant'.padEnd(24), 'context', 'boot', '(dcl', 'drawn)', 'close', 'total', 'cpu');
 for (const [name, rs] of Object.entries(results)) {
-  console.log(name.padEnd(24), ...['context', 'boot', 'close', 'total', 'cpu'].map((k) => String(Math.round(median(rs.map((x) => x[k])))).padStart(6)));
+  console.log(name.padEnd(24), ...['context', 'boot', 'dcl', 'drawn', 'close', 'total', 'cpu'].map((k) => String(Math.round(median(rs.map((x) => x[k])))).padStart(6)));
 }

@@ -112,15 +112,17 @@ export async function settle(page: Page): Promise<void> {
  */
 export async function screenshot(page: Page): Promise<Shot> {
   await settle(page);
-  let shot = await shootOnce(page);
+  let raw = await shootRaw(page);
   for (let i = 0; i < 8; i++) {
     await frames(page, 2);
-    const next = await shootOnce(page);
-    const same = sameStage(shot, next);
-    shot = next;
+    const next = await shootRaw(page);
+    // The same PNG bytes are the same pixels: only shots that differ somewhere are decoded to
+    // compare their stages (decoding a whole page per shot was much of a pixel test's time).
+    const same = sameBox(raw, next) && (raw.png.equals(next.png) || sameStage(toShot(raw), toShot(next)));
+    raw = next;
     if (same) break;
   }
-  return shot;
+  return toShot(raw);
 }
 
 /** The stage canvas's device pixels in a shot, as RGB bytes row by row. */
@@ -142,12 +144,31 @@ function sameStage(a: Shot, b: Shot): boolean {
   return pa.every((v, i) => v === pb[i]);
 }
 
-/** One screenshot as the page is now (for a stage that keeps moving, such as a running character). */
-export async function shootOnce(page: Page): Promise<Shot> {
+interface RawShot {
+  png: Buffer;
+  dpr: number;
+  box: { x: number; y: number; width: number; height: number };
+}
+
+/** A screenshot's PNG bytes and where the stage canvas was, not yet decoded. */
+async function shootRaw(page: Page): Promise<RawShot> {
   const dpr = await page.evaluate(() => devicePixelRatio);
   const box = await page.locator('.stage-canvas canvas').boundingBox();
   if (!box) throw new Error('no stage canvas');
-  const png = decode(await page.screenshot({ animations: 'disabled', caret: 'hide' }));
+  return { png: await page.screenshot({ animations: 'disabled', caret: 'hide' }), dpr, box };
+}
+
+function sameBox(a: RawShot, b: RawShot): boolean {
+  return a.dpr === b.dpr && a.box.x === b.box.x && a.box.y === b.box.y && a.box.width === b.box.width && a.box.height === b.box.height;
+}
+
+/** One screenshot as the page is now (for a stage that keeps moving, such as a running character). */
+export async function shootOnce(page: Page): Promise<Shot> {
+  return toShot(await shootRaw(page));
+}
+
+function toShot({ png: bytes, dpr, box }: RawShot): Shot {
+  const png = decode(bytes);
   const channels = png.channels;
   const src = png.data as Uint8Array;
   const data = new Uint8Array(png.width * png.height * 4);
