@@ -167,7 +167,10 @@ test('a new document saves through the save picker, named untitled.properties', 
   expect(suggested).toEqual(['untitled.properties']);
 });
 
-test('without the File System Access API (Firefox), Open folder reads the folder chosen in the directory input', async ({ page }, info) => {
+// @chromium: Playwright sets a folder on a directory input over CDP only; over Firefox's BiDi
+// setInputFiles(folder) retried until the test's time ran out. The folder walk itself is
+// tests/io-walk-input.test.ts; this runs the same app path with the pickers taken away.
+test('without the File System Access API (Firefox), Open folder reads the folder chosen in the directory input', { tag: '@chromium' }, async ({ page }, info) => {
   await noPickers(page);
   await openStudio(page);
   // A character's folder on disk: its ADL file, its images in sprites/fox, a hidden file.
