@@ -7,7 +7,7 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
 import { test, type Page } from '@playwright/test';
 import { bigAdl, stats } from '../support/bench.ts';
-import { cancelledDrag, DRAG_FRAME, openForDrag, pixelOf, squarePath } from '../support/drag.ts';
+import { cancelledDrag, DRAG_FRAME, openForDrag, pixelOf, showFrame, squarePath } from '../support/drag.ts';
 import { demoText } from '../support/core.ts';
 import { cursorAtEndOf, editorContent, framePixelOnPage } from '../support/studio.ts';
 
@@ -132,6 +132,8 @@ for (const [name, big] of [['demo', false], ['lines5000', true]] as const) {
     console.log(`[first-session] ${name}: ${keys.ms.length} keystrokes timed, ${keys.missed} missed`);
     out.keyToMarkerMs = stats(keys.ms);
     out.keysMissed = keys.missed;
+    // The cursor's line chose its own frame for the stage: back to the drag's (ANIM_RUN, frame 2).
+    await showFrame(page, 'ANIM_RUN', 2);
     out.drag = await dragFps(page, text);
     console.log(`[first-session] ${name}: drag measured`);
     // Bounded: a page slowed this much on a loaded machine may not answer; the figure then says so.
