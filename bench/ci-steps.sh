@@ -29,6 +29,6 @@ step npm-ci npm ci --prefer-offline --no-audit --no-fund
 step check npm run check
 step unit npm run test:unit
 step pack npm run test:pack
-step build npx vite build --outDir "${E2E_DIST:-dist}" --emptyOutDir
+step build npx vite build --mode e2e --outDir "${E2E_DIST:-dist}" --emptyOutDir
 if [ $e2e = 1 ]; then step e2e env CI=true npx playwright test; fi
 echo "logs: $dir/step-*.log"

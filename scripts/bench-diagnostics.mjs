@@ -1,7 +1,7 @@
 // Runs e2e/bench/diagnostics.bench.ts against each given build in turn, in one run, and prints the
 // keystroke figures side by side. Usage: node scripts/bench-diagnostics.mjs [LABEL=DIST ...]
 // (default: current=dist). Build first, e.g. `npx vite build --mode e2e --outDir dist`; a baseline build of
-// an older commit goes in its own folder (git worktree, then vite build --outDir).
+// an older commit goes in its own folder (git worktree, then vite build --mode e2e --outDir).
 import { spawnSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 

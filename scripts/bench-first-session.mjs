@@ -1,7 +1,7 @@
 // Runs e2e/bench/first-session.bench.ts (issue 18's figures, the page's CPU slowed 4×) against each
 // given build in turn, in one run, and prints them side by side. Usage:
 // node scripts/bench-first-session.mjs [LABEL=DIST ...] (default: current=dist). Build first; a
-// baseline of an older commit goes in its own folder (git worktree, then vite build --outDir).
+// baseline of an older commit goes in its own folder (git worktree, then vite build --mode e2e --outDir).
 // Giving the pairs twice (base=a new=b base2=a new2=b) alternates them on a noisy machine.
 import { spawnSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
