@@ -29,3 +29,21 @@ describe('import cycles', () => {
     }
   });
 });
+
+describe('core layers', () => {
+  it('each folder of src/adl imports only the layers below it (text, model, render, export, edit)', async () => {
+    const { readFileSync, readdirSync, statSync } = await import('node:fs');
+    const { join } = await import('node:path');
+    const order = ['text', 'model', 'render', 'export', 'edit'];
+    const walk = (d: string): string[] => readdirSync(d).flatMap((n) => (statSync(join(d, n)).isDirectory() ? walk(join(d, n)) : n.endsWith('.ts') ? [join(d, n)] : []));
+    const upward: string[] = [];
+    for (const layer of order) {
+      for (const file of walk(join('src/adl', layer))) {
+        for (const m of readFileSync(file, 'utf8').matchAll(/from '((?:\.\.\/)+)(text|model|render|export|edit)\//g)) {
+          if (order.indexOf(m[2]!) > order.indexOf(layer)) upward.push(`${file} -> ${m[2]}`);
+        }
+      }
+    }
+    expect(upward).toEqual([]);
+  });
+});

@@ -1,11 +1,11 @@
 // The checks of ADL-ENGINE.md §8 for one file, given what is known about it besides its text:
 // its name (main file or layer), its images, the main file beside a layer.
-import { countDiagnostics, type DiagnosticCounts } from './diagnostic-list.ts';
-import { sortDiagnostics, type Diagnostic } from './diagnostics.ts';
-import { layerDriftDiagnostics } from './layers.ts';
-import type { AdlDocument, AdlModel } from './model.ts';
-import { fileRole, playerDiagnostics } from './player.ts';
-import { portraitDiagnostics, type PortraitImages } from '../render/portrait.ts';
+import { countDiagnostics, type DiagnosticCounts } from '../model/diagnostic-list.ts';
+import { sortDiagnostics, type Diagnostic } from '../model/diagnostics.ts';
+import { layerDriftDiagnostics } from '../model/layers.ts';
+import type { AdlDocument, AdlModel } from '../model/model.ts';
+import { fileRole, playerDiagnostics } from '../model/player.ts';
+import { portraitDiagnostics, type PortraitImages } from './portrait.ts';
 
 export interface GameContext {
   /** The file's name or path; null for a new document (a main file). */
