@@ -13,14 +13,18 @@ const ARGS = ['--remote-debugging-port=0', '--headless', '--profile', '/tmp/no-s
 interface Message { type: string; id?: number; method?: string; params?: Record<string, unknown>; result?: Record<string, unknown> }
 
 let relay: ChildProcess | null = null;
+// The relay runs in its own process group, so that a SIGKILL takes the fake Firefox with it
+// (killing the relay alone left its child running after the suite).
 afterEach(() => {
-  relay?.kill('SIGKILL');
+  if (relay?.pid && relay.exitCode === null && relay.signalCode === null) {
+    try { process.kill(-relay.pid, 'SIGKILL'); } catch { /* already gone */ }
+  }
   relay = null;
 });
 
 /** Starts the relay on the fake; resolves with what it printed up to its BiDi address. */
 function start(): Promise<{ address: string; printed: string }> {
-  const child = spawn(process.execPath, [RELAY, ...ARGS], { env: { ...process.env, FIREFOX_PATH: FAKE }, stdio: ['ignore', 'ignore', 'pipe'] });
+  const child = spawn(process.execPath, [RELAY, ...ARGS], { env: { ...process.env, FIREFOX_PATH: FAKE }, stdio: ['ignore', 'ignore', 'pipe'], detached: true });
   relay = child;
   let printed = '';
   return new Promise((resolve, reject) => {
