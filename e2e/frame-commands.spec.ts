@@ -130,8 +130,10 @@ test('Rename animation… renames its key and every frame key through a labelled
   await page.keyboard.press('Escape');
   await expect(dialog).toBeHidden();
   await expectText(page, text);
-  // With the shortcut from the editor, then Enter.
-  await editorContent(page).locator('.cm-line').first().click();
+  // With the shortcut from the editor, then Enter. The click is on the frame's own line: a click
+  // elsewhere moves the stage to that line's pose, where there is no animation to rename.
+  await editorContent(page).locator('.cm-line', { hasText: /^ANIM_IDLE_2=/ }).click({ position: { x: 4, y: 4 } });
+  await expect(counter(page)).toHaveText('2 / 4');
   await page.keyboard.press('Control+Alt+r');
   await expect(name).toBeFocused();
   await name.fill('ANIM_REST');

@@ -2,7 +2,7 @@
 // say why; a pressed toggle looks pressed under the pointer; the stage re-fits on resize until the
 // user zooms; notices take no panel's space; the status bar never shows a name half typed; empty
 // equipment slots are normal; onion-skin ghosts read at a glance, earlier and later apart.
-import { expect, test, type Page } from './support/test.ts';
+import { expect, test, type Locator, type Page } from './support/test.ts';
 import { demoText } from './support/core.ts';
 import { partRow, partsPanel } from './support/files.ts';
 import { pasteText, swap } from './support/drag.ts';
@@ -11,6 +11,13 @@ import { editorContent, hook, openStudio, pause, pickAnimation, plainStage, setT
 const demo = demoText();
 const level = (page: Page) => hook(page, 'ui').then((u) => (u.camera as { level: number }).level);
 const thumbs = (page: Page) => page.getByRole('region', { name: 'Timeline' }).getByRole('group', { name: 'Thumbnails' }).getByRole('button');
+
+/** The box of an element that may be redrawn (the thumbnails are rebuilt as their pictures arrive). */
+async function boxOf(l: Locator) {
+  let box: Awaited<ReturnType<Locator['boundingBox']>> = null;
+  await expect.poll(async () => (box = await l.boundingBox()) !== null).toBe(true);
+  return box!;
+}
 
 async function withText(page: Page, text: string) {
   const opened = await openStudio(page);
@@ -23,14 +30,14 @@ test('a missing skeleton: thumbnails keep their size and say why they are empty;
   const { problems } = await openStudio(page);
   await pause(page);
   await pickAnimation(page, 'ANIM_WALK');
-  const normal = (await thumbs(page).first().boundingBox())!;
+  const normal = await boxOf(thumbs(page).first());
   const timeline = (await page.getByRole('region', { name: 'Timeline' }).boundingBox())!;
   const zoom = await level(page);
   await pasteText(page, swap(demo, 'ANIM_WALK=DELAY 0.1;ROW 2;SKELETON SKELETON_STAND', 'ANIM_WALK=DELAY 0.1;ROW 2;SKELETON SKELETON_WALK'));
   await pickAnimation(page, 'ANIM_WALK');
   await expect(thumbs(page)).toHaveCount(8);
   await expect(thumbs(page).first()).toContainText('No skeleton SKELETON_WALK');
-  const broken = (await thumbs(page).first().boundingBox())!;
+  const broken = await boxOf(thumbs(page).first());
   expect(Math.abs(broken.height - normal.height)).toBeLessThanOrEqual(1);
   expect(Math.abs(broken.width - normal.width)).toBeLessThanOrEqual(1);
   const after = (await page.getByRole('region', { name: 'Timeline' }).boundingBox())!;
