@@ -70,6 +70,10 @@ export default defineConfig({
     browserName: 'chromium',
     viewport: { width: 1280, height: 800 },
     acceptDownloads: true,
+    // No service worker: each new context would install it and precache the whole app (about
+    // 0.5 s of CPU per test, bench/test-cost.ts). The specs of the offline shell and of hosting
+    // (e2e/offline.spec.ts, e2e/hosting.spec.ts) allow it again.
+    serviceWorkers: 'block',
     // A failed test leaves a screenshot of its failure and the trace of its second run in
     // test-results/ (npx playwright show-trace); a test that passes records no trace at all.
     trace: 'on-first-retry',

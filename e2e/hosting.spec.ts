@@ -11,7 +11,8 @@ import { HEADERS } from '../vite.config.ts';
 const DIST = fileURLToPath(new URL(`../${process.env.E2E_DIST ?? 'dist'}/`, import.meta.url));
 
 // The demo does not start playing: less drawing, steadier timing on slow machines.
-test.use({ reducedMotion: 'reduce' });
+// The offline shell is the service worker's: these specs need it (the config blocks it elsewhere).
+test.use({ reducedMotion: 'reduce', serviceWorkers: 'allow' });
 
 const drawn = () => (window.__adlStudio?.draws() ?? 0) > 0 && window.__adlStudio?.frame() !== null;
 

@@ -4,7 +4,8 @@ import { expect, files, partRow, test } from './support/files.ts';
 import { editorContent, hook, openStudio } from './support/studio.ts';
 
 // The demo does not start playing: less drawing, steadier timing on slow machines.
-test.use({ reducedMotion: 'reduce' });
+// The offline shell is the service worker's: these specs need it (the config blocks it elsewhere).
+test.use({ reducedMotion: 'reduce', serviceWorkers: 'allow' });
 
 const drawn = () => (window.__adlStudio?.draws() ?? 0) > 0 && window.__adlStudio?.frame() !== null;
 

@@ -16,6 +16,8 @@ export async function openStudio(page: Page): Promise<Opened> {
   page.on('console', (m) => {
     // Chromium's software GL reports its own stalls when a screenshot reads pixels back.
     if (m.type() === 'warning' && m.text().includes('GL Driver Message')) return;
+    // The context's blocked service worker (playwright.config.ts): Playwright's stub says so.
+    if (m.type() === 'warning' && m.text() === 'Service Worker registration blocked by Playwright') return;
     if ((m.type() === 'error' || m.type() === 'warning') && !driverNoise(m.text())) problems.push(`${m.type()}: ${m.text()}`);
   });
   page.on('pageerror', (e) => {
@@ -33,7 +35,9 @@ export async function openStudio(page: Page): Promise<Opened> {
  */
 export async function swReady(page: Page): Promise<void> {
   // It claims the page once its precache is written (build/offline.ts).
-  await page.waitForFunction(() => !('serviceWorker' in navigator) || navigator.serviceWorker.controller !== null, undefined, { timeout: 30000 });
+  // Where the context blocks service workers (playwright.config.ts), register is Playwright's stub.
+  await page.waitForFunction(() => !('serviceWorker' in navigator) || navigator.serviceWorker.controller !== null
+    || String(ServiceWorkerContainer.prototype.register).includes('blocked by Playwright'), undefined, { timeout: 30000 });
 }
 
 /** Calls one read-only function of the app's test hook (window.__adlStudio). */
