@@ -5,28 +5,11 @@
 import { expect, type Page } from '@playwright/test';
 import { layoutFrame, loadAdl, type View } from '../../src/adl/index.ts';
 import { expectedFrame, partImages } from './core.ts';
-import { editorContent, framePixelOnPage, hook, openStudio, pause, pickAnimation, setZoom, stage, swReady } from './studio.ts';
+import { framePixelOnPage, hook, openStudio, pasteText, pause, pickAnimation, setZoom, stage, swReady } from './studio.ts';
 
 export type Pixel = readonly [col: number, row: number];
 
-/**
- * Replaces the whole text by pasting it: select all, then a paste event that carries the text
- * (the editor reads event.clipboardData), so no clipboard permission is needed (Firefox's BiDi
- * refuses to grant one once the page has loaded).
- */
-export async function pasteText(page: Page, text: string): Promise<void> {
-  await editorContent(page).click();
-  await page.keyboard.press('Control+a');
-  await editorContent(page).evaluate((el, t) => {
-    const data = new DataTransfer();
-    data.setData('text/plain', t);
-    // Set on the event itself: Firefox's ClipboardEvent constructor ignores clipboardData.
-    const paste = new ClipboardEvent('paste', { bubbles: true, cancelable: true });
-    Object.defineProperty(paste, 'clipboardData', { value: data });
-    el.dispatchEvent(paste);
-  }, text);
-  await expect.poll(() => hook(page, 'text')).toBe(text);
-}
+export { pasteText };
 
 interface Scene {
   layout: NonNullable<ReturnType<typeof layoutFrame>>;

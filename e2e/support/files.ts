@@ -5,7 +5,6 @@ import { test as base, expect, type Locator, type Page } from './test.ts';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import type { FilesProbe } from '../../src/app/files/test-probe.ts';
-import { hook } from './studio.ts';
 
 const PUBLIC = fileURLToPath(new URL('../../public/', import.meta.url));
 
@@ -142,26 +141,8 @@ export function lastNotice(page: Page): Locator {
   return page.locator('.file-notice').last();
 }
 
-/**
- * Writes the whole editor text through the hook-free path a user has: select all, paste. The
- * paste event carries the text itself (the editor reads event.clipboardData), so no clipboard
- * permission is needed: granting one after the page has loaded fails over Firefox's BiDi
- * ("'clipboard-read' is not a valid value for enumeration PermissionName").
- */
-export async function replaceEditorText(page: Page, text: string): Promise<void> {
-  const content = page.getByRole('region', { name: 'ADL source' }).locator('.cm-content');
-  await content.click();
-  await page.keyboard.press('Control+a');
-  await content.evaluate((el, t) => {
-    const data = new DataTransfer();
-    data.setData('text/plain', t);
-    // Set on the event itself: Firefox's ClipboardEvent constructor ignores clipboardData.
-    const paste = new ClipboardEvent('paste', { bubbles: true, cancelable: true });
-    Object.defineProperty(paste, 'clipboardData', { value: data });
-    el.dispatchEvent(paste);
-  }, text);
-  await expect.poll(() => hook(page, 'text')).toBe(text);
-}
+/** Writes the whole editor text as a user would: select all, paste (studio.ts `pasteText`). */
+export { pasteText as replaceEditorText } from './studio.ts';
 
 /**
  * The file tests' `test`: every request any page of the context makes (service worker included)

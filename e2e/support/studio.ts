@@ -256,3 +256,22 @@ export async function goToLine(page: Page, n: number): Promise<void> {
   for (let i = 1; i < n; i++) await page.keyboard.press('ArrowDown');
   await page.keyboard.press('Home');
 }
+
+/**
+ * Replaces the whole text by pasting it: select all, then a paste event that carries the text
+ * (the editor reads event.clipboardData), so no clipboard permission is needed (Firefox's BiDi
+ * refuses to grant one once the page has loaded).
+ */
+export async function pasteText(page: Page, text: string): Promise<void> {
+  await editorContent(page).click();
+  await page.keyboard.press('Control+a');
+  await editorContent(page).evaluate((el, t) => {
+    const data = new DataTransfer();
+    data.setData('text/plain', t);
+    // Set on the event itself: Firefox's ClipboardEvent constructor ignores clipboardData.
+    const paste = new ClipboardEvent('paste', { bubbles: true, cancelable: true });
+    Object.defineProperty(paste, 'clipboardData', { value: data });
+    el.dispatchEvent(paste);
+  }, text);
+  await expect.poll(() => hook(page, 'text')).toBe(text);
+}
