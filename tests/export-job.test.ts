@@ -2,28 +2,11 @@
 // the worker script's message handler is run here in Node with a stand-in `self`.
 import { afterEach, describe, expect, it } from 'vitest';
 import { loadAdl } from '../src/adl/index.ts';
-import type { RgbaImage } from '../src/adl/index.ts';
 import { runExportJob, type ExportJob } from '../src/io/export-job.ts';
 import { buildExport, type ExportRequest, type ExportResult } from '../src/io/exporter.ts';
+import { EXPORT_ADL, picture } from './fixtures/export-kit.ts';
 
-const ADL = `SPRITESHEET=mods/test/sprites/kit/kit_
-EXTENSION=.tga
-CONFIG=SIZE 8,4;ORIGINX 5
-BODYPARTS=BODY 0,0;HEAD 1,1;TAIL 0,0
-SKELETON_STAND=HEAD 0,3;BODY 0,0;TAIL -2,0
-ANIM_RUN=DELAY 0.1;ROW 1;SKELETON SKELETON_STAND
-ANIM_RUN_1=
-ANIM_RUN_2=ALL 1,0
-ANIM_RUN_3=ALL 2,0
-ANIM_IDLE=DELAY 1;ROW 2;SKELETON SKELETON_STAND
-ANIM_IDLE_1=HEAD 0,-1
-`;
-
-function picture(w: number, h: number, seed: number): RgbaImage {
-  const data = new Uint8Array(w * h * 4);
-  for (let i = 0; i < data.length; i++) data[i] = (Math.imul(i + seed, 2654435761) >>> 9) & 255;
-  return { width: w, height: h, data };
-}
+const ADL = EXPORT_ADL;
 
 const images = new Map([['BODY', picture(4, 3, 1)], ['HEAD', picture(3, 3, 2)], ['TAIL', picture(2, 2, 3)]]);
 

@@ -3,33 +3,16 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it, vi } from 'vitest';
 import { loadAdl } from '../src/adl/index.ts';
-import type { RgbaImage } from '../src/adl/index.ts';
 import { runExport } from '../src/cli/export.ts';
 import { buildExport, downloadBytes, type DownloadHost } from '../src/io/exporter.ts';
 import { loadImages, type SourceFile } from '../src/io/importer.ts';
 import { encodePart, put } from './fixtures/sheet/files.ts';
+import { EXPORT_ADL, picture } from './fixtures/export-kit.ts';
 
 const tmp = mkdtempSync(join(tmpdir(), 'adl-io-export-'));
 afterAll(() => rmSync(tmp, { recursive: true, force: true }));
 
-const ADL = `SPRITESHEET=mods/test/sprites/kit/kit_
-EXTENSION=.tga
-CONFIG=SIZE 8,4;ORIGINX 5
-BODYPARTS=BODY 0,0;HEAD 1,1;TAIL 0,0
-SKELETON_STAND=HEAD 0,3;BODY 0,0;TAIL -2,0
-ANIM_RUN=DELAY 0.1;ROW 1;SKELETON SKELETON_STAND
-ANIM_RUN_1=
-ANIM_RUN_2=ALL 1,0
-ANIM_RUN_3=ALL 2,0
-ANIM_IDLE=DELAY 1;ROW 2;SKELETON SKELETON_STAND
-ANIM_IDLE_1=HEAD 0,-1
-`;
-
-function picture(w: number, h: number, seed: number): RgbaImage {
-  const data = new Uint8Array(w * h * 4);
-  for (let i = 0; i < data.length; i++) data[i] = (Math.imul(i + seed, 2654435761) >>> 9) & 255;
-  return { width: w, height: h, data };
-}
+const ADL = EXPORT_ADL;
 
 /** A game tree on disk, and the same part files as the editor would receive them from a drop. */
 function game(): { file: string; assets: string; sources: SourceFile[] } {
