@@ -59,7 +59,9 @@ test('a large sheet exports in a worker: the page draws on and the progress show
   const t0 = Date.now();
   await startSheetPng(page);
   const progress = page.getByRole('progressbar', { name: 'Exporting sheet' });
-  const seen = await progress.isVisible();
+  // The bar shows while the worker encodes (several seconds for this sheet); asked once at
+  // the click, a busy machine could answer before the page has drawn it.
+  await expect(progress).toBeVisible();
   const before = await frames(page);
   await page.waitForTimeout(300);
   const during = await frames(page);
@@ -70,7 +72,6 @@ test('a large sheet exports in a worker: the page draws on and the progress show
   const sheet = decodeImage(new Uint8Array(readFileSync(await d.path())), 'sheet');
   if (!sheet.ok) throw new Error(sheet.error);
   expect(sheet.image.width * sheet.image.height).toBeGreaterThanOrEqual(7000 * 2000);
-  expect(seen).toBe(true);
   expect(during).toBeGreaterThan(before);
   await expect(progress).toBeHidden();
 });
