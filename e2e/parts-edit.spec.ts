@@ -4,7 +4,7 @@
 import { expect, test } from './support/test.ts';
 import type { View } from '../src/adl/index.ts';
 import { demoText } from './support/core.ts';
-import { expectStageShows, expectText, undoSteps } from './support/drag.ts';
+import { clickPixel, expectStageShows, expectText, pixelsIn, selectedPart, topPartAt, undoSteps } from './support/drag.ts';
 import { partRow, partsPanel } from './support/files.ts';
 import { openStudio, pause, pickAnimation } from './support/studio.ts';
 
@@ -73,6 +73,32 @@ test('Hide and Solo leave parts off the stage only, marked on the stage and in t
   await expect(solo).toHaveAttribute('aria-pressed', 'false');
   await expectStageShows(page, text, view);
   expect(problems).toEqual([]);
+});
+
+test('a hidden part is not picked on the stage: a click where it was selects what is drawn there, or nothing', { tag: '@display' }, async ({ page }) => {
+  await openStudio(page);
+  await pause(page);
+  const text = demoText();
+  await pickAnimation(page, 'ANIM_IDLE');
+  const view: View = { kind: 'animation', animation: 'ANIM_IDLE', frame: 1 };
+  // The stage without TORSO draws as if TORSO had no image.
+  const torsoless = text.replace('          TORSO 4,9;\\\n', '');
+  expect(torsoless).not.toBe(text);
+  const over = pixelsIn(text, view, 'TORSO', (top) => top === 'TORSO');
+  const onOther = over.find((px) => topPartAt(torsoless, view, px) !== null);
+  const onNothing = over.find((px) => topPartAt(torsoless, view, px) === null);
+  if (!onOther || !onNothing) throw new Error('the demo torso covers no other part, or covers parts only');
+  await clickPixel(page, onNothing);
+  await expect(selectedPart(page)).toHaveText('TORSO');
+  await page.keyboard.press('Escape');
+  await expect(selectedPart(page)).toHaveText('none');
+  await partsPanel(page).getByRole('button', { name: 'Hide TORSO' }).click();
+  await expectStageShows(page, torsoless, view);
+  await clickPixel(page, onOther);
+  await expect(selectedPart(page)).toHaveText(topPartAt(torsoless, view, onOther)!);
+  await page.keyboard.press('Escape');
+  await clickPixel(page, onNothing);
+  await expect(selectedPart(page)).toHaveText('none');
 });
 
 // Draw order: the Parts list shows the top-most part first; the demo's SKELETON_STAND lists

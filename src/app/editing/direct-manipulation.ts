@@ -13,7 +13,8 @@ import type { Notice } from '../notice.ts';
 import { revealPiece } from '../text-follow.ts';
 import type { StageInteraction, StagePointer } from '../stage-view.ts';
 import type { Resolved } from '../view-choice.ts';
-import type { Ui } from '../ui.ts';
+import { visibleImages } from '../part-visibility.ts';
+import type { Ui, UiState } from '../ui.ts';
 
 /** CSS pixels the pointer must travel before a press becomes a drag. */
 export const DRAG_THRESHOLD_CSS = 4;
@@ -58,7 +59,7 @@ export class DirectManipulation implements StageInteraction {
     if (!f?.layout) return false;
     const s = this.host.ui.get();
     const { at } = p, { pixel } = f;
-    const hit = pickJoint(f.layout, this.host.studio().partImages, f.transform, at, pixel, { selected: s.selectedPart, handles: s.joints });
+    const hit = pickJoint(f.layout, this.drawnImages(s), f.transform, at, pixel, { selected: s.selectedPart, handles: s.joints });
     const threshold = DRAG_THRESHOLD_CSS * (window.devicePixelRatio || 1);
     // The "Drag moves" choice, unless Alt or Shift held at the press switches it.
     const tool = toolFor(s.tool, { alt: p.keys.alt, shift: p.keys.shift });
@@ -110,10 +111,15 @@ export class DirectManipulation implements StageInteraction {
     this.host.stageElement.classList.toggle('dragging-part', this.state.kind === 'dragging');
   }
 
+  /** The images the stage draws: a hidden part cannot be picked where it is not drawn. */
+  private drawnImages(s: UiState) {
+    return visibleImages(this.host.studio().partImages, s);
+  }
+
   private hover(p: StagePointer) {
     const f = p.frame;
     const s = this.host.ui.get();
-    const hit = f?.layout ? pickJoint(f.layout, this.host.studio().partImages, f.transform, p.at, f.pixel, { selected: s.selectedPart, handles: s.joints }) : null;
+    const hit = f?.layout ? pickJoint(f.layout, this.drawnImages(s), f.transform, p.at, f.pixel, { selected: s.selectedPart, handles: s.joints }) : null;
     this.host.stageElement.classList.toggle('over-part', hit !== null);
     this.host.hovered?.(hit);
   }
