@@ -8,7 +8,8 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { afterAll, describe, expect, it } from 'vitest';
 import { loadAdl } from '../src/adl/index.ts';
-import { loadPartImages, MAX_DECODED_IMAGE_BYTES } from '../src/cli/fsassets.ts';
+import { loadPartImages } from '../src/cli/fsassets.ts';
+import { DECODED_IMAGE_BUDGET } from '../src/adl/index.ts';
 import { run } from '../src/cli/main.ts';
 import { REPEATS_SHOWN } from '../src/cli/output.ts';
 import { solid } from './fixtures/sheet/characters.ts';
@@ -186,7 +187,7 @@ describe('limits and leftovers', () => {
     const fits = await loadPartImages(model, c.dir, 320);
     expect(fits.overBudget).toBeUndefined();
     expect([...fits.images.keys()]).toEqual(['HEAD', 'BODY']);
-    expect(MAX_DECODED_IMAGE_BYTES).toBe(512 * 1024 * 1024);
+    expect(DECODED_IMAGE_BUDGET).toBe(512 * 1024 * 1024);
   });
 
   it('200,000 BODYPARTS without images: each file looked for once, the warnings summed up', async () => {

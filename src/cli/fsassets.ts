@@ -5,23 +5,16 @@ import { baseName, partImageRefs, spritesheetFolder, type PartImageStatus } from
 import { decodeImage } from '../adl/index.ts';
 import type { RgbaImage } from '../adl/index.ts';
 import type { AdlModel } from '../adl/index.ts';
-import { formatBytes, MAX_IMAGE_BYTES } from '../adl/index.ts';
+import { DECODED_IMAGE_BUDGET, decodedBytes, formatBytes, imageHeaderSize, MAX_IMAGE_BYTES } from '../adl/index.ts';
 import { ReadError, readRegularFile } from './read.ts';
 import { PORTRAIT_PARTS, portraitFile, type PortraitPart } from '../adl/index.ts';
-
-/**
- * The decoded part images of one export together take at most this much memory (a real
- * character's take well under 1 MiB; this is eight images at the decoder's 16 Mi pixel cap).
- * Past it the export is refused with this figure, before the image that would pass it is decoded.
- */
-export const MAX_DECODED_IMAGE_BYTES = 512 * 1024 * 1024;
 
 export interface LoadedParts {
   /** Decoded images by BODYPARTS name, for composeSheet / composeFrame. */
   images: Map<string, RgbaImage>;
   /** One entry per BODYPARTS part, in BODYPARTS order. */
   statuses: PartImageStatus[];
-  /** Set when the images would pass MAX_DECODED_IMAGE_BYTES: why nothing can be built. */
+  /** Set when the images would pass the budget (DECODED_IMAGE_BUDGET): why nothing can be built. */
   overBudget?: string;
 }
 
@@ -89,22 +82,12 @@ class FolderIndex {
   }
 }
 
-/** An image's width and height from its header (PNG IHDR, TGA header), or null for neither. */
-function headerSize(b: Uint8Array): { width: number; height: number } | null {
-  if (b.length >= 24 && b[0] === 0x89 && b[1] === 0x50 && b[2] === 0x4e && b[3] === 0x47) {
-    const dv = new DataView(b.buffer, b.byteOffset, b.length);
-    return { width: dv.getUint32(16), height: dv.getUint32(20) };
-  }
-  if (b.length >= 18) return { width: b[12]! | (b[13]! << 8), height: b[14]! | (b[15]! << 8) };
-  return null;
-}
-
 /**
  * Loads every BODYPARTS image from assetsDir: SPRITESHEET + lower-case name + EXTENSION, or,
  * when that file is absent, the file of the same name directly in assetsDir. Missing and
  * undecodable images are reported in the statuses and left out, as the game skips them.
  */
-export async function loadPartImages(model: AdlModel, assetsDir: string, budget = MAX_DECODED_IMAGE_BYTES): Promise<LoadedParts> {
+export async function loadPartImages(model: AdlModel, assetsDir: string, budget = DECODED_IMAGE_BUDGET): Promise<LoadedParts> {
   const images = new Map<string, RgbaImage>();
   const statuses: PartImageStatus[] = [];
   const index = new FolderIndex();
@@ -113,7 +96,7 @@ export async function loadPartImages(model: AdlModel, assetsDir: string, budget 
   // decoded image is kept, not the file's bytes.
   type Outcome = { path: string; status: 'loaded'; image: RgbaImage } | { path: string; status: 'missing' } | { path: string; status: 'unreadable'; error: string };
   const done = new Map<string, Outcome>();
-  let decodedBytes = 0;
+  let held = 0;
   for (const ref of partImageRefs(model)) {
     let outcome = done.get(ref.path);
     if (!outcome) {
@@ -128,14 +111,14 @@ export async function loadPartImages(model: AdlModel, assetsDir: string, budget 
       if (result.kind === 'absent') outcome = { path, status: 'missing' };
       else if (result.kind === 'error') outcome = { path, status: 'unreadable', error: result.error };
       else {
-        const size = headerSize(result.bytes);
-        const need = size ? size.width * size.height * 4 : 0;
-        if (decodedBytes + need > budget) {
-          return { images, statuses, overBudget: budgetMessage(ref.name, path, size!, decodedBytes + need, budget) };
+        const size = imageHeaderSize(result.bytes);
+        const need = size ? decodedBytes(size.width, size.height) : 0;
+        if (held + need > budget) {
+          return { images, statuses, overBudget: budgetMessage(ref.name, path, size!, held + need, budget) };
         }
         const decoded = decodeImage(result.bytes, path);
         if (decoded.ok) {
-          decodedBytes += decoded.image.data.length;
+          held += decoded.image.data.length;
           outcome = { path, status: 'loaded', image: decoded.image };
         } else outcome = { path, status: 'unreadable', error: decoded.error };
       }

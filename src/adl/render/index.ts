@@ -3,6 +3,7 @@
 // are looked for and how their anchors sit in them, and the game's checks that need those images
 // (game.ts: ADL-ENGINE.md §8 for one file). Straight RGBA8888 images, no DOM.
 export * from './image.ts';
+export * from './image-budget.ts';
 export * from './layout.ts';
 export * from './compose.ts';
 export * from './sheet.ts';

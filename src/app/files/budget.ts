@@ -1,7 +1,8 @@
 // The decoded-image budget as the file features apply it: what the held images take now, and a
 // ledger for the images about to be decoded (src/io/budget.ts has the rule and the figure).
 import type { RgbaImage } from '../../adl/index.ts';
-import { imageBudget, rgbaBytes, type BudgetLedger } from '../../io/budget.ts';
+import { decodedBytes } from '../../adl/index.ts';
+import { imageBudget, type BudgetLedger } from '../../io/budget.ts';
 import type { HeldImages } from './assets.ts';
 
 /** Bytes of the artist's decoded images (each image once), leaving out the parts named in except. */
@@ -13,7 +14,7 @@ export function heldImageBytes(held: HeldImages, except: ReadonlySet<string> = n
   for (const e of held.equipment.values()) keep(e.image);
   for (const u of held.unused ?? []) keep(u.image);
   let total = 0;
-  for (const image of seen) total += rgbaBytes(image.width, image.height);
+  for (const image of seen) total += decodedBytes(image.width, image.height);
   return total;
 }
 

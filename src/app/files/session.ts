@@ -4,12 +4,12 @@
 // crash, a closed tab) with `Restore previous session`.
 import { historyField } from '@codemirror/commands';
 import { EditorState, type Extension } from '@codemirror/state';
-import { decodeImage } from '../../adl/index.ts';
+import { decodeImage, formatBytes } from '../../adl/index.ts';
 import { loadAdl } from '../../adl/index.ts';
 import { dragActive } from '../../editor/drag-history.ts';
 import { docText, studioOf } from '../../editor/state.ts';
 import { createAutosaver, flushOnHide, type Autosaver } from '../../io/autosave.ts';
-import { formatMiB, spendBudget } from '../../io/budget.ts';
+import { spendBudget } from '../../io/budget.ts';
 import { decodeSessionImages, emptyImageSet } from '../../io/importer.ts';
 import { EQUIPMENT_SLOTS, type EquipmentSlot } from '../../io/preview.ts';
 import { readFallbacks, removeFallback, writeFallback, type FallbackRecord } from '../../io/fallback.ts';
@@ -272,7 +272,7 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
         kind: 'warning', key: 'restore-images', sticky: true,
         title: 'The last start did not finish restoring this session',
         lines: [
-          { text: `Its ${count} image${count === 1 ? '' : 's'} (${formatMiB(r.images.reduce((n, i) => n + i.bytes.length, 0))} of files) may take more memory than the page has. The text is back; the images are not loaded yet.` },
+          { text: `Its ${count} image${count === 1 ? '' : 's'} (${formatBytes(r.images.reduce((n, i) => n + i.bytes.length, 0))} of files) may take more memory than the page has. The text is back; the images are not loaded yet.` },
         ],
         actions: [
           { label: 'Open without images', primary: true, run: () => { kept = null; setRestoringMark(null); ctx.changed(); } },
