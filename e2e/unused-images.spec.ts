@@ -35,6 +35,23 @@ async function start(page: Page) {
   return opened;
 }
 
+/** The text is `text`, kit_wing.tga is no longer unused: WING has it, and the stage shows it. */
+async function expectWingUsed(page: Page, text: string) {
+  await expect.poll(() => hook(page, 'text')).toBe(text);
+  await expect(unusedList(page).getByRole('listitem')).toHaveCount(0);
+  await expect(partRow(page, 'WING').locator('.part-status')).toHaveText('loaded');
+  await expect.poll(() => magentaOnStage(page)).toBeGreaterThan(20);
+}
+
+/** Undo on the stage gives back `text`, and kit_wing.tga is unused again, with its reason. */
+async function undoToKept(page: Page, text: string) {
+  await stage(page).focus();
+  await page.keyboard.press('Control+z');
+  await expect.poll(() => hook(page, 'text')).toBe(text);
+  await expect(unusedRow(page, 'kit_wing.tga')).toContainText('no part named WING in BODYPARTS');
+  await expect.poll(() => magentaOnStage(page)).toBe(0);
+}
+
 test('an image that matches no part is kept with its reason; Rename joint gives it to the part, undo takes it back to the list, a reload keeps it', { tag: '@display' }, async ({ page }) => {
   await start(page);
   const text = kitText();
@@ -52,17 +69,10 @@ test('an image that matches no part is kept with its reason; Rename joint gives 
   await dialog.getByLabel('Joint').selectOption('TAIL');
   await dialog.getByLabel('New name').fill('WING');
   await dialog.getByRole('button', { name: 'Rename' }).click();
-  await expect.poll(() => hook(page, 'text')).toBe(text.replace(/TAIL/g, 'WING'));
-  await expect(unusedList(page).getByRole('listitem')).toHaveCount(0);
-  await expect(partRow(page, 'WING').locator('.part-status')).toHaveText('loaded');
-  await expect.poll(() => magentaOnStage(page)).toBeGreaterThan(20);
+  await expectWingUsed(page, text.replace(/TAIL/g, 'WING'));
 
   // Undo: TAIL is back with the demo's image, and the file is unused again, with its reason.
-  await stage(page).focus();
-  await page.keyboard.press('Control+z');
-  await expect.poll(() => hook(page, 'text')).toBe(text);
-  await expect(unusedRow(page, 'kit_wing.tga')).toContainText('no part named WING in BODYPARTS');
-  await expect.poll(() => magentaOnStage(page)).toBe(0);
+  await undoToKept(page, text);
 
   // Autosaved with the session: after a reload it is still listed, and still matched again.
   await files(page, 'flushAutosave');
@@ -100,16 +110,9 @@ test('Add as a new part writes BODYPARTS and every skeleton as one undo step, an
   const want = text
     .replace('          WISP 3,3\n', '          WISP 3,3;\\\n          WING 3,5\n')
     .replace('SKELETON_STAND=WISP 13,24;\\\n', 'SKELETON_STAND=WING 21,0;\\\n               WISP 13,24;\\\n');
-  await expect.poll(() => hook(page, 'text')).toBe(want);
-  await expect(unusedList(page).getByRole('listitem')).toHaveCount(0);
-  await expect(partRow(page, 'WING').locator('.part-status')).toHaveText('loaded');
-  await expect.poll(() => magentaOnStage(page)).toBeGreaterThan(20);
+  await expectWingUsed(page, want);
   // One undo step takes it all out; the image is listed again.
-  await stage(page).focus();
-  await page.keyboard.press('Control+z');
-  await expect.poll(() => hook(page, 'text')).toBe(text);
-  await expect(unusedRow(page, 'kit_wing.tga')).toContainText('no part named WING in BODYPARTS');
-  await expect.poll(() => magentaOnStage(page)).toBe(0);
+  await undoToKept(page, text);
 });
 
 test('Use for part … shows the image on the chosen part and says the file needs the name the game looks for', { tag: '@display' }, async ({ page }) => {
