@@ -6,7 +6,7 @@ import { encodePng, encodeTga, proposeCharacter, type ImageFile, type RgbaImage 
 import { NEW_TEMPLATE } from '../src/io/templates.ts';
 import { dropFiles, dropTree, files, lastNotice, type FakeFile } from './support/files.ts';
 import { editorContent, hook, openStudio, pause, screenshot, stagePixels } from './support/studio.ts';
-import { expect, test, type Locator, type Page } from './support/test.ts';
+import { expect, test, type Dialog, type Locator, type Page } from './support/test.ts';
 
 test.use({ reducedMotion: 'reduce' });
 
@@ -35,6 +35,15 @@ function bobFiles(folder = '', tga: string[] = []): FakeFile[] {
 }
 
 const asImageFiles = (list: FakeFile[]): ImageFile[] => list.map((f, i) => ({ path: f.path, width: BOB[i]!.width, height: BOB[i]!.height }));
+
+/** Reloads; the page asks before leaving unsaved work, and the test says leave. */
+async function reloadKeepingWork(page: Page): Promise<void> {
+  const leave = (d: Dialog) => void d.accept();
+  page.on('dialog', leave);
+  await page.reload();
+  await page.waitForFunction(() => (window.__adlStudio?.draws() ?? 0) > 0 && window.__adlStudio?.frame() !== null);
+  page.off('dialog', leave);
+}
 
 function dialog(page: Page): Locator {
   return page.getByRole('dialog', { name: 'New character from images' });
@@ -209,7 +218,7 @@ test('a dropped folder and Open folder propose the character with the folder in 
   await expectWholeCharacterOnStage(page);
 });
 
-test('the "New from images" command picks images, and asks before replacing unsaved work', async ({ page }) => {
+test('the "New from images" command picks images, and asks before replacing unsaved work', async ({ page, browserName }) => {
   await openStudio(page);
   await pause(page);
   expect(await hook(page, 'commands')).toContain('new-from-images');
@@ -232,6 +241,14 @@ test('the "New from images" command picks images, and asks before replacing unsa
   await ask.getByRole('button', { name: 'Cancel' }).click();
   expect(await hook(page, 'text')).toBe(edited);
 
+  // In Firefox driven over WebDriver BiDi, a picker answered with setFiles stays open as far as
+  // Firefox knows (the input hears no close or cancel), and Firefox opens one picker per input at
+  // a time: that input's next click opens none. A user always closes the picker. So there the
+  // second pick is made on the page reloaded, which brings back the unsaved work and its undo history.
+  if (browserName === 'firefox') {
+    await reloadKeepingWork(page);
+    expect(await hook(page, 'text')).toBe(edited);
+  }
   const again = page.waitForEvent('filechooser');
   await page.getByRole('button', { name: 'New from images' }).click();
   await (await again).setFiles(bob.map((f) => ({ name: f.path, mimeType: 'image/png', buffer: Buffer.from(f.bytes as Uint8Array) })));
