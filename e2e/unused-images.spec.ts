@@ -22,7 +22,8 @@ const unusedRow = (page: Page, name: string) => unusedList(page).getByRole('list
 /** Magenta pixels on the stage, from a real screenshot (file messages float over the stage: dismissed first). */
 async function magentaOnStage(page: Page): Promise<number> {
   const dismiss = page.getByRole('log', { name: 'File messages' }).getByRole('button', { name: 'Dismiss message' });
-  while (await dismiss.count()) await dismiss.first().click();
+  // At once, in the page: a good-news message may go by itself between a count and a click.
+  await dismiss.evaluateAll((buttons) => { for (const b of buttons) (b as HTMLButtonElement).click(); });
   const px = stagePixels(await screenshot(page));
   let n = 0;
   for (let i = 0; i < px.length; i += 3) if (px[i]! > 240 && px[i + 1]! < 20 && px[i + 2]! > 240) n++;
