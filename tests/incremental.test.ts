@@ -488,3 +488,78 @@ describe('editAdl: edits that only move entries', () => {
     expect(noted).toBeGreaterThan(total / 4);
   });
 });
+
+// Issue 21.6: after an edit the entries after it are not made again, only noted as moved
+// (text/entry-list.ts), and made one at a time when asked for. Asked for one by one, or all at
+// once, at any step of a long chain of edits, they must be a full re-read's: line breaks, a BOM,
+// edits at the start and at the end, inside continued lines.
+describe('entries moved lazily through chains of edits', () => {
+  type Step = { where: number; at: number; del: number; token: string; look: number; whole: boolean };
+  const TOKENS = ['x', '1', ' ', '\n', '\r\n', '\r', '\\', '\\\n', '\\\r\n', '\ufeff', '#', '!', '=', 'ANIM_RUN_2=HEAD 1,1\n', '# c\n', '\\u0041', '\\u00', ''];
+  const step: fc.Arbitrary<Step> = fc.record({
+    where: fc.nat(4), at: fc.nat(), del: fc.oneof(fc.constant(0), fc.nat(2), fc.nat(30)),
+    token: fc.constantFrom(...TOKENS), look: fc.nat(5), whole: fc.boolean(),
+  });
+  // Continued lines, comments, CR and CRLF line ends and repeated keys among the lines.
+  const body = fc.array(fc.constantFrom(
+    'ANIM_RUN_2=HEAD 1,-1', 'KEY=a;\\', '  b;\\', 'c', '# note', '! n\\', '', '   ', 'ANIM_RUN_2=HEAD 0,1\r', 'X=1\r\n', 'BAD=\\u00zz',
+  ), { minLength: 0, maxLength: 60 }).map((ls) => VALID + ls.join('\n'));
+
+  /** Where a step edits: the start, the end, inside a continued line, just after a line break, anywhere. */
+  function place(t: string, s: Step): number {
+    if (s.where === 0) return 0;
+    if (s.where === 1) return t.length;
+    const marks = [...t.matchAll(s.where === 2 ? /\\\r?\n/g : /\n/g)].map((m) => m.index! + m[0].length - (s.where === 2 ? 1 : 0));
+    return marks.length && s.where < 4 ? marks[s.at % marks.length]! : s.at % (t.length + 1);
+  }
+
+  it('are a full read\'s, asked for one by one or all at once (fixed seed)', () => {
+    fc.assert(fc.property(body, fc.array(step, { minLength: 1, maxLength: 40 }), (start, steps) => {
+      let text = start;
+      let doc = loadAdl(text);
+      for (const s of steps) {
+        const from = place(text, s);
+        const to = Math.min(text.length, from + s.del);
+        const next = text.slice(0, from) + s.token + text.slice(to);
+        const source = { length: next.length, slice: (x: number, y: number) => next.slice(x, y) };
+        // As the editor edits (editAdl), or from the whole text (loadAdl with the previous document).
+        doc = s.at % 3 === 0 ? loadAdl(next, doc) : editAdl(doc, from, to, s.token.length, source, () => next);
+        text = next;
+        // Most steps look at nothing, so the moves pile up unmade over many edits.
+        if (s.look > 1) continue;
+        const props = doc.props, fresh = loadAdl(next).props;
+        expect(props.entryCount).toBe(fresh.entries.length);
+        if (s.whole) {
+          expect(props.entries.map(entry)).toEqual(fresh.entries.map(entry));
+        } else {
+          // A few, one by one; each is the same object when asked again and in the whole list.
+          const picks = [0, s.at % (fresh.entries.length + 1), fresh.entries.length - 1].filter((i) => i >= 0 && i < fresh.entries.length);
+          const got = picks.map((i) => props.entryAt(i)!);
+          expect(got.map(entry)).toEqual(picks.map((i) => entry(fresh.entries[i]!)));
+          expect(picks.map((i) => props.entryAt(i))).toEqual(got);
+          picks.forEach((i, k) => expect(props.entries[i]).toBe(got[k]));
+        }
+        expect(props.entryAt(props.entryCount)).toBeUndefined();
+        expect(props.errors.map((e) => [e.code, sp(e.span)])).toEqual(fresh.errors.map((e) => [e.code, sp(e.span)]));
+        expect(props.comments.map(sp)).toEqual(fresh.comments.map(sp));
+      }
+      expect(snapshot(doc)).toEqual(snapshot(loadAdl(text)));
+    }), { seed: 2116, numRuns: 150 });
+  });
+
+  it('keep the cores of the lines after 30 keystrokes before them, moved by the 30 characters', () => {
+    const text = '# top\n' + VALID + 'ANIM_RUN_2=HEAD 1,-1\n'.repeat(3000);
+    const doc = loadAdl(text);
+    let t = text, d = doc;
+    // Typing in the first line's comment, 30 keys: each entry after it is moved, not re-read.
+    for (let k = 0; k < 30; k++) {
+      const next = t.slice(0, 5) + 'x' + t.slice(5);
+      d = editAdl(d, 5, 5, 1, { length: next.length, slice: (x, y) => next.slice(x, y) }, () => next, '');
+      t = next;
+    }
+    const last = d.props.entryAt(d.props.entryCount - 1)!;
+    expect(last.core).toBe(doc.props.entryAt(doc.props.entryCount - 1)!.core);
+    expect(last.shift).toBe(30);
+    expect(snapshot(d)).toEqual(snapshot(loadAdl(t)));
+  });
+});

@@ -10,16 +10,17 @@ const ANIM_KEY = /^ANIM_[A-Z]+$/;
 
 /** The last entry whose logical line starts at or before pos (entries are in source order). */
 export function entryBefore(doc: AdlDocument, pos: number): PropEntry | null {
-  const list = doc.props.entries;
-  let lo = 0, hi = list.length - 1, found = -1;
+  // entryAt, not the whole list: after an edit the entries are made when asked for (one per keystroke, not 100,000).
+  const props = doc.props;
+  let lo = 0, hi = props.entryCount - 1, found = -1;
   while (lo <= hi) {
     const mid = (lo + hi) >> 1;
-    if (list[mid]!.span.from <= pos) {
+    if (props.entryAt(mid)!.span.from <= pos) {
       found = mid;
       lo = mid + 1;
     } else hi = mid - 1;
   }
-  return found >= 0 ? list[found]! : null;
+  return found >= 0 ? props.entryAt(found)! : null;
 }
 
 /** The entry whose logical line contains pos (its end included, where typing continues it). */
@@ -30,11 +31,11 @@ export function entryAt(doc: AdlDocument, pos: number): PropEntry | null {
 
 /** Index of the first entry whose logical line ends at or after pos. */
 export function firstEntryFrom(doc: AdlDocument, pos: number): number {
-  const list = doc.props.entries;
-  let lo = 0, hi = list.length;
+  const props = doc.props;
+  let lo = 0, hi = props.entryCount;
   while (lo < hi) {
     const mid = (lo + hi) >> 1;
-    if (list[mid]!.span.to < pos) lo = mid + 1;
+    if (props.entryAt(mid)!.span.to < pos) lo = mid + 1;
     else hi = mid;
   }
   return lo;

@@ -2,7 +2,7 @@
 // line reached through a continuation is coloured as value, exactly as the game reads it.
 import { RangeSetBuilder, type ChangeSet, type Range, type Text } from '@codemirror/state';
 import { Decoration, ViewPlugin, type DecorationSet, type EditorView, type ViewUpdate } from '@codemirror/view';
-import { sameLine, type AdlDocument, type Piece, type Span } from '../adl/index.ts';
+import { rereadRange, sameLine, type AdlDocument, type Piece, type Span } from '../adl/index.ts';
 import { entryKind, firstEntryFrom, piecesOf, type EntryKind } from './entry-at.ts';
 import { adlField } from './state.ts';
 
@@ -65,9 +65,9 @@ export function adlDecorations(doc: AdlDocument, from: number, to: number): Rang
   for (const c of doc.props.comments) {
     if (c.to >= from && c.from <= to) push(out, MARKS.comment, c);
   }
-  const entries = doc.props.entries;
-  for (let i = firstEntryFrom(doc, from); i < entries.length; i++) {
-    const e = entries[i]!;
+  const props = doc.props;
+  for (let i = firstEntryFrom(doc, from); i < props.entryCount; i++) {
+    const e = props.entryAt(i)!;
     if (e.span.from > to) break;
     const kind = entryKind(doc, e);
     push(out, keyMark(kind), e.keySpan);
@@ -128,8 +128,8 @@ function linesAround(text: Text | string, from: number, to: number): { from: num
 export function patchDecorations(
   decorations: DecorationSet, before: AdlDocument, after: AdlDocument, changes: ChangeSet, text: Text | string = after.text,
 ): DecorationSet | null {
-  const a = before.props.entries, b = after.props.entries;
-  if (a.length !== b.length || before.props.comments.length !== after.props.comments.length) return null;
+  const a = before.props, b = after.props;
+  if (a.entryCount !== b.entryCount || a.comments.length !== b.comments.length) return null;
   if (!sameKeys(before.model.animations, after.model.animations) || !sameKeys(before.model.skeletons, after.model.skeletons)) return null;
   let from = Infinity, to = -1;
   changes.iterChangedRanges((_fa, _ta, fromB, toB) => {
@@ -137,8 +137,10 @@ export function patchDecorations(
     from = Math.min(from, r.from);
     to = Math.max(to, r.to);
   });
-  for (let i = 0; i < b.length; i++) {
-    const x = a[i]!, y = b[i]!;
+  // After a re-read only the lines read again can differ; else every entry is compared.
+  const reread = rereadRange(a, b);
+  for (let i = reread ? reread.from : 0; i < (reread ? reread.to : b.entryCount); i++) {
+    const x = a.entryAt(i)!, y = b.entryAt(i)!;
     if (sameLine(x, y)) continue;
     from = Math.min(from, y.span.from);
     to = Math.max(to, y.span.to);

@@ -49,13 +49,12 @@ export function editAdl(previous: AdlDocument, from: number, to: number, inserte
  */
 function movedEdit(previous: AdlDocument, props: PropertiesResult, from: number, to: number, inserted: number, source: TextSource, whole: () => string, removed?: string): AdlDocument | null {
   const delta = inserted - (to - from);
-  const olds = previous.props.entries, news = props.entries;
-  if (from === 0 || !movedOnly(olds, news, to, delta)) return null;
+  if (from === 0 || !movedOnly(previous.props, props, to, delta)) return null;
   const gone = removed ?? previous.text.slice(from, to);
   if (breaks(gone) || breaks(source.slice(from, from + inserted)) || source.slice(from - 1, from) === '\r') return null;
   const table: ModelDraft['table'] = new Map();
   for (const [key, keyed] of previous.model.table) {
-    const e = news[keyed.entry.index]!;
+    const e = props.entryAt(keyed.entry.index)!;
     table.set(key, e === keyed.entry ? keyed : keyedOf(e));
   }
   const model = { ...emptyModel(), table };

@@ -11,6 +11,7 @@ import { RESERVED_KEYS, type AdlDocument, type AdlModel, type KeyedEntry, type S
 import { withEntry } from './overlay-map.ts';
 import type { Piece } from '../text/pieces.ts';
 import type { PropertiesResult } from '../text/properties.ts';
+import { rereadRange } from '../text/reparse.ts';
 
 const idOf = (code: string, from: number, to: number) => `${code}@${from}:${to}`;
 
@@ -43,18 +44,21 @@ const lengthOf = (doc: AdlDocument) => (doc instanceof EditedDocument ? doc.leng
 /** The one entry an edit of the same length changed (new and old), when it kept its key and has no lexer error. */
 function changedEntry(length: number, previous: AdlDocument, props: PropertiesResult): { e: Entry; o: Entry; keyed: KeyedEntry } | null {
   if (length !== lengthOf(previous)) return null;
-  const olds = previous.props.entries, news = props.entries;
+  const olds = previous.props, news = props;
   const m = previous.model;
+  const n = news.entryCount;
   // Repeated keys make the table something other than one entry per key.
-  if (olds.length !== news.length || m.table.size !== olds.length || props.comments.length !== previous.props.comments.length) return null;
+  if (olds.entryCount !== n || m.table.size !== n || props.comments.length !== previous.props.comments.length) return null;
+  // After a re-read of the same length, only the lines read again can differ (the others are the same objects).
+  const range = rereadRange(olds, news);
   let at = -1;
-  for (let i = 0; i < news.length; i++) {
-    if (news[i] === olds[i]) continue;
+  for (let i = range ? range.from : 0; i < (range ? range.to : n); i++) {
+    if (news.entryAt(i) === olds.entryAt(i)) continue;
     if (at >= 0) return null;
     at = i;
   }
   if (at < 0) return null;
-  const e = news[at]!, o = olds[at]!;
+  const e = news.entryAt(at)!, o = olds.entryAt(at)!;
   if (e.core.key !== o.core.key || e.core.errors || o.core.errors) return null;
   const keyed = m.table.get(memoOf(o).upper);
   return keyed && keyed.entry === o ? { e, o, keyed } : null;

@@ -7,4 +7,5 @@ export * from './properties.ts';
 export * from './pieces.ts';
 export type { TextSource } from './reparse.ts';
 export { sameLine } from './entry.ts';
+export { rereadRange } from './reparse.ts';
 export * from './read-bytes.ts';

@@ -1,12 +1,17 @@
 import { Entry, type PropError } from './entry.ts';
+import { EntryList } from './entry-list.ts';
 import { LineReader } from './line-reader.ts';
 import type { Span } from './span.ts';
 
 export type { PropEntry, PropError } from './entry.ts';
 
 export interface PropertiesResult {
-  /** Every entry in source order, duplicates included (the lexer's entries, read-only). */
+  /** Every entry in source order, duplicates included (the lexer's entries, read-only). Made when first asked for after an edit: on a path per keystroke use entryAt and entryCount. */
   readonly entries: readonly Entry[];
+  /** How many entries. */
+  readonly entryCount: number;
+  /** Entry i of `entries`, the same object, without making the others. */
+  entryAt(i: number): Entry | undefined;
   /** Key to entry, the last one winning as in Java. */
   readonly map: ReadonlyMap<string, Entry>;
   /** Comment lines (`#` or `!` first), for highlighting. */
@@ -23,14 +28,27 @@ export function parseProperties(text: string): PropertiesResult {
   const entries: Entry[] = [];
   const comments: Span[] = [];
   lex(text, 0, entries, comments, null, false);
-  return finish(entries, comments);
+  return new Result(EntryList.of(entries), comments);
 }
 
-/** A lexer's result; the key map is built when first read (loading a document rarely needs it). */
-class Result implements PropertiesResult {
+/** A lexer's result; the key map, the errors and (after edits) the entries are made when first read. */
+export class Result implements PropertiesResult {
   private built: Map<string, Entry> | null = null;
+  private errs: PropError[] | null = null;
 
-  constructor(readonly entries: readonly Entry[], readonly comments: readonly Span[], readonly errors: readonly PropError[]) {}
+  constructor(readonly list: EntryList, readonly comments: readonly Span[]) {}
+
+  get entries(): readonly Entry[] {
+    return this.list.all();
+  }
+
+  get entryCount(): number {
+    return this.list.length;
+  }
+
+  entryAt(i: number): Entry | undefined {
+    return this.list.at(i);
+  }
 
   get map(): ReadonlyMap<string, Entry> {
     if (!this.built) {
@@ -39,17 +57,17 @@ class Result implements PropertiesResult {
     }
     return this.built;
   }
-}
 
-/** The result for these entries and comments (the error list follows from the entries). */
-export function finish(entries: readonly Entry[], comments: readonly Span[]): PropertiesResult {
-  const errors: PropError[] = [];
-  for (const e of entries) {
-    const errs = e.core.errors;
-    if (!errs) continue;
-    for (const x of errs) errors.push(e.shift ? { ...x, span: { from: x.span.from + e.shift, to: x.span.to + e.shift } } : x);
+  get errors(): readonly PropError[] {
+    if (this.errs) return this.errs;
+    const errors: PropError[] = [];
+    this.list.forEachCore((e, shift) => {
+      const errs = e.core.errors;
+      if (!errs) return;
+      for (const x of errs) errors.push(shift ? { ...x, span: { from: x.span.from + shift, to: x.span.to + shift } } : x);
+    });
+    return (this.errs = errors);
   }
-  return new Result(entries, comments, errors);
 }
 
 /**

@@ -1,7 +1,8 @@
 // Re-reading a text after an edit: only the lines around the change are read again; the others
 // keep their cores (entry.ts), moved by the edit's length where they come after it.
 import { Entry } from './entry.ts';
-import { finish, lex, type PropertiesResult } from './properties.ts';
+import { EntryList } from './entry-list.ts';
+import { lex, Result, type PropertiesResult } from './properties.ts';
 import type { Span } from './span.ts';
 
 /** Whether a[i, i+len) equals b[j, j+len), compared natively (far faster than a character loop). */
@@ -42,16 +43,35 @@ export function commonSuffix(a: string, b: string, max: number): number {
 }
 
 /**
- * For lists assemble() made: from index `start` on, the entries of `olds` at the same index
- * moved by `delta`, each of them read from at or after old offset `after` (movedOnly skips them).
+ * For results assemble() made from `prev`: its entries [0, kept) kept, `count` read again, then
+ * (j >= 0) its entries from j on moved by `delta`, each of them read from at or after old
+ * offset `after` (movedOnly and rereadRange need look at the re-read ones only).
  */
-const movedTails = new WeakMap<readonly Entry[], { olds: readonly Entry[]; start: number; delta: number; after: number }>();
+export interface Reread {
+  readonly prev: PropertiesResult;
+  readonly kept: number;
+  readonly count: number;
+  readonly j: number;
+  readonly delta: number;
+  readonly after: number;
+}
+
+const rereads = new WeakMap<PropertiesResult, Reread>();
+
+/** How `next` was made from `prev` by a re-read, or null when it was not (read afresh, or from another). */
+export function rereadOf(prev: PropertiesResult, next: PropertiesResult): Reread | null {
+  const r = rereads.get(next);
+  return r && r.prev === prev ? r : null;
+}
+
+/** A result's entries as a list (a result is always the lexer's). */
+const listOf = (r: PropertiesResult): EntryList => (r instanceof Result ? r.list : EntryList.of(r.entries));
 
 /** First index in [lo, hi) whose entry fails `before`, for entries in text order. */
-function firstNot(olds: readonly Entry[], lo: number, hi: number, before: (e: Entry) => boolean): number {
+function firstNot(olds: EntryList, lo: number, hi: number, before: (e: Entry) => boolean): number {
   while (lo < hi) {
     const mid = (lo + hi) >> 1;
-    if (before(olds[mid]!)) lo = mid + 1;
+    if (before(olds.at(mid)!)) lo = mid + 1;
     else hi = mid;
   }
   return lo;
@@ -65,24 +85,24 @@ function firstNot(olds: readonly Entry[], lo: number, hi: number, before: (e: En
  * there on it would read what it read before.
  */
 export function reparseProperties(text: string, prevText: string, prev: PropertiesResult): PropertiesResult {
-  const olds = prev.entries;
+  const olds = listOf(prev);
   const p = commonPrefix(prevText, text);
   const s = commonSuffix(prevText, text, Math.min(prevText.length, text.length) - p);
   const delta = text.length - prevText.length;
   // Lines read to an end before p (strictly: a line read to the end of the text also saw that end).
   const kept = firstNot(olds, 0, olds.length, (e) => e.readTo < p);
-  const restart = kept > 0 ? olds[kept - 1]!.readTo : 0;
+  const restart = kept > 0 ? olds.at(kept - 1)!.readTo : 0;
   const comments = prev.comments.filter((c) => c.from < restart);
   // Old line starts, the reader's last start (after the last entry) included, are where it may resume.
-  const tail = olds.length > 0 ? olds[olds.length - 1]!.readTo : 0;
+  const tail = olds.length > 0 ? olds.at(olds.length - 1)!.readTo : 0;
   let j = kept;
   let resumeAt = -1;
   const unchangedFrom = text.length - s;
   const stop = (offset: number): boolean => {
     if (offset < unchangedFrom) return false;
     const before = offset - delta;
-    while (j < olds.length && olds[j]!.readFrom < before) j++;
-    if (j < olds.length ? olds[j]!.readFrom === before : tail === before) {
+    while (j < olds.length && olds.at(j)!.readFrom < before) j++;
+    if (j < olds.length ? olds.at(j)!.readFrom === before : tail === before) {
       resumeAt = before;
       return true;
     }
@@ -90,7 +110,7 @@ export function reparseProperties(text: string, prevText: string, prev: Properti
   };
   const fresh: Entry[] = [];
   lex(text, restart, fresh, comments, stop, true, kept);
-  return assemble(olds, kept, fresh, resumeAt >= 0 ? j : -1, delta, prev.comments, comments, resumeAt);
+  return assemble(prev, olds, kept, fresh, resumeAt >= 0 ? j : -1, delta, comments, resumeAt);
 }
 
 /**
@@ -98,30 +118,15 @@ export function reparseProperties(text: string, prevText: string, prev: Properti
  * from old entry `j` on (none when j < 0) the old ones moved by `delta`, with the old comments
  * from `resumeAt` (old offsets) on. `comments` holds those before and among the fresh entries.
  */
-function assemble(olds: readonly Entry[], kept: number, fresh: Entry[], j: number, delta: number, oldComments: readonly Span[], comments: Span[], resumeAt: number): PropertiesResult {
-  let entries: Entry[];
-  if (j >= 0 && delta === 0 && kept + fresh.length === j) {
-    // As many entries as before and none moved (a drag step): one copy (pushes reallocate), the re-read ones in place.
-    entries = olds.slice();
-    for (let i = 0; i < fresh.length; i++) entries[kept + i] = fresh[i]!;
-  } else {
-    entries = olds.slice(0, kept);
-    for (const e of fresh) entries.push(e);
-    if (j >= 0) {
-      const start = entries.length;
-      for (let k = j; k < olds.length; k++) {
-        const e = olds[k]!;
-        entries.push(delta === 0 && e.index === entries.length ? e : new Entry(e.core, e.shift + delta, entries.length));
-      }
-      if (start === j && j < olds.length) movedTails.set(entries, { olds, start, delta, after: olds[j]!.readFrom });
-    }
-  }
+function assemble(prev: PropertiesResult, olds: EntryList, kept: number, fresh: Entry[], j: number, delta: number, comments: Span[], resumeAt: number): PropertiesResult {
   if (j >= 0) {
-    for (const c of oldComments) {
+    for (const c of prev.comments) {
       if (c.from >= resumeAt) comments.push(delta === 0 ? c : { from: c.from + delta, to: c.to + delta });
     }
   }
-  return finish(entries, comments);
+  const result = new Result(olds.edited(kept, fresh, j, delta), comments);
+  rereads.set(result, { prev, kept, count: fresh.length, j, delta, after: j >= 0 && j < olds.length ? olds.at(j)!.readFrom : Infinity });
+  return result;
 }
 
 /** A text read in pieces: the editor's document, whose lines need not be joined for an edit. */
@@ -140,12 +145,12 @@ export interface TextSource {
  * entry's (a comment is read with the entry after it).
  */
 export function reparseEdit(text: TextSource, prev: PropertiesResult, from: number, to: number, inserted: number): PropertiesResult | null {
-  const olds = prev.entries;
+  const olds = listOf(prev);
   const delta = inserted - (to - from);
   const kept = firstNot(olds, 0, olds.length, (e) => e.readTo < from);
-  const restart = kept > 0 ? olds[kept - 1]!.readTo : 0;
+  const restart = kept > 0 ? olds.at(kept - 1)!.readTo : 0;
   const j = firstNot(olds, kept, olds.length, (e) => e.readFrom < to);
-  const end = j < olds.length ? olds[j]!.readFrom + delta : text.length;
+  const end = j < olds.length ? olds.at(j)!.readFrom + delta : text.length;
   const slice = text.slice(restart, end);
   const fresh: Entry[] = [];
   const local: Span[] = [];
@@ -156,7 +161,7 @@ export function reparseEdit(text: TextSource, prev: PropertiesResult, from: numb
   }
   const comments = prev.comments.filter((c) => c.from < restart);
   for (const c of local) comments.push({ from: c.from + restart, to: c.to + restart });
-  return assemble(olds, kept, fresh, j < olds.length ? j : -1, delta, prev.comments, comments, j < olds.length ? olds[j]!.readFrom : 0);
+  return assemble(prev, olds, kept, fresh, j < olds.length ? j : -1, delta, comments, j < olds.length ? olds.at(j)!.readFrom : 0);
 }
 
 /**
@@ -165,15 +170,17 @@ export function reparseEdit(text: TextSource, prev: PropertiesResult, from: numb
  * one of them wholly after the edit and moved by `delta`, the ones before it the same objects.
  * Then everything read from the entries (model and diagnostics) only moves with them.
  */
-export function movedOnly(olds: readonly Entry[], news: readonly Entry[], to: number, delta: number): boolean {
-  if (olds.length !== news.length) return false;
-  // The tail assemble() moved as a whole needs no look: only the lines read again do.
-  const tail = movedTails.get(news);
-  const end = tail && tail.olds === olds && tail.delta === delta && tail.after >= to ? tail.start : news.length;
-  let i = 0;
-  while (i < end && news[i] === olds[i]) i++;
+export function movedOnly(prev: PropertiesResult, next: PropertiesResult, to: number, delta: number): boolean {
+  if (prev.entryCount !== next.entryCount) return false;
+  // Of a re-read, only the lines read again need a look: those before are the same objects, and
+  // those after were moved as a whole (when they all lie after the edit).
+  const r = rereadOf(prev, next);
+  const start = r ? r.kept : 0;
+  const end = r && (r.j < 0 || (r.delta === delta && r.after >= to)) ? r.kept + r.count : next.entryCount;
+  let i = start;
+  while (i < end && next.entryAt(i) === prev.entryAt(i)) i++;
   for (; i < end; i++) {
-    const e = news[i]!, o = olds[i]!;
+    const e = next.entryAt(i)!, o = prev.entryAt(i)!;
     const a = e.core, b = o.core, s = e.shift, t = o.shift + delta;
     if (b.from + o.shift < to) return false;
     if (a === b) {
@@ -186,6 +193,16 @@ export function movedOnly(olds: readonly Entry[], news: readonly Entry[], to: nu
       a.valueFrom + s !== b.valueFrom + t || a.valueTo + s !== b.valueTo + t) return false;
   }
   return true;
+}
+
+/**
+ * The index range [from, to) outside which `next`'s entries are `prev`'s lines at the same
+ * index (sameLine, perhaps moved), when both have as many entries; null when that is not known
+ * without comparing them all.
+ */
+export function rereadRange(prev: PropertiesResult, next: PropertiesResult): { from: number; to: number } | null {
+  const r = rereadOf(prev, next);
+  return r && prev.entryCount === next.entryCount ? { from: r.kept, to: r.kept + r.count } : null;
 }
 
 /**
