@@ -1,5 +1,5 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { createAutosaver, flushOnHide } from '../src/io/autosave.ts';
+import { createAutosaver, flushOnHide, QUIET_PER_MIB, WAIT_PER_MIB } from '../src/io/autosave.ts';
 import {
   buildSessionRecord, hasUnsavedWork, needsRestorePrompt, parseSessionRecord, type SessionRecord,
 } from '../src/io/session.ts';
@@ -60,6 +60,12 @@ describe('session records', () => {
     expect(other.ok && other.record.history).toBeNull();
   });
 
+  it('gives a history stored without its copy of the text (written once, as the record\'s) that text back', () => {
+    const h = { selection: {}, history: { done: [] } };
+    const r = parseSessionRecord({ ...rec('A=1', null), history: h });
+    expect(r.ok && r.record.history).toEqual({ ...h, doc: 'A=1' });
+  });
+
   it('refuses what is not a record', () => {
     expect(parseSessionRecord(null)).toEqual({ ok: false, reason: 'the saved session is unreadable' });
     expect(parseSessionRecord({ version: 1 })).toEqual({ ok: false, reason: 'the saved session is unreadable' });
@@ -76,6 +82,30 @@ describe('session records', () => {
     expect(needsRestorePrompt(rec('A=2', 'A=1'))).toBe(true);
     expect(needsRestorePrompt(rec('A=2', 'A=1'), { text: 'A=2' })).toBe(false);
     expect(needsRestorePrompt(rec('A=2', 'A=1'), { text: 'A=1' })).toBe(true);
+  });
+});
+
+describe('the history as the session stores it', () => {
+  it('is the state\'s JSON without its copy of the text, and restores undo with the record\'s text', async () => {
+    const { EditorState } = await import('@codemirror/state');
+    const { history, historyField, undo } = await import('@codemirror/commands');
+    const { historyJSON } = await import('../src/app/files/history-json.ts');
+    let st = EditorState.create({ doc: 'A=1\n', extensions: [history()] });
+    st = st.update({ changes: { from: 4, insert: 'B=2\n'.repeat(3) } }).state;
+    st = st.update({ changes: { from: 0, insert: '# x\n' } }).state;
+    const { doc, ...rest } = st.toJSON({ history: historyField }) as Record<string, unknown>;
+    expect(doc).toBe(st.doc.toString());
+    expect(historyJSON(st)).toEqual(rest);
+    expect('doc' in historyJSON(st)).toBe(false);
+    // Stored and read back: the record's text is the history's own, and undo goes back step by step.
+    const parsed = parseSessionRecord({ ...rec(st.doc.toString(), null), history: historyJSON(st) });
+    const back = EditorState.fromJSON(parsed.ok ? parsed.record.history : null, { extensions: [history()] }, { history: historyField });
+    expect(back.doc.toString()).toBe(st.doc.toString());
+    let undone = back;
+    undo({ state: undone, dispatch: (tr) => { undone = tr.state; } });
+    expect(undone.doc.toString()).toBe('A=1\n' + 'B=2\n'.repeat(3));
+    // Without a history field there is only the selection.
+    expect(historyJSON(EditorState.create({ doc: 'A' }))).toEqual({ selection: EditorState.create({ doc: 'A' }).selection.toJSON() });
   });
 });
 
@@ -127,6 +157,43 @@ describe('createAutosaver', () => {
       expect(next!.at - c).toBeLessThanOrEqual(500);
     }
     expect(store.saves.at(-1)!.text).toBe('T2000');
+  });
+
+  it('waits longer for a big text: writes when typing pauses, and within about 10 s while it goes on (5 MB)', async () => {
+    const store = slowStore();
+    const t0 = Date.now();
+    const size = 5_000_000;
+    const saver = createAutosaver(store, { size: () => size });
+    const quiet = 300 + Math.round(QUIET_PER_MIB * size / 1_048_576), most = 500 + Math.round(WAIT_PER_MIB * size / 1_048_576);
+    expect([quiet, most]).toEqual([1254, 10037]);
+    // Typing a key every 100 ms for 5 s: no write (each would block the page for a few hundred ms).
+    for (let t = 0; t < 5000; t += 100) {
+      saver.schedule(() => rec(`K${t}`, null));
+      await vi.advanceTimersByTimeAsync(100);
+    }
+    expect(store.saves).toEqual([]);
+    // A pause: written once the quiet time has passed after the last key.
+    await vi.advanceTimersByTimeAsync(quiet - 101);
+    expect(store.saves).toEqual([]);
+    await vi.advanceTimersByTimeAsync(1);
+    expect(store.saves.map((s) => s.text)).toEqual(['K4900']);
+    // Typing that never pauses is still written, at the longest wait after its first key.
+    const start = Date.now() - t0;
+    for (let t = 0; t < 12_000; t += 100) {
+      saver.schedule(() => rec(`L${t}`, null));
+      await vi.advanceTimersByTimeAsync(100);
+    }
+    const during = store.saves.slice(1);
+    expect(during.map((s) => s.at - start)).toEqual([most]);
+    expect(saver.pending).toBe(true);
+    // A small text keeps about the same waits (20,000 characters: 4 ms more).
+    const small = slowStore();
+    const quick = createAutosaver(small, { size: () => 20_000 });
+    quick.schedule(() => rec('S', null));
+    await vi.advanceTimersByTimeAsync(303);
+    expect(small.saves).toEqual([]);
+    await vi.advanceTimersByTimeAsync(1);
+    expect(small.saves.map((s) => s.text)).toEqual(['S']);
   });
 
   it('waits while busy (a drag under way), writes within delayMs after, and flushes at once even when busy', async () => {

@@ -11,7 +11,19 @@ export interface AutosaverOptions {
   busy?: () => boolean;
   /** Told the outcome of every write, for the UI's storage status. */
   onResult?: (result: StorageResult<void>) => void;
+  /**
+   * Characters in the session's text. A write serialises all of it on the page's thread (about
+   * 200 ms for a 5 MB text), so both waits grow with it: per MiB, the quiet time by
+   * QUIET_PER_MIB and the longest wait by WAIT_PER_MIB. Typing in such a text then writes when
+   * it pauses, and at most about every 10 s while it goes on; the page's synchronous copy on
+   * leaving (session.ts keepText) still keeps the last keystroke.
+   */
+  size?: () => number;
 }
+
+/** Added per MiB of text to the quiet time before a write, and to the longest wait. */
+export const QUIET_PER_MIB = 200;
+export const WAIT_PER_MIB = 2000;
 
 export interface Autosaver {
   /** Notes a change; snapshot is called once, when the write happens, and the latest one wins. */
@@ -26,12 +38,14 @@ export interface Autosaver {
 
 /**
  * Writes at most every delayMs of quiet, and at the latest maxWaitMs after the first unsaved
- * change: with the defaults (300, 500) every change is written within half a second unless the
- * previous write is still running, in which case the next one starts as soon as it ends.
+ * change: with the defaults (300, 500) every change to a small text is written within half a
+ * second unless the previous write is still running, in which case the next one starts as soon
+ * as it ends. A large text waits longer (options.size).
  */
 export function createAutosaver(store: Pick<SessionStore, 'save'>, options: AutosaverOptions = {}): Autosaver {
-  const delayMs = options.delayMs ?? 300;
-  const maxWaitMs = Math.max(options.maxWaitMs ?? 500, delayMs);
+  const baseDelay = options.delayMs ?? 300;
+  const baseWait = Math.max(options.maxWaitMs ?? 500, baseDelay);
+  let delayMs = baseDelay, maxWaitMs = baseWait;
   let snapshot: (() => SessionRecord) | null = null;
   let firstChangeAt = 0;
   let timer: ReturnType<typeof setTimeout> | null = null;
@@ -86,6 +100,9 @@ export function createAutosaver(store: Pick<SessionStore, 'save'>, options: Auto
       const now = Date.now();
       if (!snapshot) firstChangeAt = now;
       snapshot = next;
+      const mib = (options.size?.() ?? 0) / 1_048_576;
+      delayMs = baseDelay + Math.round(QUIET_PER_MIB * mib);
+      maxWaitMs = baseWait + Math.round(WAIT_PER_MIB * mib);
       stopTimer();
       const wait = Math.max(0, Math.min(now + delayMs, firstChangeAt + maxWaitMs) - now);
       timer = setTimeout(due, wait);

@@ -62,6 +62,7 @@ export interface SessionRecord {
   /**
    * The editor's `state.toJSON({history: historyField})`, stored as given; it holds its own copy
    * of the text, and is dropped on load when that copy is not `text` (so undo never jumps).
+   * Written without that copy (`doc`), it belongs to `text`, which parseSessionRecord puts back.
    */
   history: unknown;
   view: SessionView;
@@ -116,10 +117,14 @@ function parseImages<T extends 'part' | 'slot'>(x: unknown, keyField: T): ({ [K 
   return out;
 }
 
-/** The history blob if it belongs to this text (CodeMirror's JSON has `doc`), else null. */
+/**
+ * The history blob if it belongs to this text (CodeMirror's JSON has `doc`), else null. One
+ * without `doc` was written with the record's text as its own (stored once): it gets it back.
+ */
 function historyFor(history: unknown, text: string): unknown {
   if (!isObj(history)) return null;
-  return !('doc' in history) || history.doc === text ? history : null;
+  if (!('doc' in history)) return { ...history, doc: text };
+  return history.doc === text ? history : null;
 }
 
 export type ParsedSession = { ok: true; record: SessionRecord } | { ok: false; reason: string };

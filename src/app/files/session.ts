@@ -1,5 +1,5 @@
-// The autosaved session: every change is written to IndexedDB within half a second (text,
-// images, undo history, what is on stage, zoom). A reload restores it exactly; a page opened
+// The autosaved session: every change is written to IndexedDB within half a second, later for a
+// big text (io/autosave.ts; text, images, undo history, what is on stage, zoom). A reload restores it exactly; a page opened
 // afresh restores a saved document silently, and offers work that was never saved to a file (a
 // crash, a closed tab) with `Restore previous session`.
 import { historyField } from '@codemirror/commands';
@@ -25,6 +25,7 @@ import { UNTITLED, type DocIdentity, type FilesContext } from './context.ts';
 import { ledgerFor } from './budget.ts';
 import { ask, confirmLoss, droppedLost } from './dialogs.ts';
 import type { FileHandle } from './fsa.ts';
+import { historyJSON } from './history-json.ts';
 
 export interface SessionWiring {
   /** Reads the stored session (call early; the editor waits for it). */
@@ -185,7 +186,7 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
       text: docText(state),
       // Images not restored yet (after a failed restore) stay in the session until the artist decides.
       images: kept ? kept.images : ctx.held.parts.files,
-      history: state.toJSON({ history: historyField }),
+      history: historyJSON(state),
       view: { view: s.picked, zoom: s.camera.level, pan: { x: s.camera.panX, y: s.camera.panY }, playing: s.playing, autoFit: s.autoFit },
       lastSavedText: ctx.doc.lastSavedText,
       equipment: sessionEquipment(ctx.held),
@@ -391,6 +392,8 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
         });
       }
       saver = createAutosaver({ save: (r) => store.save(r, key) }, {
+        // A big text waits for a pause in typing (each write serialises all of it).
+        size: () => ctx.editor().state.doc.length,
         // Serialising the session mid-drag would cost the drag frames; it is written on release.
         busy: () => ctx.editor().state.field(dragActive, false) ?? false,
         onResult(result) {
