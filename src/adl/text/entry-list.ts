@@ -21,7 +21,7 @@ const MAX_RUNS = 24;
 
 export class EntryList {
   /** Every entry, once asked for. */
-  private built: Entry[] | null = null;
+  private built: readonly Entry[] | null = null;
   /** The list index where each run begins. */
   private readonly starts: number[];
 
@@ -31,7 +31,9 @@ export class EntryList {
 
   /** The list of these entries (each numbered with its place in it, as the lexer numbers them). */
   static of(entries: readonly Entry[]): EntryList {
-    return new EntryList(entries.length ? [{ src: entries, lo: 0, hi: entries.length, offset: 0, shift: 0, made: null }] : [], entries.length);
+    const list = new EntryList(entries.length ? [{ src: entries, lo: 0, hi: entries.length, offset: 0, shift: 0, made: null }] : [], entries.length);
+    list.built = entries;
+    return list;
   }
 
   /** Entry i (0 <= i < length), the same object each time. */
@@ -57,8 +59,20 @@ export class EntryList {
   /** Every entry, in order (made once). */
   all(): readonly Entry[] {
     if (this.built) return this.built;
-    const out = new Array<Entry>(this.length);
-    for (let i = 0; i < this.length; i++) out[i] = this.at(i)!;
+    const out: Entry[] = [];
+    for (const r of this.runs) {
+      const made = r.made;
+      for (let k = r.lo; k < r.hi; k++) {
+        const e = r.src[k]!;
+        if (!made) {
+          out.push(e);
+          continue;
+        }
+        let m = made.get(k);
+        if (!m) made.set(k, (m = new Entry(e.core, e.shift + r.shift, k + r.offset)));
+        out.push(m);
+      }
+    }
     return (this.built = out);
   }
 
