@@ -16,8 +16,10 @@ export function manyProblems(): string {
 
 const LABEL = process.env.BENCH_LABEL ?? 'current';
 const KEYS = Number(process.env.BENCH_KEYS ?? 40);
+const PROFILE = process.env.BENCH_PROFILE;
+const TRACE = process.env.BENCH_TRACE;
 
-test(`keystrokes in a 5 MB file with ~107,000 diagnostics (${LABEL})`, async ({ page, context }) => {
+test(`keystrokes in a 5 MB file with ~107,000 diagnostics (${LABEL})`, async ({ page, context, browser }) => {
   test.setTimeout(900_000);
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   await openStudio(page);
@@ -39,6 +41,15 @@ test(`keystrokes in a 5 MB file with ~107,000 diagnostics (${LABEL})`, async ({ 
     const w = window as unknown as { __keyStart: number };
     window.addEventListener('keydown', () => { w.__keyStart = performance.now(); }, { capture: true });
   });
+  // BENCH_PROFILE=path: a CPU profile of the keystrokes (CDP, Chromium only), summarised by scripts/profile-top.mjs.
+  const cdp = PROFILE ? await context.newCDPSession(page) : null;
+  if (cdp) {
+    await cdp.send('Profiler.enable');
+    await cdp.send('Profiler.setSamplingInterval', { interval: 200 });
+    await cdp.send('Profiler.start');
+  }
+  // BENCH_TRACE=path: a Chromium trace of the keystrokes (rendering included), summarised by scripts/trace-top.mjs.
+  if (TRACE) await browser.startTracing(page, { path: TRACE, categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline', 'v8', 'blink'] });
   const ms: number[] = [];
   for (let i = 0; i < KEYS; i++) {
     await page.keyboard.press(i % 2 === 0 ? '1' : 'Backspace');
@@ -47,6 +58,8 @@ test(`keystrokes in a 5 MB file with ~107,000 diagnostics (${LABEL})`, async ({ 
       requestAnimationFrame(() => setTimeout(() => resolve(performance.now() - (window as unknown as { __keyStart: number }).__keyStart), 0));
     })));
   }
+  if (TRACE) await browser.stopTracing();
+  if (cdp) writeFileSync(PROFILE!, JSON.stringify((await cdp.send('Profiler.stop')).profile));
   // The marks drawn in the editor (its content may sit in a shadow root: asked of the element itself).
   const shownMarks = await editorContent(page).evaluate((el) => el.querySelectorAll('.cm-lintRange').length);
   const summary = await page.getByRole('region', { name: 'Problems' }).locator('.problem-more').textContent().catch(() => null);
