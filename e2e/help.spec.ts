@@ -22,8 +22,11 @@ test('? opens the Keyboard and mouse sheet; what it lists for a key is what the 
   await expect(does(page, 'Mouse wheel')).toHaveText('Zoom at the pointer');
   await expect(does(page, 'Hold Shift')).toContainText('whole body');
   await expect(does(page, '?')).toHaveText('Keyboard and mouse (this sheet)');
-  // Every command the app has a key for is in it, once.
-  const listed = await sheet(page).getByRole('rowheader').allTextContents();
+  // Every command the app has a key for is in it, once. The row headers are read inside the sheet
+  // itself: Firefox 153's content process crashes when a locator scoped by a name from
+  // aria-labelledby (the sheet's) lists its matches (allTextContents, evaluateAll).
+  const listed = await sheet(page).evaluate((d) => [...d.querySelectorAll('th[scope="row"]')].map((th) => th.textContent ?? ''));
+  await expect(sheet(page).getByRole('rowheader')).toHaveCount(listed.length);
   expect(new Set(listed).size).toBe(listed.length);
   expect(listed.length).toBeGreaterThan(20);
 

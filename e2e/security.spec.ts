@@ -14,14 +14,21 @@ function directives(policy: string): Map<string, string[]> {
   return out;
 }
 
-test('the page runs under a strict CSP: inline script, eval and requests to other origins are refused', async ({ page, expectConsole }) => {
+test('the page runs under a strict CSP: inline script, eval and requests to other origins are refused', async ({ page, expectConsole, browserName }) => {
   // Each refusal reaches the console, as the browser's own message and as the violation event.
   expectConsole(/^console error: CSP violation: script-src-elem inline /);
-  expectConsole(/^console error: Executing inline script violates the following Content Security Policy directive/);
   expectConsole(/^console error: CSP violation: script-src eval /);
   expectConsole(/^console error: CSP violation: connect-src http:\/\/127\.0\.0\.2:9\/upload /);
-  expectConsole(/^console error: Connecting to 'http:\/\/127\.0\.0\.2:9\/upload' violates the following Content Security Policy directive/);
-  expectConsole(/^console error: Fetch API cannot load http:\/\/127\.0\.0\.2:9\/upload\. Refused to connect/);
+  if (browserName === 'firefox') {
+    // Firefox words its own messages differently and reports them as page errors.
+    expectConsole(/^page error: The page’s settings blocked an inline script \(script-src-elem\)/);
+    expectConsole(/^page error: The page’s settings blocked a JavaScript eval \(script-src\)/);
+    expectConsole(/^page error: The page’s settings blocked the loading of a resource \(connect-src\) at http:\/\/127\.0\.0\.2:9\/upload /);
+  } else {
+    expectConsole(/^console error: Executing inline script violates the following Content Security Policy directive/);
+    expectConsole(/^console error: Connecting to 'http:\/\/127\.0\.0\.2:9\/upload' violates the following Content Security Policy directive/);
+    expectConsole(/^console error: Fetch API cannot load http:\/\/127\.0\.0\.2:9\/upload\. Refused to connect/);
+  }
   await openStudio(page);
   const header = (await page.request.get(page.url())).headers()['content-security-policy'] ?? '';
   const meta = await page.evaluate(() => document.querySelector('meta[http-equiv="Content-Security-Policy"]')?.getAttribute('content') ?? '');
