@@ -71,7 +71,7 @@ export async function startApp(parent: HTMLElement): Promise<void> {
   hub.onRefresh((_st, s) => updateToolbar(s));
   hub.onRefresh((_st, s) => tools.update(s));
   hub.onRefresh((st, s, res) => updateTimeline(st, s, res));
-  hub.onRefresh((st) => updateProblems(st, (pos) => editor.state.doc.lineAt(Math.min(pos, editor.state.doc.length)).number));
+  hub.onRefresh((st) => updateProblems(st, (pos) => editor.state.doc.lineAt(Math.min(pos, editor.state.doc.length)).number), { text: true });
   hub.onRefresh((st) => updateLayerProblems(st.siblingProblems));
   hub.onRefresh((st, s) => updateStatus(st, s), { pointer: true });
   hub.onRefresh((st, _s, res) => notes.update(st, res));

@@ -30,15 +30,18 @@ export interface Hub {
   refresh(): void;
   /** Runs fn with refreshes held, then refreshes once. */
   batch(fn: () => void): void;
-  /** Views redrawn on every refresh, in order; `pointer` ones also when only the pointer moved. */
-  onRefresh(view: RefreshView, options?: { pointer?: boolean }): void;
+  /**
+   * Views redrawn on every refresh, in order; `pointer` ones also when only the pointer moved,
+   * `text` ones in the very frame of a keystroke (the others follow after it is painted).
+   */
+  onRefresh(view: RefreshView, options?: { pointer?: boolean; text?: boolean }): void;
   /** The document is in: the editor takes this state and the views draw from now on. */
   start(state: EditorState): void;
 }
 
 export function createHub(shell: Shell): Hub {
   const ui = createUi();
-  const views: { view: RefreshView; pointer: boolean }[] = [];
+  const views: { view: RefreshView; pointer: boolean; text: boolean }[] = [];
   const studioUpdates: ((u: ViewUpdate) => void)[] = [];
   const added: Extension[] = [];
   const slot = new Compartment();
@@ -63,23 +66,47 @@ export function createHub(shell: Shell): Hub {
     currentView: () => hub.resolved().view,
     onUpdate: (u) => {
       if (!started || u.state.field(studioField) === u.startState.field(studioField)) return;
-      hub.batch(() => {
+      if (!typedInText(u)) {
+        hub.batch(() => {
+          for (const l of studioUpdates) l(u);
+        });
+        return;
+      }
+      // A keystroke in the text draws the text, its marks and the views that go with them (the
+      // Problems list) first: the stage and the other panels follow once that frame is painted, at
+      // a lower priority than input, so that fast typing redraws them once. What the edit means
+      // for the UI state (followEdit) is worked out now.
+      held++;
+      try {
         for (const l of studioUpdates) l(u);
-      });
+      } finally {
+        held--;
+      }
+      redraw('text');
+      if (!redrawDue) {
+        redrawDue = true;
+        afterPaint(() => {
+          if (redrawDue) hub.refresh();
+        });
+      }
     },
   });
   const extensions = (): Extension => [base, slot.of([...added])];
   const editor = made = new EditorView({ parent: mount, root: shadow, state: EditorState.create({ doc: '', extensions: extensions() }) });
 
-  function redraw(pointerOnly: boolean) {
+  /** A keystroke's redraw waits for its frame to be painted (onUpdate). */
+  let redrawDue = false;
+
+  function redraw(only?: 'pointer' | 'text') {
+    if (!only) redrawDue = false;
     const studio = hub.studio(), s = ui.get(), res = hub.resolved();
-    for (const v of views) if (!pointerOnly || v.pointer) v.view(studio, s, res);
+    for (const v of views) if (!only || v[only]) v.view(studio, s, res);
   }
 
   ui.subscribe((s, prev) => {
     if (!started || held > 0) return;
     const onlyPointer = Object.keys(s).every((k) => k === 'pointer' || s[k as keyof UiState] === prev[k as keyof UiState]);
-    redraw(onlyPointer);
+    redraw(onlyPointer ? 'pointer' : undefined);
   });
 
   const hub: Hub = {
@@ -95,7 +122,7 @@ export function createHub(shell: Shell): Hub {
     },
     onStudioUpdate: (l) => void studioUpdates.push(l),
     refresh() {
-      if (started && held === 0) redraw(false);
+      if (started && held === 0) redraw();
     },
     batch(fn) {
       held++;
@@ -106,11 +133,26 @@ export function createHub(shell: Shell): Hub {
       }
       hub.refresh();
     },
-    onRefresh: (view, options) => void views.push({ view, pointer: options?.pointer ?? false }),
+    onRefresh: (view, options) => void views.push({ view, pointer: options?.pointer ?? false, text: options?.text ?? false }),
     start(state) {
       editor.setState(state);
       started = true;
     },
   };
   return hub;
+}
+
+/** Typing or deleting in the focused text (not a drag, a fix, a paste or a command). */
+function typedInText(u: ViewUpdate): boolean {
+  return u.view.hasFocus && u.transactions.length > 0
+    && u.transactions.every((t) => t.isUserEvent('input.type') || t.isUserEvent('delete'));
+}
+
+/** Runs fn once the next frame is painted, as a background task where the browser has them. */
+function afterPaint(fn: () => void): void {
+  requestAnimationFrame(() => {
+    const scheduler = (globalThis as { scheduler?: { postTask?: (f: () => void, o: { priority: string }) => unknown } }).scheduler;
+    if (scheduler?.postTask) void scheduler.postTask(fn, { priority: 'background' });
+    else setTimeout(fn, 0);
+  });
 }
