@@ -131,8 +131,10 @@ test('Rename animation… renames its key and every frame key through a labelled
   await expect(dialog).toBeHidden();
   await expectText(page, text);
   // With the shortcut from the editor, then Enter. The click is on the frame's own line: a click
-  // elsewhere moves the stage to that line's pose, where there is no animation to rename.
-  await editorContent(page).locator('.cm-line', { hasText: /^ANIM_IDLE_2=/ }).click({ position: { x: 4, y: 4 } });
+  // elsewhere moves the stage to that line's pose, where there is no animation to rename. It is on
+  // the line's key: the line is wider than the editor, and in Firefox the editor was scrolled to
+  // the lines' ends at the click, where a spot near the line's start is under the gutter.
+  await editorContent(page).locator('.cm-line', { hasText: /^ANIM_IDLE_2=/ }).locator('[class*="cm-adl-"]').first().click();
   await expect(counter(page)).toHaveText('2 / 4');
   await page.keyboard.press('Control+Alt+r');
   await expect(name).toBeFocused();
