@@ -2,10 +2,10 @@
 // editor's cursor on it.
 import type { EditorView } from '@codemirror/view';
 import type { DiagnosticCounts } from '../adl/index.ts';
-import type { Diagnostic } from '../adl/index.ts';
+import type { Diagnostic, QuickFix } from '../adl/index.ts';
 import { applyFix, fixesOf } from '../editor/lint.ts';
 import { studioOf } from '../editor/state.ts';
-import { h, setProp } from './dom.ts';
+import { h, setAttr, setProp } from './dom.ts';
 
 /** More than this many are summarised; a 5,000-line file should not build 5,000 list items. */
 const LIMIT = 400;
@@ -27,6 +27,8 @@ export function mountProblems(el: HTMLElement, editor: () => EditorView) {
   let shownFrom: ProblemSource | null = null;
   let shown: readonly Diagnostic[] | null = null;
   let shownKey: string | null = null;
+  /** The rows listed, by what they read, for the next list to reuse. */
+  let rows = new Map<string, Row[]>();
 
   function jump(d: Diagnostic) {
     const view = editor();
@@ -53,39 +55,80 @@ export function mountProblems(el: HTMLElement, editor: () => EditorView) {
       : [errors && `${errors} error${errors > 1 ? 's' : ''}`, warnings && `${warnings} warning${warnings > 1 ? 's' : ''}`, infos && `${infos} info`]
         .filter(Boolean).join(' · '));
     setProp(count, 'className', `count ${errors ? 'has-error' : warnings ? 'has-warning' : ''}`);
-    const items = listed.map((d, i) => {
+    // A row that reads exactly as before (severity, line, message, fixes) is kept: a keystroke
+    // that adds or removes one problem builds one row, not the 400 listed.
+    const reusable = rows;
+    rows = new Map();
+    const items: HTMLElement[] = listed.map((d, i) => {
       const line = lines[i]!;
-      const id = `problem-${i}`;
-      // A short name (where and how bad); the message is its description.
-      const b = h('button', {
-        type: 'button', class: 'problem', title: `Go to line ${line}`,
-        'aria-label': `${SEVERITY_LABEL[d.severity]}, line ${line}`, 'aria-describedby': id,
-      },
-        h('span', { class: `sev sev-${d.severity}`, text: SEVERITY_LABEL[d.severity] }),
-        h('span', { class: 'where', text: `Line ${line}` }),
-        h('span', { class: 'message', id, text: d.message }),
-        h('span', { class: 'code', text: d.code }),
-      );
-      // The list outlives edits that keep its content: jump to where the problem is now.
-      b.addEventListener('click', () => jump(shown?.[i] ?? d));
-      // Its quick fixes, as buttons named by the fix (the same the hover offers).
       const fixes = i < FIX_ROWS ? fixesOf(studio.doc, d, studio.assets) : [];
-      if (fixes.length === 0) return h('li', { class: `problem-item sev-${d.severity}` }, b);
-      const row = h('div', { class: 'problem-fixes', role: 'group', 'aria-label': `Fixes for line ${line}` },
-        ...fixes.map((f) => {
-          const fb = h('button', { type: 'button', class: 'tool problem-fix', text: f.title });
-          fb.addEventListener('click', () => {
-            const view = editor();
-            if (applyFix(view, shown?.[i] ?? d, f.title)) view.focus();
-          });
-          return fb;
-        }));
-      return h('li', { class: `problem-item sev-${d.severity}` }, b, row);
+      const rowKey = `${d.severity}|${line}|${d.code}|${d.message}|${fixes.map((f) => f.title).join('|')}`;
+      const row = reusable.get(rowKey)?.pop() ?? makeRow(d, line, fixes);
+      row.slot.i = i;
+      const id = `problem-${i}`;
+      if (row.message.id !== id) {
+        row.message.id = id;
+        setAttr(row.button, 'aria-describedby', id);
+      }
+      const same = rows.get(rowKey);
+      if (same) same.push(row);
+      else rows.set(rowKey, [row]);
+      return row.li;
     });
     if (total > LIMIT) {
       items.push(h('li', { class: 'problem-more', text: `Showing first ${LIMIT.toLocaleString('en-US')} of ${total.toLocaleString('en-US')}` }));
     }
-    list.replaceChildren(...items);
+    patchChildren(list, items);
     setProp(empty, 'hidden', total > 0);
   };
+
+  function makeRow(d: Diagnostic, line: number, fixes: readonly QuickFix[]): Row {
+    // The row's place in the list now (the list outlives edits that keep its content).
+    const slot = { i: 0 };
+    // A short name (where and how bad); the message is its description.
+    const message = h('span', { class: 'message', text: d.message });
+    const button = h('button', {
+      type: 'button', class: 'problem', title: `Go to line ${line}`, 'aria-label': `${SEVERITY_LABEL[d.severity]}, line ${line}`,
+    },
+      h('span', { class: `sev sev-${d.severity}`, text: SEVERITY_LABEL[d.severity] }),
+      h('span', { class: 'where', text: `Line ${line}` }),
+      message,
+      h('span', { class: 'code', text: d.code }),
+    );
+    // Jump to where the problem is now.
+    button.addEventListener('click', () => jump(shown?.[slot.i] ?? d));
+    // Its quick fixes, as buttons named by the fix (the same the hover offers).
+    if (fixes.length === 0) return { li: h('li', { class: `problem-item sev-${d.severity}` }, button), button, message, slot };
+    const group = h('div', { class: 'problem-fixes', role: 'group', 'aria-label': `Fixes for line ${line}` },
+      ...fixes.map((f) => {
+        const fb = h('button', { type: 'button', class: 'tool problem-fix', text: f.title });
+        fb.addEventListener('click', () => {
+          const view = editor();
+          if (applyFix(view, shown?.[slot.i] ?? d, f.title)) view.focus();
+        });
+        return fb;
+      }));
+    return { li: h('li', { class: `problem-item sev-${d.severity}` }, button, group), button, message, slot };
+  }
+}
+
+interface Row {
+  li: HTMLElement;
+  button: HTMLButtonElement;
+  message: HTMLElement;
+  slot: { i: number };
+}
+
+/** Makes `parent`'s children exactly `items`, moving only what changed place. */
+function patchChildren(parent: HTMLElement, items: readonly HTMLElement[]): void {
+  let at = parent.firstElementChild;
+  for (const el of items) {
+    if (el === at) at = at.nextElementSibling;
+    else parent.insertBefore(el, at);
+  }
+  while (at) {
+    const next = at.nextElementSibling;
+    at.remove();
+    at = next;
+  }
 }
