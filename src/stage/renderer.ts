@@ -5,7 +5,6 @@ import {
   autoDetectRenderer, BufferImageSource, Container, isWebGLSupported, RendererType, Sprite, Texture, WebGLRenderer, type AutoDetectOptions, type Renderer,
 } from 'pixi.js';
 import type { RgbaImage } from '../adl/index.ts';
-import type { FrameLayout } from '../adl/index.ts';
 import { displayColumn, framePixel, frameToDevice, type FrameGeometry, type ViewTransform } from './coords.ts';
 import { jointHandle } from './interaction/handle.ts';
 
@@ -16,13 +15,19 @@ export interface Overlays {
   grid: boolean;
 }
 
+/** What the overlays read of a frame's layout. */
+export interface SceneLayout {
+  joints: readonly { joint: string; col: number; row: number; part: { readonly name: string } | null }[];
+}
+
 export interface StageScene {
   /** Opaque, frame-sized, already mirrored when the transform flips. */
   display: RgbaImage;
   transform: ViewTransform;
   geometry: FrameGeometry & { sizeW: number; sizeH: number };
   overlays: Overlays;
-  layout: FrameLayout | null;
+  /** The joints' places, for the handles (a FrameLayout will do; the worker is sent only these fields). */
+  layout: SceneLayout | null;
   selectedPart: string | null;
   /** The selected part's image box in frame pixels (unflipped). */
   selectionBox: { left: number; top: number; width: number; height: number } | null;

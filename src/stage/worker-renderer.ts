@@ -107,7 +107,10 @@ export class WorkerStageRenderer {
   }
 
   draw(scene: StageScene): void {
-    this.offer({ type: 'draw', scene });
+    // The layout's parts carry their text pieces: copied to the worker on every frame, they cost
+    // the page more than the picture. The handles need each joint's place and whether it has a part.
+    const layout = scene.layout && { joints: scene.layout.joints.map((j) => ({ joint: j.joint, col: j.col, row: j.row, part: j.part && { name: j.part.name } })) };
+    this.offer({ type: 'draw', scene: { ...scene, layout } });
   }
 
   clear(): void {
