@@ -186,3 +186,30 @@ test('onion skin: earlier frames and later ones stay apart even when they are th
   expect(cool, 'next-frame pixels read as cool').toBeGreaterThan(20);
   expect(strong, 'ghost pixels stand out from the backdrop').toBeGreaterThan(40);
 });
+
+test('the header keeps every control on one row at any width, the file name whole from 1280 px, and the drag hint whole beside the first-visit tip', async ({ page }) => {
+  await openStudio(page);
+  await pause(page);
+  await expect(page.locator('.load-state')).toHaveText('Game loads this file');
+  await expect(page.getByRole('note', { name: 'Tip' })).toBeVisible();
+  for (const width of [1024, 1201, 1280, 1400, 1501, 1920]) {
+    await page.setViewportSize({ width, height: 800 });
+    await expect.poll(() => page.evaluate(() => window.innerWidth)).toBe(width);
+    const m = await page.evaluate(() => {
+      const bar = document.querySelector('.topbar')!.getBoundingClientRect();
+      const items = [...document.querySelectorAll<HTMLElement>('.topbar .brand, .topbar .file, .topbar .tool, .topbar .menu > summary, .topbar .load-state')]
+        .filter((e) => e.getClientRects().length > 0)
+        .map((e) => ({ name: e.textContent!.trim() || e.getAttribute('aria-label') || e.className, r: e.getBoundingClientRect() }));
+      const over = (s: string) => { const e = document.querySelector<HTMLElement>(s)!; return e.scrollWidth - e.clientWidth; };
+      return {
+        overflow: over('.topbar'), fileCut: over('.file-name'), hintCut: over('.drag-hint'),
+        // One row: nothing wraps to a second line or pokes out of the header.
+        tall: items.filter((i) => i.r.height > 30 || i.r.top < bar.top || i.r.bottom > bar.bottom).map((i) => i.name),
+      };
+    });
+    expect(m.overflow, `header at ${width} px`).toBeLessThanOrEqual(0);
+    expect(m.tall, `header at ${width} px`).toEqual([]);
+    if (width >= 1280) expect(m.fileCut, `file name at ${width} px`).toBeLessThanOrEqual(0);
+    expect(m.hintCut, `drag hint at ${width} px`).toBeLessThanOrEqual(0);
+  }
+});

@@ -7,6 +7,7 @@ import './help.css';
 
 /** localStorage key: set once the first-visit tip was dismissed. */
 export const TIP_DISMISSED = 'adl-studio.tip-dismissed';
+const TIP = 'New here? Drag a part to move its joint · Alt+drag its anchor · Shift+drag the whole body · ? lists every key';
 
 /** Every way to run a command from the keyboard, as shown to people ("Space", "Ctrl+Alt+N"). */
 export function keysOf(c: Command): string[] {
@@ -67,7 +68,7 @@ export function mountHelp(parent: HTMLElement, headerActions: HTMLElement, comma
       if (storage()?.getItem(TIP_DISMISSED) === '1') return;
       const got = h('button', { type: 'button', class: 'tip-close', text: 'Got it' });
       const tip = h('div', { class: 'first-tip', role: 'note', 'aria-label': 'Tip' },
-        h('span', { text: 'New here? Drag a part to move its joint · Alt+drag its anchor · Shift+drag the whole body · ? lists every key' }), got);
+        h('span', { text: TIP, title: TIP }), got);
       got.addEventListener('click', () => {
         storage()?.setItem(TIP_DISMISSED, '1');
         tip.remove();
