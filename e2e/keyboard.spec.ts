@@ -100,7 +100,12 @@ test('Tab reaches every control in turn, and each shows its focus', { tag: '@dis
   await page.mouse.move(0, 0);
   const controls = await listControls(page);
   expect(controls.length).toBeGreaterThan(30);
-  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  // The walk starts at the top of the page: a click on the app's name (not a control) takes the
+  // focus from Play and puts the start of Tab's order there. After blur(), Firefox's next Tab
+  // went on from Play, so the walk left for the browser's toolbar before the page's first controls.
+  await page.locator('.brand').click();
+  await page.mouse.move(0, 0);
+  await expect.poll(() => page.evaluate(() => document.activeElement === document.body)).toBe(true);
   const dpr = await page.evaluate(() => devicePixelRatio);
   const unfocused = await shootOnce(page);
   // Boxes are shot alone where such a shot lines up with the whole-page shot (without focus,
