@@ -540,6 +540,9 @@ describe('entries moved lazily through chains of edits', () => {
           picks.forEach((i, k) => expect(props.entries[i]).toBe(got[k]));
         }
         expect(props.entryAt(props.entryCount)).toBeUndefined();
+        const keys: string[] = [];
+        props.forEachKey((k) => keys.push(k));
+        expect(keys).toEqual(fresh.entries.map((e) => e.key));
         expect(props.errors.map((e) => [e.code, sp(e.span)])).toEqual(fresh.errors.map((e) => [e.code, sp(e.span)]));
         expect(props.comments.map(sp)).toEqual(fresh.comments.map(sp));
       }

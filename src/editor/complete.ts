@@ -16,7 +16,9 @@ const KEY_INFO: Record<string, string> = {
 };
 
 function keyOptions(doc: AdlDocument): Completion[] {
-  const present = new Set(doc.props.entries.map((e) => e.key));
+  // The keys without the entries: after an edit those are made only when asked for (a 107,000-line file).
+  const present = new Set<string>();
+  doc.props.forEachKey((k) => present.add(k));
   const out: Completion[] = [];
   for (const k of RESERVED_KEYS) {
     if (!present.has(k)) out.push({ label: k, apply: `${k}=`, type: 'keyword', detail: 'required', info: KEY_INFO[k], boost: 10 });
@@ -32,7 +34,10 @@ function keyOptions(doc: AdlDocument): Completion[] {
 
 function skeletonNames(doc: AdlDocument): Completion[] {
   const names = new Set<string>(doc.model.skeletons.keys());
-  for (const e of doc.props.entries) if (e.key.toUpperCase().startsWith('SKELETON')) names.add(e.key.toUpperCase());
+  doc.props.forEachKey((k) => {
+    const upper = k.toUpperCase();
+    if (upper.startsWith('SKELETON')) names.add(upper);
+  });
   return [...names].map((n) => ({ label: n, type: 'class', detail: `${doc.model.skeletons.get(n)?.joints.length ?? 0} joints` }));
 }
 

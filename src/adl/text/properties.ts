@@ -12,6 +12,8 @@ export interface PropertiesResult {
   readonly entryCount: number;
   /** Entry i of `entries`, the same object, without making the others. */
   entryAt(i: number): Entry | undefined;
+  /** Calls `f` with every entry's key, in order, without making the entries. */
+  forEachKey(f: (key: string) => void): void;
   /** Key to entry, the last one winning as in Java. */
   readonly map: ReadonlyMap<string, Entry>;
   /** Comment lines (`#` or `!` first), for highlighting. */
@@ -48,6 +50,10 @@ export class Result implements PropertiesResult {
 
   entryAt(i: number): Entry | undefined {
     return this.list.at(i);
+  }
+
+  forEachKey(f: (key: string) => void): void {
+    this.list.forEachCore((e) => f(e.key));
   }
 
   get map(): ReadonlyMap<string, Entry> {
