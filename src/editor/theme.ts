@@ -11,7 +11,11 @@ export const adlTheme = EditorView.theme(
     '.cm-scroller': { fontFamily: 'ui-monospace, "JetBrains Mono", "Cascadia Mono", Menlo, Consolas, monospace', lineHeight: '1.55' },
     '.cm-content': { caretColor: '#ffcf6e', padding: '6px 0' },
     '&.cm-focused .cm-cursor': { borderLeftColor: '#ffcf6e', borderLeftWidth: '2px' },
-    '&.cm-focused': { outline: '1px solid #6f9bff80', outlineOffset: '-1px' },
+    // The focus ring is drawn over the scroller (its own stacking context, z-index 0): as an
+    // outline of the editor, Firefox painted it under the gutter and the scrollbars, and Tab into
+    // the text showed no focus there.
+    '&.cm-focused': { outline: 'none' },
+    '&.cm-focused::after': { content: '""', position: 'absolute', inset: '0', border: '1px solid #6f9bff80', pointerEvents: 'none', zIndex: '1' },
     '.cm-gutters': { backgroundColor: '#12151c', color: '#7f889c', border: 'none', borderRight: '1px solid #232835' },
     '.cm-activeLineGutter': { backgroundColor: '#1b2030', color: '#aeb7c8' },
     '.cm-activeLine': { backgroundColor: '#1b20304d' },
