@@ -301,6 +301,40 @@ describe('loadAdl(text, previous) after same-length edits of frame and skeleton 
   });
 });
 
+describe('loadAdl(text, previous): what later loads keep of unchanged lines', () => {
+  const text = bigAdl(40, 24, 20);
+  /** The first frame of the first animation, before every edit below. */
+  const firstFrame = (doc: AdlDocument) => [...doc.model.animations.values()][0]!.frames.get(1);
+  /** A digit of frame 5 of ANIM_T made two digits: the length changes, so the whole model is read. */
+  const longer = (t: string) => {
+    const at = t.indexOf('ANIM_T_5=');
+    const digit = t.slice(at).search(/[0-9],/) + at;
+    return t.slice(0, digit) + '12' + t.slice(digit + 1);
+  };
+
+  it('keeps the frames before the edit, checked against the very same joint set, through a full reading', () => {
+    const doc = loadAdl(text);
+    const edited = longer(text);
+    const next = loadAdl(edited, doc);
+    expect(next.model.skeletons).not.toBe(doc.model.skeletons);
+    expect(firstFrame(next)).toBeDefined();
+    expect(firstFrame(next)).toBe(firstFrame(doc));
+    expect(snapshot(next)).toEqual(snapshot(loadAdl(edited)));
+  });
+
+  it('keeps them after a rest-pose drag step too (the skeleton line changed, its joint names did not)', () => {
+    const doc = loadAdl(text);
+    const line = text.search(/^SKELETON[A-Z_]*=/m);
+    const digit = text.slice(line).search(/[0-9],/) + line;
+    const dragged = text.slice(0, digit) + (text[digit] === '3' ? '4' : '3') + text.slice(digit + 1);
+    const step = loadAdl(dragged, doc);
+    const edited = longer(dragged);
+    const next = loadAdl(edited, step);
+    expect(firstFrame(next)).toBe(firstFrame(doc));
+    expect(snapshot(next)).toEqual(snapshot(loadAdl(edited)));
+  });
+});
+
 describe('editAdl: an edit of a text held elsewhere', () => {
   it('never builds the whole text for drag steps in a frame and in a rest pose, which then reads as the edited text', () => {
     let text = bigAdl(40, 24, 20);

@@ -4,7 +4,7 @@
 import type { Entry } from '../text/entry.ts';
 import type { Piece } from '../text/pieces.ts';
 import type { Recorded } from './diagnostics.ts';
-import type { Frame, KeyedEntry } from './model.ts';
+import type { Frame, KeyedEntry, Skeleton } from './model.ts';
 
 /** What a key says as a frame key; it depends on the key alone. */
 export interface FrameKeyInfo {
@@ -39,12 +39,20 @@ export interface AnimMemo {
   readonly reports: readonly Recorded[];
 }
 
-/** The model's readings of one line: its key upper-cased, as a frame key, as an animation (false: none), as a frame. */
+/** A skeleton line's joint names as its frames are checked against them (read-frames.ts JointSet). */
+export interface JointsMemo {
+  /** The skeleton (of one document) the set was last given for. */
+  readonly skeleton: Skeleton;
+  readonly set: { readonly names: ReadonlyMap<string, string> | null; readonly context: string };
+}
+
+/** The model's readings of one line: its key upper-cased, as a frame key, as an animation (false: none), as a frame, as a skeleton. */
 export class LineMemo {
   readonly upper: string;
   scan: FrameKeyInfo | null = null;
   anim: AnimMemo | false | null = null;
   frame: FrameMemo | null = null;
+  joints: JointsMemo | null = null;
 
   constructor(key: string) {
     this.upper = key.toUpperCase();

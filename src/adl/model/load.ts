@@ -4,7 +4,7 @@ import { DiagnosticSink, sortDiagnostics, type Diagnostic } from './diagnostics.
 import type { ModelDraft } from './draft.ts';
 import { keyedOf } from './line-memo.ts';
 import { RESERVED_KEYS, type AdlDocument, type Part } from './model.ts';
-import { movedOnly, reparseEdit, reparseProperties, type TextSource } from '../text/reparse.ts';
+import { movedOnly, reparseEdit, reparseProperties, type Reread, type TextSource } from '../text/reparse.ts';
 import { floatToInt } from '../text/pieces.ts';
 import { parseProperties, type PropEntry, type PropertiesResult } from '../text/properties.ts';
 import { LineFinder } from '../text/lines.ts';
@@ -47,10 +47,10 @@ export function editAdl(previous: AdlDocument, from: number, to: number, inserte
  * numbers the messages name (a line break removed or added), or the first character (a BOM).
  * `removed` is the old [from, to), read from `previous` when not given.
  */
-function movedEdit(previous: AdlDocument, props: PropertiesResult, from: number, to: number, inserted: number, source: TextSource, whole: () => string, removed?: string): AdlDocument | null {
+function movedEdit(previous: AdlDocument, props: Reread, from: number, to: number, inserted: number, source: TextSource, whole: () => string, removed?: string): AdlDocument | null {
   const delta = inserted - (to - from);
   const olds = previous.props.entries, news = props.entries;
-  if (from === 0 || !movedOnly(olds, news, to, delta)) return null;
+  if (from === 0 || !movedOnly(olds, props, to, delta)) return null;
   const gone = removed ?? previous.text.slice(from, to);
   if (breaks(gone) || breaks(source.slice(from, from + inserted)) || source.slice(from - 1, from) === '\r') return null;
   const table: ModelDraft['table'] = new Map();

@@ -122,21 +122,19 @@ export interface JointSet {
 }
 
 const NO_SKELETON: JointSet = { names: null, context: '' };
-const jointSets = new WeakMap<Skeleton, JointSet>();
-/** Sets of recent loads by their text, so that an unchanged skeleton gives the very same set. */
-let recentSets = new Map<string, JointSet>();
 
-function jointSet(skeleton: Skeleton): JointSet {
-  let set = jointSets.get(skeleton);
-  if (set) return set;
+/**
+ * A skeleton's joint set, kept in the memo of its line (the skeleton's table entry): later loads
+ * of an unchanged skeleton line give the very same set, so its frames' readings are kept.
+ */
+function jointSet(model: AdlModel, skeleton: Skeleton): JointSet {
+  const line = keyedFor(model.table.get(skeleton.name)!).memo;
+  const kept = line.joints;
+  if (kept?.skeleton === skeleton) return kept.set;
   const names = new Map(skeleton.joints.map((j) => [j.name, j.name]));
   const context = JSON.stringify([skeleton.name, ...names.keys()]);
-  set = recentSets.get(context);
-  if (!set) {
-    if (recentSets.size >= 64) recentSets = new Map();
-    recentSets.set(context, (set = { names, context }));
-  }
-  jointSets.set(skeleton, set);
+  const set = kept?.set.context === context ? kept.set : { names, context };
+  line.joints = { skeleton, set };
   return set;
 }
 
@@ -158,7 +156,7 @@ function frameOrder(found: readonly KeyedEntry[] | null, count: number): KeyedEn
 
 /** The joint set an animation's frames are checked against. */
 export function jointsOf(model: AdlModel, anim: Animation): JointSet {
-  return anim.skeleton ? jointSet(model.skeletons.get(anim.skeleton)!) : NO_SKELETON;
+  return anim.skeleton ? jointSet(model, model.skeletons.get(anim.skeleton)!) : NO_SKELETON;
 }
 
 /** Checks one frame of `anim` (its report replayed into sink) and returns it; the checks are kept on its core. */

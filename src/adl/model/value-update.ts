@@ -129,6 +129,8 @@ function skeletonValueEdit(length: number, text: () => string, previous: AdlDocu
   const line = memoOf(e);
   line.scan = old.scan;
   line.anim = false;
+  // The same joint names: the frames keep their readings (read-frames.ts jointSet).
+  line.joints = old.joints;
   const moved: Skeleton = { ...skeleton, entry: e, joints: after.map(jointOf) };
   const table = withEntry(m.table, key, next);
   const skeletons = withEntry(m.skeletons, key, moved);

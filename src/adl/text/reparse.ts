@@ -42,10 +42,20 @@ export function commonSuffix(a: string, b: string, max: number): number {
 }
 
 /**
- * For lists assemble() made: from index `start` on, the entries of `olds` at the same index
- * moved by `delta`, each of them read from at or after old offset `after` (movedOnly skips them).
+ * In a re-read's entries: from index `start` on, the entries of `olds` at the same index moved by
+ * `delta`, each of them read from at or after old offset `after` (movedOnly skips them).
  */
-const movedTails = new WeakMap<readonly Entry[], { olds: readonly Entry[]; start: number; delta: number; after: number }>();
+export interface MovedTail {
+  readonly olds: readonly Entry[];
+  readonly start: number;
+  readonly delta: number;
+  readonly after: number;
+}
+
+/** The result of a re-read, which knows the tail of old entries it moved as a whole (null: none). */
+export interface Reread extends PropertiesResult {
+  readonly movedTail: MovedTail | null;
+}
 
 /** First index in [lo, hi) whose entry fails `before`, for entries in text order. */
 function firstNot(olds: readonly Entry[], lo: number, hi: number, before: (e: Entry) => boolean): number {
@@ -64,7 +74,7 @@ function firstNot(olds: readonly Entry[], lo: number, hi: number, before: (e: En
  * after the change that, moved back by the edit's length, is a line start of `prev` too. From
  * there on it would read what it read before.
  */
-export function reparseProperties(text: string, prevText: string, prev: PropertiesResult): PropertiesResult {
+export function reparseProperties(text: string, prevText: string, prev: PropertiesResult): Reread {
   const olds = prev.entries;
   const p = commonPrefix(prevText, text);
   const s = commonSuffix(prevText, text, Math.min(prevText.length, text.length) - p);
@@ -98,8 +108,9 @@ export function reparseProperties(text: string, prevText: string, prev: Properti
  * from old entry `j` on (none when j < 0) the old ones moved by `delta`, with the old comments
  * from `resumeAt` (old offsets) on. `comments` holds those before and among the fresh entries.
  */
-function assemble(olds: readonly Entry[], kept: number, fresh: Entry[], j: number, delta: number, oldComments: readonly Span[], comments: Span[], resumeAt: number): PropertiesResult {
+function assemble(olds: readonly Entry[], kept: number, fresh: Entry[], j: number, delta: number, oldComments: readonly Span[], comments: Span[], resumeAt: number): Reread {
   let entries: Entry[];
+  let movedTail: MovedTail | null = null;
   if (j >= 0 && delta === 0 && kept + fresh.length === j) {
     // As many entries as before and none moved (a drag step): one copy (pushes reallocate), the re-read ones in place.
     entries = olds.slice();
@@ -113,7 +124,7 @@ function assemble(olds: readonly Entry[], kept: number, fresh: Entry[], j: numbe
         const e = olds[k]!;
         entries.push(delta === 0 && e.index === entries.length ? e : new Entry(e.core, e.shift + delta, entries.length));
       }
-      if (start === j && j < olds.length) movedTails.set(entries, { olds, start, delta, after: olds[j]!.readFrom });
+      if (start === j && j < olds.length) movedTail = { olds, start, delta, after: olds[j]!.readFrom };
     }
   }
   if (j >= 0) {
@@ -121,7 +132,7 @@ function assemble(olds: readonly Entry[], kept: number, fresh: Entry[], j: numbe
       if (c.from >= resumeAt) comments.push(delta === 0 ? c : { from: c.from + delta, to: c.to + delta });
     }
   }
-  return finish(entries, comments);
+  return Object.assign(finish(entries, comments), { movedTail });
 }
 
 /** A text read in pieces: the editor's document, whose lines need not be joined for an edit. */
@@ -139,7 +150,7 @@ export interface TextSource {
  * (the edit ran up to it), a line continued by a backslash, or a last line that is no longer an
  * entry's (a comment is read with the entry after it).
  */
-export function reparseEdit(text: TextSource, prev: PropertiesResult, from: number, to: number, inserted: number): PropertiesResult | null {
+export function reparseEdit(text: TextSource, prev: PropertiesResult, from: number, to: number, inserted: number): Reread | null {
   const olds = prev.entries;
   const delta = inserted - (to - from);
   const kept = firstNot(olds, 0, olds.length, (e) => e.readTo < from);
@@ -165,10 +176,11 @@ export function reparseEdit(text: TextSource, prev: PropertiesResult, from: numb
  * one of them wholly after the edit and moved by `delta`, the ones before it the same objects.
  * Then everything read from the entries (model and diagnostics) only moves with them.
  */
-export function movedOnly(olds: readonly Entry[], news: readonly Entry[], to: number, delta: number): boolean {
+export function movedOnly(olds: readonly Entry[], next: Reread, to: number, delta: number): boolean {
+  const news = next.entries;
   if (olds.length !== news.length) return false;
   // The tail assemble() moved as a whole needs no look: only the lines read again do.
-  const tail = movedTails.get(news);
+  const tail = next.movedTail;
   const end = tail && tail.olds === olds && tail.delta === delta && tail.after >= to ? tail.start : news.length;
   let i = 0;
   while (i < end && news[i] === olds[i]) i++;
