@@ -66,7 +66,7 @@ describe('commands', () => {
     const run = vi.fn();
     c.register({ id: 'a', label: 'A', keys: [' '], scope: 'stage', run }, { id: 'b', label: 'B', keys: ['.'], run });
     const press = (key: string) => ({ key, code: '', ctrlKey: false, metaKey: false, altKey: false, shiftKey: false, repeat: false, defaultPrevented: false });
-    const place = (inStage: boolean) => ({ inStage, inText: false, inField: false, inDialog: false });
+    const place = (inStage: boolean) => ({ inStage, onStage: inStage, inText: false, inField: false, inDialog: false });
     expect(c.forKey(press(' '), place(false))).toBeNull();
     expect(c.forKey(press(' '), place(true))?.id).toBe('a');
     expect(c.forKey(press('.'), place(false))?.id).toBe('b');

@@ -18,7 +18,7 @@ import './anim-edit.css';
 
 export interface AnimEditHost {
   ui: Ui;
-  editor: () => EditorView;
+  editor: EditorView;
   studio: () => Studio;
   resolved: () => Resolved;
   notice: Notice;
@@ -43,7 +43,7 @@ export function installAnimEdits(host: AnimEditHost): { commands: EditCommand[];
       return false;
     }
     if (r.changes.length > 0) {
-      host.editor().dispatch({ changes: r.changes, userEvent, scrollIntoView: true, ...(r.selection !== undefined ? { selection: { anchor: r.selection } } : {}) });
+      host.editor.dispatch({ changes: r.changes, userEvent, scrollIntoView: true, ...(r.selection !== undefined ? { selection: { anchor: r.selection } } : {}) });
     }
     return true;
   };

@@ -40,9 +40,9 @@ export async function startApp(parent: HTMLElement): Promise<void> {
   });
   const keys = routeKeys(commands, shell.stage);
   const updateToolbar = mountToolbar(shell.toolbar, commands, (level) => stage.zoomTo(level));
-  const tools = mountTools({ toolbar: shell.toolbar, stage: shell.stage, ui, commands, keys, editor, drawn: () => stage.drawn, resolved: hub.resolved });
+  const tools = mountTools({ toolbar: shell.toolbar, stage: shell.stage, ui, commands, keys, editor, drawn: () => stage.shown().drawn, resolved: hub.resolved });
   const updateTimeline = mountTimeline(shell.timeline, ui, commands, (value) => pickView(value), (view) => showLineOf(editor, view));
-  const updateProblems = mountProblems(shell.problems, () => editor);
+  const updateProblems = mountProblems(shell.problems, editor);
   const updateLayerProblems = mountLayerProblems(shell.problems);
   const updateStatus = mountStatusBar(shell.status);
   mountSplit(shell.workspace, shell.splitter, () => undefined);
@@ -64,7 +64,8 @@ export async function startApp(parent: HTMLElement): Promise<void> {
   // Direct manipulation on stage and the editing commands (src/app/editing/), given to the stage view.
   const editing = installEditing(hub, shell, (part) => tools.hovered(part));
   const stage = new StageView(shell.stage, shell.stageCanvasHost, ui, hub.studio, editing.interaction, () => commands.run('play-pause'));
-  const notes = mountStageNotes(shell, stage);
+  commands.register(...stage.keyCommands());
+  const notes = mountStageNotes(shell, () => stage.shown());
   runPlayback(ui, hub.resolved);
   hub.onStudioUpdate((u) => followEdit(u, ui));
   hub.onRefresh(() => stage.render());

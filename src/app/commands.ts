@@ -3,15 +3,31 @@
 export interface Command {
   id: string;
   label: string;
-  /** KeyboardEvent.key values that run it. */
+  /** KeyboardEvent.key values that run it (Shift may be held: `run` is given the press). */
   keys?: string[];
-  /** 'stage': only while the stage has focus (Space); 'global': anywhere but text fields. */
-  scope?: 'stage' | 'global';
-  run: () => void;
+  /**
+   * Where its keys count: 'stage' only while the stage has focus; 'global' (the default)
+   * anywhere but text fields; 'anywhere' in text fields too (Escape ending a drag of the page).
+   */
+  scope?: 'stage' | 'global' | 'anywhere';
+  /** Its keys are pressed with Alt (Alt+arrows); without this, a key with Alt is not its. */
+  alt?: boolean;
+  /**
+   * Its keys and chords count only while this holds (a drag under way, a joint selected); else the
+   * press goes on to the next command with that key. Such commands are asked first.
+   */
+  when?: (place: KeyPlace) => boolean;
+  /** A held key: it runs once per press (repeats do nothing) and this runs when the key is let go. */
+  release?: () => void;
+  /** `press`: the key press that ran it (none from a button or a test). */
+  run: (press?: KeyPress) => void;
   enabled?: () => boolean;
   /** Keys with Ctrl (or Ctrl+Alt) that run it; the one key listener (keys.ts) matches them. */
   chords?: Chord[];
-  /** The chords as shown to people (e.g. Ctrl+Z), for the help sheet. */
+  /**
+   * The keys as shown to people in the help sheet (e.g. Ctrl+Z, Arrow keys), in place of `keys`;
+   * none ([]) for keys the sheet tells among the gestures (Space+drag pans).
+   */
   keyText?: string[];
 }
 
@@ -35,8 +51,10 @@ export interface Chord {
 
 /** Where a key press happened, as the keymap needs to know. */
 export interface KeyPlace {
-  /** The stage has the focus. */
+  /** The stage, or something in it, has the focus. */
   inStage: boolean;
+  /** The key went to the stage element itself (not to a control in it). */
+  onStage: boolean;
   /** In the editor's text (or another element marked as a text input). */
   inText: boolean;
   /** In a form field: input, textarea, select, contenteditable. */
@@ -65,9 +83,12 @@ export function keyName(key: string): string {
 export class Commands {
   private readonly byId = new Map<string, Command>();
   private readonly inputs: InputHelp[] = [];
+  /** The commands in the order keys are matched: those with a condition first. */
+  private keyOrder: Command[] | null = null;
 
   register(...commands: Command[]): void {
     for (const c of commands) this.byId.set(c.id, c);
+    this.keyOrder = null;
   }
 
   get(id: string): Command {
@@ -89,22 +110,33 @@ export class Commands {
     return this.inputs;
   }
 
-  run(id: string): boolean {
+  run(id: string, press?: KeyPress): boolean {
     const c = this.get(id);
     if (c.enabled && !c.enabled()) return false;
-    c.run();
+    c.run(press);
     return true;
+  }
+
+  private ordered(): Command[] {
+    if (!this.keyOrder) {
+      const all = [...this.byId.values()];
+      this.keyOrder = [...all.filter((c) => c.when), ...all.filter((c) => !c.when)];
+    }
+    return this.keyOrder;
   }
 
   /** The command a key press means in this place, if any: a chord, else a plain key. */
   forKey(e: KeyPress, place: KeyPlace): Command | null {
     if (e.ctrlKey || e.metaKey) return this.forChord(e, place);
-    if (e.defaultPrevented || e.altKey || place.inText || place.inField) return null;
     // Space is the stage's (play / pause, and pan while held) and a button's press elsewhere.
     if (e.key === ' ' && !place.inStage) return null;
-    for (const c of this.byId.values()) {
-      if (!c.keys?.includes(e.key)) continue;
-      if ((c.scope ?? 'global') === 'stage' && !place.inStage) continue;
+    const outside = !e.defaultPrevented && !place.inText && !place.inField;
+    for (const c of this.ordered()) {
+      if (!c.keys?.includes(e.key) || !!c.alt !== e.altKey) continue;
+      const scope = c.scope ?? 'global';
+      if (scope !== 'anywhere' && !outside) continue;
+      if (scope === 'stage' && !place.inStage) continue;
+      if (c.when && !c.when(place)) continue;
       return c;
     }
     return null;
@@ -112,7 +144,8 @@ export class Commands {
 
   private forChord(e: KeyPress, place: KeyPlace): Command | null {
     const altGraph = e.getModifierState?.('AltGraph') ?? false;
-    for (const c of this.byId.values()) {
+    for (const c of this.ordered()) {
+      if (c.chords && c.when && !c.when(place)) continue;
       for (const k of c.chords ?? []) {
         if (k.where !== 'anywhere' && (e.defaultPrevented || place.inField || place.inDialog)) continue;
         if (k.where === 'outside-text' && place.inText) continue;

@@ -8,11 +8,12 @@ import './help.css';
 /** localStorage key: set once the first-visit tip was dismissed. */
 export const TIP_DISMISSED = 'adl-studio.tip-dismissed';
 
-/** Every way to run a command from the keyboard, as shown to people ("Space", "Ctrl+Alt+N"). */
+/** Every way to run a command from the keyboard, as shown to people ("Space", "Ctrl+Alt+N"); its keyText when it has one. */
 export function keysOf(c: Command): string[] {
+  if (c.keyText) return c.keyText;
   const own = (c.keys ?? []).map(keyName);
   const shortcut = (c as { shortcut?: { text: string } }).shortcut?.text;
-  return [...own, ...(shortcut ? [shortcut] : []), ...(c.keyText ?? [])];
+  return [...own, ...(shortcut ? [shortcut] : [])];
 }
 
 export interface HelpRow {

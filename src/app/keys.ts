@@ -1,7 +1,8 @@
-// The one keyboard listener: every shortcut goes through the command registry's keymap (each
-// command's keys and chords, Commands.forKey). Keys held for a gesture (Alt, Shift) are watched
-// here too; keys that steer a gesture in progress stay with the stage and the Parts list.
-import type { Commands, KeyPlace } from './commands.ts';
+// The one keyboard listener: every key goes through the command registry's keymap (each
+// command's keys and chords, where they count, Commands.forKey), the stage's own keys (Space held
+// to pan, Escape, arrow nudges) and those that end a drag under way included. Keys held for a
+// gesture (Alt, Shift) are watched here too.
+import type { Command, Commands, KeyPlace } from './commands.ts';
 
 export interface KeyRouter {
   /** Called with every keydown and keyup first (e.g. the held Alt/Shift that switch the drag tool). */
@@ -15,6 +16,7 @@ export function placeOf(e: KeyboardEvent, stage: HTMLElement): KeyPlace {
   const field = t !== null && (/^(INPUT|TEXTAREA|SELECT)$/.test(t.tagName) || (t as HTMLElement).isContentEditable);
   return {
     inStage: stage.contains(document.activeElement),
+    onStage: t === stage,
     inText: t?.closest('.cm-editor, [data-text-input]') != null,
     inField: field,
     inDialog: t?.closest('dialog') != null,
@@ -23,15 +25,25 @@ export function placeOf(e: KeyboardEvent, stage: HTMLElement): KeyPlace {
 
 export function routeKeys(commands: Commands, stage: HTMLElement): KeyRouter {
   const watchers: ((e: KeyboardEvent) => void)[] = [];
+  /** Held keys (KeyboardEvent.key) to the command that runs when they are let go. */
+  const held = new Map<string, Command>();
   document.addEventListener('keydown', (e) => {
     for (const w of watchers) w(e);
     const c = commands.forKey(e, placeOf(e, stage));
     if (!c) return;
     e.preventDefault();
-    commands.run(c.id);
+    if (!c.release) {
+      commands.run(c.id, e);
+    } else if (!e.repeat) {
+      held.set(e.key, c);
+      commands.run(c.id, e);
+    }
   });
   document.addEventListener('keyup', (e) => {
     for (const w of watchers) w(e);
+    const c = held.get(e.key);
+    held.delete(e.key);
+    c?.release?.();
   });
   return { watch: (l) => void watchers.push(l) };
 }

@@ -9,7 +9,7 @@ import type { Notice } from './notice.ts';
 import type { Ui } from './ui.ts';
 import './part-edit.css';
 
-export function installPartEdits(root: HTMLElement, host: { ui: Ui; editor: () => EditorView; studio: () => Studio; notice: Notice; confirm: Confirm }): void {
+export function installPartEdits(root: HTMLElement, host: { ui: Ui; editor: EditorView; studio: () => Studio; notice: Notice; confirm: Confirm }): void {
   root.addEventListener(DELETE_PART_EVENT, (e) => {
     const name = String((e as CustomEvent<string>).detail);
     const model = host.studio().doc.model;
@@ -23,7 +23,7 @@ export function installPartEdits(root: HTMLElement, host: { ui: Ui; editor: () =
       run: () => {
         const r = deletePart(host.studio().doc, name);
         if (!r.ok) return host.notice.alert(r.reason);
-        host.editor().dispatch({ changes: r.changes, userEvent: 'delete.part', scrollIntoView: true, ...(r.selection !== undefined ? { selection: { anchor: r.selection } } : {}) });
+        host.editor.dispatch({ changes: r.changes, userEvent: 'delete.part', scrollIntoView: true, ...(r.selection !== undefined ? { selection: { anchor: r.selection } } : {}) });
         if (host.ui.get().selectedPart === name) host.ui.set({ selectedPart: null });
       },
     });

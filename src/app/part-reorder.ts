@@ -8,7 +8,7 @@ import type { Studio } from '../editor/state.ts';
 import type { Commands } from './commands.ts';
 import type { Notice } from './notice.ts';
 
-interface Host { editor: () => EditorView; studio: () => Studio; notice: Notice; commands: Commands }
+interface Host { editor: EditorView; studio: () => Studio; notice: Notice; commands: Commands }
 
 const ROW = '.parts-panel .part-row[data-part]';
 /** Pixels the pointer travels before a press on a row becomes a drag (a click stays a click). */
@@ -21,7 +21,7 @@ export function installPartReorder(root: HTMLElement, host: Host): void {
     const r = reorderPart(host.studio().doc, part, target, place);
     if (!r.ok) return host.notice.alert(r.reason);
     if (r.changes.length === 0) return;
-    host.editor().dispatch({ changes: r.changes, userEvent: 'move.part-order' });
+    host.editor.dispatch({ changes: r.changes, userEvent: 'move.part-order' });
     // The panel re-inserts its rows in the new order, which drops the focus: give it back.
     if (refocus) {
       const again = () => { if (refocus.isConnected && document.activeElement !== refocus) refocus.focus(); };
@@ -84,11 +84,10 @@ export function installPartReorder(root: HTMLElement, host: Host): void {
     if (on && target) move(part, target.dataset.part!, place);
   });
   window.addEventListener('pointercancel', end);
-  window.addEventListener('keydown', (e) => {
-    if (drag?.on && e.key === 'Escape') {
-      e.preventDefault();
-      end();
-    }
+  // Escape cancels a row drag wherever the focus is (a command of the one keymap, app/keys.ts).
+  host.commands.register({
+    id: 'part-row-drag-cancel', label: 'Cancel the row drag', keys: ['Escape'], scope: 'anywhere', keyText: [],
+    when: () => drag?.on === true, run: end,
   });
   // A drag is not a click on what it started over (a row's thumbnail, say).
   root.addEventListener('click', (e) => { if (drag?.on) e.stopPropagation(); }, true);
@@ -108,7 +107,7 @@ export function installPartReorder(root: HTMLElement, host: Host): void {
   });
 
   host.commands.describe(
-    { group: 'Editing', input: 'Drag a part row', does: 'Change the draw order: the Parts list shows the top-most part first (written to every SKELETON)' },
+    { group: 'Editing', input: 'Drag a part row', does: 'Change the draw order: the Parts list shows the top-most part first (written to every SKELETON); Escape cancels the drag' },
     { group: 'Editing', input: 'Alt+ArrowUp / Alt+ArrowDown on a part row', does: 'Move the part one place up (drawn over) or down in the draw order' },
   );
 }

@@ -19,7 +19,7 @@ export interface ProblemSource {
   head(count: number): readonly Diagnostic[];
 }
 
-export function mountProblems(el: HTMLElement, editor: () => EditorView) {
+export function mountProblems(el: HTMLElement, editor: EditorView) {
   const count = h('span', { class: 'count' });
   const list = h('ul', { class: 'problem-list' });
   const empty = h('p', { class: 'problems-empty', text: 'No problems: the game loads this file as it is.' });
@@ -29,7 +29,7 @@ export function mountProblems(el: HTMLElement, editor: () => EditorView) {
   let shownKey: string | null = null;
 
   function jump(d: Diagnostic) {
-    const view = editor();
+    const view = editor;
     const len = view.state.doc.length;
     const from = Math.min(d.from, len), to = Math.min(Math.max(d.to, from), len);
     view.dispatch({ selection: { anchor: from, head: to }, scrollIntoView: true, userEvent: 'select.problem' });
@@ -48,7 +48,7 @@ export function mountProblems(el: HTMLElement, editor: () => EditorView) {
     const key = `${errors}|${warnings}|${infos}\n` + listed.map((d, i) => `${d.severity}|${lines[i]}|${d.code}|${d.message}`).join('\n');
     if (key === shownKey) return;
     shownKey = key;
-    const studio = studioOf(editor().state);
+    const studio = studioOf(editor.state);
     setProp(count, 'textContent', total === 0 ? 'none'
       : [errors && `${errors} error${errors > 1 ? 's' : ''}`, warnings && `${warnings} warning${warnings > 1 ? 's' : ''}`, infos && `${infos} info`]
         .filter(Boolean).join(' · '));
@@ -75,7 +75,7 @@ export function mountProblems(el: HTMLElement, editor: () => EditorView) {
         ...fixes.map((f) => {
           const fb = h('button', { type: 'button', class: 'tool problem-fix', text: f.title });
           fb.addEventListener('click', () => {
-            const view = editor();
+            const view = editor;
             if (applyFix(view, shown?.[i] ?? d, f.title)) view.focus();
           });
           return fb;

@@ -3,7 +3,7 @@
 import type { Studio } from '../editor/index.ts';
 import { setProp } from './dom.ts';
 import type { Shell } from './shell.ts';
-import type { StageView } from './stage-view.ts';
+import type { StageShown } from './stage-view.ts';
 import type { Resolved } from './view-choice.ts';
 
 export interface StageNotes {
@@ -12,7 +12,8 @@ export interface StageNotes {
   update(studio: Studio, res: Resolved): void;
 }
 
-export function mountStageNotes(shell: Shell, stage: StageView): StageNotes {
+/** `shown`: what the stage shows now. */
+export function mountStageNotes(shell: Shell, shown: () => StageShown): StageNotes {
   const notes: StageNotes = {
     startupNote: '',
     update(st, res) {
@@ -22,16 +23,17 @@ export function mountStageNotes(shell: Shell, stage: StageView): StageNotes {
       setProp(shell.loadState, 'className', `load-state ${verdict.kind === 'refused' ? 'refused' : verdict.kind === 'crashes' ? 'crashes' : 'ok'}`);
       setProp(shell.loadState, 'textContent', verdict.kind === 'refused' ? `Game would refuse · ${errors} error${errors === 1 ? '' : 's'}`
         : verdict.kind === 'crashes' ? `Game loads this file, but crashes ${verdict.when}` : 'Game loads this file');
-      const stale = stage.drawn?.stale ?? false;
+      const { drawn, tooLarge } = shown();
+      const stale = drawn?.stale ?? false;
       const lines: string[] = notes.startupNote ? [notes.startupNote] : [];
       if (st.refused) lines.push(`The game would refuse this file (${errors} error${errors === 1 ? '' : 's'}, see Problems). The stage shows what the text still defines.`);
-      if (stage.tooLarge) lines.push('This frame is too large to preview live (over 2048 × 2048 pixels).');
+      if (tooLarge) lines.push('This frame is too large to preview live (over 2048 × 2048 pixels).');
       else if (stale) lines.push(`${res.title} cannot be built from the text right now; showing the last frame that could.`);
       setProp(shell.stageBanner, 'hidden', lines.length === 0);
       setProp(shell.stageBanner, 'textContent', lines.join(' '));
       shell.stageBanner.classList.toggle('error', st.refused);
-      setProp(shell.stageEmpty, 'hidden', stage.drawn !== null);
-      setProp(shell.stageEmpty, 'textContent', stage.drawn ? '' : 'Nothing to draw yet: the text needs CONFIG (SIZE and ORIGINX) and an animation or skeleton.');
+      setProp(shell.stageEmpty, 'hidden', drawn !== null);
+      setProp(shell.stageEmpty, 'textContent', drawn ? '' : 'Nothing to draw yet: the text needs CONFIG (SIZE and ORIGINX) and an animation or skeleton.');
     },
   };
   return notes;

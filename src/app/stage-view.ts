@@ -1,6 +1,8 @@
 // The stage panel: turns the model and UI state into a scene for the PixiJS renderer, and turns
-// pointer, wheel and Space input into camera moves and the cursor position; presses, drags and
-// keys on the focused stage go, in frame space, to the interaction it is given (selection, drags).
+// pointer, wheel and Space input into camera moves and the cursor position; presses and drags go,
+// in frame space, to the interaction it is given (selection, drags). Its keys (Space held to pan,
+// Escape) are commands of the one keymap (keyCommands); the views beside it read what it shows
+// through StageShown, the test probe its figures through StageFigures.
 import type { RgbaImage } from '../adl/index.ts';
 import type { FrameLayout } from '../adl/index.ts';
 import type { Studio } from '../editor/state.ts';
@@ -8,6 +10,7 @@ import { deviceBox, devicePixelStart, fitCamera, panBy, viewTransform, zoomAt, t
 import { cssPoint, cssToDevice, devicePoint, deviceToFrame, type DevicePoint, type FramePixel, type ViewTransform } from '../stage/coords.ts';
 import { IDLE, panStep, pinchCamera, type PanEvent, type PanState } from '../stage/gestures.ts';
 import type { StageRenderer, StageScene } from '../stage/renderer.ts';
+import type { Command } from './commands.ts';
 import { WorkerStageRenderer } from '../stage/worker-renderer.ts';
 import { composeForDisplay, geometryOf, type FrameGeometryFull } from './frames.ts';
 import { visibleImages } from './part-visibility.ts';
@@ -16,15 +19,41 @@ import type { Ui, UiState } from './ui.ts';
 
 /** What was last drawn, for the test hook and for redrawing while the text cannot be built. */
 export interface Drawn {
-  frame: RgbaImage;
-  display: RgbaImage;
-  layout: FrameLayout | null;
-  geometry: FrameGeometryFull;
-  transform: ViewTransform;
+  readonly frame: RgbaImage;
+  readonly display: RgbaImage;
+  readonly layout: FrameLayout | null;
+  readonly geometry: FrameGeometryFull;
+  readonly transform: ViewTransform;
   /** The view is not what the text currently defines (shown from before the breaking edit). */
-  stale: boolean;
-  viewport: Viewport;
-  textVersion: number;
+  readonly stale: boolean;
+  readonly viewport: Viewport;
+  readonly textVersion: number;
+}
+
+/** What the stage shows, for the views beside it (joint labels, the stage banner). */
+export interface StageShown {
+  /** The last frame drawn; null while nothing could be. */
+  readonly drawn: Drawn | null;
+  /** The text defines a frame too large to recompose on every keystroke. */
+  readonly tooLarge: boolean;
+}
+
+/** How the stage draws, for the test probe and benchmarks. */
+export interface StageFigures {
+  /** Where it is drawn: by a worker, or on the page's thread (where a worker cannot); null before start. */
+  readonly drawnBy: 'worker' | 'page' | null;
+  /** Scenes posted to the worker whose picture is not on the canvas yet (0 on the page). */
+  readonly pending: number;
+  /** Scenes in the worker not rendered yet (0 on the page). */
+  readonly queued: number;
+  /** From a scene posted to the worker to its picture on the canvas, in ms (the last 256). */
+  readonly lags: readonly number[];
+  readonly draws: number;
+  /** Draws that rendered (a draw whose picture is unchanged renders nothing). */
+  readonly renders: number;
+  /** performance.now() of the first and the last draw (its picture on the canvas). */
+  readonly firstDrawAt: number;
+  readonly lastDrawAt: number;
 }
 
 /** A pointer on the stage, in the spaces an interaction works in. */
@@ -45,8 +74,6 @@ export interface StageInteraction {
   up(p: StagePointer): void;
   /** The pointer or the focus was taken away. */
   cancel(): void;
-  /** A key on the focused stage; true when used. */
-  key(e: KeyboardEvent): boolean;
 }
 
 /** The renderer on the page's own thread, loaded only where the worker cannot draw. */
@@ -68,12 +95,11 @@ export class StageView {
   /** Touch points on the stage by pointer id, and the pinch two of them make. */
   private touches = new Map<number, DevicePoint>();
   private pinch: { ids: [number, number]; from: [DevicePoint, DevicePoint]; camera: UiState['camera'] } | null = null;
-  drawn: Drawn | null = null;
-  /** The text defines a frame too large to recompose on every keystroke. */
-  tooLarge = false;
+  private drawn: Drawn | null = null;
+  private tooLarge = false;
   /** Ms timestamps (performance.now) of the first and the last draw, for benchmarks. */
-  firstDrawAt = 0;
-  lastDrawAt = 0;
+  private firstDrawAt = 0;
+  private lastDrawAt = 0;
 
   constructor(
     private readonly host: HTMLElement,
@@ -98,24 +124,44 @@ export class StageView {
     this.listenHost();
   }
 
-  /** Where the stage is drawn: by a worker, or on the page's thread (where a worker cannot). */
-  get drawnBy(): 'worker' | 'page' | null {
-    return this.renderer ? (this.renderer instanceof WorkerStageRenderer ? 'worker' : 'page') : null;
+  /** What it shows now. */
+  shown(): StageShown {
+    return { drawn: this.drawn, tooLarge: this.tooLarge };
   }
 
-  /** Scenes posted to the worker whose picture is not on the canvas yet (0 on the page). */
-  get pending(): number {
-    return this.renderer instanceof WorkerStageRenderer ? this.renderer.pending : 0;
+  /** How it draws now. */
+  figures(): StageFigures {
+    const r = this.renderer;
+    const worker = r instanceof WorkerStageRenderer ? r : null;
+    return {
+      drawnBy: r ? (worker ? 'worker' : 'page') : null,
+      pending: worker?.pending ?? 0, queued: worker?.queued ?? 0, lags: worker?.lags ?? [],
+      draws: this.counted.draws + (r?.draws ?? 0), renders: this.counted.renders + (r?.renders ?? 0),
+      firstDrawAt: this.firstDrawAt, lastDrawAt: this.lastDrawAt,
+    };
   }
 
-  /** Scenes in the worker not rendered yet (0 on the page). */
-  get queued(): number {
-    return this.renderer instanceof WorkerStageRenderer ? this.renderer.queued : 0;
-  }
-
-  /** From a scene posted to the worker to its picture on the canvas, in ms (the last 256). */
-  get lags(): readonly number[] {
-    return this.renderer instanceof WorkerStageRenderer ? this.renderer.lags : [];
+  /**
+   * The stage's keys, for the keymap: Space held on the stage pans with the pointer (a tap plays
+   * or pauses), Escape ends a pan and clears the selection (a drag under way takes it first).
+   */
+  keyCommands(): Command[] {
+    return [
+      {
+        // Listed with the gestures (Space+drag) and as Play / Pause, what its tap does.
+        id: 'stage-space', label: 'Pan while held', keys: [' '], scope: 'stage', keyText: [],
+        when: (place) => place.onStage,
+        run: () => void this.step({ type: 'spaceDown' }),
+        release: () => void this.step({ type: 'spaceUp' }),
+      },
+      {
+        id: 'stage-escape', label: 'Cancel a drag, or clear the selection', keys: ['Escape'], scope: 'stage',
+        run: () => {
+          this.step({ type: 'escape' });
+          if (this.ui.get().selectedPart) this.ui.set({ selectedPart: null });
+        },
+      },
+    ];
   }
 
   private mount(canvas: HTMLCanvasElement) {
@@ -144,14 +190,6 @@ export class StageView {
     this.mount(next.canvas);
     this.measure();
     this.render();
-  }
-
-  get renders(): number {
-    return this.counted.renders + (this.renderer?.renders ?? 0);
-  }
-
-  get draws(): number {
-    return this.counted.draws + (this.renderer?.draws ?? 0);
   }
 
   private measure(): boolean {
@@ -347,22 +385,6 @@ export class StageView {
   }
 
   private listenHost() {
-    this.host.addEventListener('keydown', (e) => {
-      if (this.interaction.key(e)) {
-        e.preventDefault();
-        return;
-      }
-      if (e.key === ' ' && e.target === this.host) {
-        e.preventDefault();
-        if (!e.repeat) this.step({ type: 'spaceDown' });
-      } else if (e.key === 'Escape') {
-        this.step({ type: 'escape' });
-        if (this.ui.get().selectedPart) this.ui.set({ selectedPart: null });
-      }
-    });
-    this.host.addEventListener('keyup', (e) => {
-      if (e.key === ' ') this.step({ type: 'spaceUp' });
-    });
     this.host.addEventListener('blur', () => {
       this.interaction.cancel();
       if (this.pan.kind === 'spaceHeld') this.pan = IDLE;

@@ -4,7 +4,7 @@ import { redoDepth, undoDepth } from '@codemirror/commands';
 import type { EditorView } from '@codemirror/view';
 import { docText, studioOf, textsBuilt } from '../editor/state.ts';
 import type { Commands } from './commands.ts';
-import type { StageView } from './stage-view.ts';
+import type { StageFigures, StageShown } from './stage-view.ts';
 import type { Ui } from './ui.ts';
 
 export interface StudioProbe {
@@ -43,23 +43,33 @@ declare global {
 
 const copy = (img: { width: number; height: number; data: Uint8Array }) => ({ width: img.width, height: img.height, data: Array.from(img.data) });
 
-export function installTestProbe(app: { editor: EditorView; ui: Ui; stage: StageView; commands: Commands }): void {
+export function installTestProbe(app: { editor: EditorView; ui: Ui; stage: { shown(): StageShown; figures(): StageFigures }; commands: Commands }): void {
   const { editor, ui, stage, commands } = app;
+  const drawn = () => stage.shown().drawn;
   window.__adlStudio = Object.freeze({
     text: () => docText(editor.state),
     textsBuilt: () => textsBuilt(editor.state),
     ui: () => ({ ...ui.get() }),
-    frame: () => (stage.drawn ? copy(stage.drawn.frame) : null),
-    display: () => (stage.drawn ? copy(stage.drawn.display) : null),
+    frame: () => {
+      const d = drawn();
+      return d ? copy(d.frame) : null;
+    },
+    display: () => {
+      const d = drawn();
+      return d ? copy(d.display) : null;
+    },
     transform: () => {
-      const d = stage.drawn;
+      const d = drawn();
       return d ? { ...d.transform, dpr: d.viewport.dpr, width: d.viewport.width, height: d.viewport.height, stale: d.stale } : null;
     },
-    draws: () => stage.draws,
-    renders: () => stage.renders,
-    stageThread: () => ({ by: stage.drawnBy, pending: stage.pending, queued: stage.queued, lags: [...stage.lags] }),
-    firstDrawAt: () => stage.firstDrawAt,
-    lastDrawAt: () => stage.lastDrawAt,
+    draws: () => stage.figures().draws,
+    renders: () => stage.figures().renders,
+    stageThread: () => {
+      const f = stage.figures();
+      return { by: f.drawnBy, pending: f.pending, queued: f.queued, lags: [...f.lags] };
+    },
+    firstDrawAt: () => stage.figures().firstDrawAt,
+    lastDrawAt: () => stage.figures().lastDrawAt,
     diagnostics: () => studioOf(editor.state).diagnostics.map(({ severity, code, from, to }) => ({ severity, code, from, to })),
     commands: () => commands.list().map((c) => c.id),
     selection: () => ({ anchor: editor.state.selection.main.anchor, head: editor.state.selection.main.head }),

@@ -41,7 +41,7 @@ export interface EditCommand extends Command {
 
 export interface EditHost {
   ui: Ui;
-  editor: () => EditorView;
+  editor: EditorView;
   studio: () => Studio;
   resolved: () => Resolved;
   notice: Notice;
@@ -71,7 +71,7 @@ export function registerEditCommands(commands: Commands, host: EditHost): EditCo
       return false;
     }
     if (r.changes.length > 0) {
-      host.editor().dispatch({
+      host.editor.dispatch({
         changes: r.changes, userEvent: 'input.edit', scrollIntoView: true,
         ...(r.selection !== undefined ? { selection: { anchor: r.selection } } : {}),
       });
@@ -205,12 +205,12 @@ export function registerEditCommands(commands: Commands, host: EditHost): EditCo
     {
       id: 'undo', label: 'Undo', group: 'history', keyText: ['Ctrl+Z'], title: 'Undo the last edit (Ctrl+Z, on the stage too)',
       chords: [{ key: 'z', mod: 'ctrl', shift: false, where: 'outside-text' }],
-      available: () => true, run: () => void undo(host.editor()),
+      available: () => true, run: () => void undo(host.editor),
     },
     {
       id: 'redo', label: 'Redo', group: 'history', keyText: ['Ctrl+Shift+Z', 'Ctrl+Y'], title: 'Redo (Ctrl+Shift+Z or Ctrl+Y, on the stage too)',
       chords: [{ key: 'z', mod: 'ctrl', shift: true, where: 'outside-text' }, { key: 'y', mod: 'ctrl', shift: false, where: 'outside-text' }],
-      available: () => true, run: () => void redo(host.editor()),
+      available: () => true, run: () => void redo(host.editor),
     },
   ];
   // Ctrl+Alt chords go by the physical key; a held-down Ctrl+Alt+N adds one frame, not thirty.

@@ -1,6 +1,6 @@
-// Editing on the stage: the interaction machine fed with real pointer and key events, its steps
-// turned into text edits through the pure edit layer, each drag one undo step (TextDrag), arrow
-// keys as nudges, and the stage selection kept in step with the editor's cursor.
+// Editing on the stage: the interaction machine fed with real pointer events and its keys (commands
+// of the one keymap), its steps turned into text edits through the pure edit layer, each drag one
+// undo step (TextDrag), arrow keys as nudges, and the stage selection kept in step with the editor's cursor.
 import type { EditorView } from '@codemirror/view';
 import type { AdlDocument, View } from '../../adl/index.ts';
 import { dragEdit, nudgeStep, type DragTarget, type EditResult } from '../../adl/index.ts';
@@ -8,6 +8,7 @@ import { TextDrag } from '../../editor/drag-history.ts';
 import { definingPiece, fromStage } from '../../editor/selection-sync.ts';
 import type { Studio } from '../../editor/state.ts';
 import { IDLE, interact, pickJoint, type InteractionState, type InteractionStep } from '../../stage/interaction/index.ts';
+import type { Chord, Command, KeyPlace, KeyPress } from '../commands.ts';
 import { toolFor } from '../drag-hint.ts';
 import type { Notice } from '../notice.ts';
 import { revealPiece } from '../text-follow.ts';
@@ -24,7 +25,7 @@ export interface DirectManipulationHost {
   resolved: () => Resolved;
   /** The stage's element (focus, cursor classes). */
   stageElement: HTMLElement;
-  editor: () => EditorView;
+  editor: EditorView;
   studio: () => Studio;
   notice: Notice;
   /** The part under the pointer changed (null: none), for the hint line. */
@@ -86,18 +87,34 @@ export class DirectManipulation implements StageInteraction {
     if (this.state.kind !== 'idle') this.apply(interact(this.state, { type: 'cancel' }));
   }
 
-  /** Keys on the focused stage: Escape ends a drag, arrows nudge. True when the key was used. */
-  key(e: KeyboardEvent): boolean {
-    if (this.state.kind !== 'idle') {
-      // Escape cancels; an undo pressed mid-drag cancels too rather than undoing something older.
-      const undoKey = (e.ctrlKey || e.metaKey) && /^[zy]$/i.test(e.key);
-      if (e.key !== 'Escape' && !undoKey) return false;
-      this.apply(interact(this.state, { type: 'escape' }));
-      return true;
-    }
-    const dir = ARROWS[e.key];
-    if (!dir || e.ctrlKey || e.metaKey) return false;
-    return this.nudge(dir, e.shiftKey, e.altKey);
+  /**
+   * Its keys on the focused stage, for the keymap: while a drag is under way Escape cancels it, and
+   * so does an undo pressed mid-drag rather than undoing something older; with a joint selected
+   * and no drag, arrows nudge it (Alt: its part's anchor).
+   */
+  keyCommands(): Command[] {
+    const dragging = (place: KeyPlace) => place.inStage && this.kind !== 'idle';
+    const nudging = (place: KeyPlace) => place.inStage && this.kind === 'idle' && this.host.ui.get().selectedPart !== null;
+    const undoKeys = ['z', 'y'].flatMap((key) => [false, true].map((shift): Chord => ({ key, shift, mod: 'ctrl-or-cmd', where: 'outside-text' })));
+    const nudge = (alt: boolean) => (press?: KeyPress) => {
+      const dir = press && ARROWS[press.key];
+      if (dir) this.nudge(dir, press.shiftKey, alt);
+    };
+    return [
+      {
+        // Listed as the stage's Escape (stage-view.ts), which it comes before.
+        id: 'drag-cancel', label: 'Cancel the drag', keys: ['Escape'], chords: undoKeys, scope: 'stage', keyText: [],
+        when: dragging, run: () => this.apply(interact(this.state, { type: 'escape' })),
+      },
+      {
+        id: 'nudge', label: 'Nudge the selected joint by 1 pixel (Shift: 10)', keys: Object.keys(ARROWS), keyText: ['Arrow keys'],
+        scope: 'stage', when: nudging, run: nudge(false),
+      },
+      {
+        id: 'nudge-anchor', label: "Nudge the selected part's anchor", keys: Object.keys(ARROWS), keyText: ['Alt+arrow keys'], alt: true,
+        scope: 'stage', when: nudging, run: nudge(true),
+      },
+    ];
   }
 
   private apply(step: InteractionStep) {
@@ -124,7 +141,7 @@ export class DirectManipulation implements StageInteraction {
     if (!joint) return;
     const view = this.host.resolved().view;
     const piece = view ? definingPiece(this.host.studio().doc, view, joint) : null;
-    const editor = this.host.editor();
+    const editor = this.host.editor;
     if (!piece || piece.span.from > editor.state.doc.length) return;
     editor.dispatch({
       selection: { anchor: piece.span.from }, effects: revealPiece(editor.state.doc, piece.span.from, piece.span.to),
@@ -139,7 +156,7 @@ export class DirectManipulation implements StageInteraction {
       this.session = null;
       return;
     }
-    this.session = { text: new TextDrag(this.host.editor()), doc: this.host.studio().doc, view, target, refused: false };
+    this.session = { text: new TextDrag(this.host.editor), doc: this.host.studio().doc, view, target, refused: false };
   }
 
   private dragTo(dx: number, dy: number) {
@@ -167,22 +184,21 @@ export class DirectManipulation implements StageInteraction {
   }
 
   /** Arrow keys: the selected joint (Alt: its part's anchor) by 1 pixel, 10 with Shift, as a drag would. */
-  private nudge(dir: [number, number], shift: boolean, alt: boolean): boolean {
+  private nudge(dir: [number, number], shift: boolean, alt: boolean): void {
     const ui = this.host.ui;
     const joint = ui.get().selectedPart;
-    if (!joint) return false;
+    if (!joint) return;
     if (ui.get().playing) ui.set({ playing: false, run: null });
     const view = this.host.resolved().view;
     if (!view) {
       this.host.notice.alert('Nothing the text defines is on stage, so there is nothing to move.');
-      return true;
+      return;
     }
     const n = nudgeStep(shift);
     // On a flipped stage, right on screen is left in the frame.
     const dx = dir[0] * n * (ui.get().flip ? -1 : 1), dy = dir[1] * n;
     const target: DragTarget = alt || ui.get().tool === 'anchor' ? { kind: 'anchor', part: joint } : { kind: 'joint', joint };
     this.write(dragEdit(this.host.studio().doc, view, target, dx, dy), 'input.nudge');
-    return true;
   }
 
   private write(r: EditResult, userEvent: string) {
@@ -191,7 +207,7 @@ export class DirectManipulation implements StageInteraction {
       return;
     }
     if (r.changes.length === 0) return;
-    const editor = this.host.editor();
+    const editor = this.host.editor;
     editor.dispatch({ changes: r.changes, userEvent, ...(r.selection !== undefined ? { selection: { anchor: r.selection } } : {}) });
     // The nudged piece in view, and the start of its line with it where both fit.
     const head = editor.state.selection.main.head, line = editor.state.doc.lineAt(head);

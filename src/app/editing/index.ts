@@ -30,13 +30,13 @@ export function installEditing(hub: Hub, shell: Shell, hovered: (part: string | 
   const { ui, commands, editor, studio, resolved } = hub;
   const notice = mountNotice(shell.stage);
   const dialog = createRenameDialog(shell.root);
-  const list = registerEditCommands(commands, { ui, editor: () => editor, studio, resolved, notice, dialog });
+  const list = registerEditCommands(commands, { ui, editor, studio, resolved, notice, dialog });
   // Delay, Delete animation, copy and paste a pose (anim-edit.ts), asked first where they remove things.
   const confirm = createConfirmDialog(shell.root);
-  const animEdits = installAnimEdits({ ui, editor: () => editor, studio, resolved, notice, confirm, commands, timeline: shell.timeline, stage: shell.stage });
+  const animEdits = installAnimEdits({ ui, editor, studio, resolved, notice, confirm, commands, timeline: shell.timeline, stage: shell.stage });
   commands.register(...animEdits.commands);
-  installPartEdits(shell.root, { ui, editor: () => editor, studio, notice, confirm });
-  installPartReorder(shell.root, { editor: () => editor, studio, notice, commands });
+  installPartEdits(shell.root, { ui, editor, studio, notice, confirm });
+  installPartReorder(shell.root, { editor, studio, notice, commands });
   const syncVisibility = installPartVisibility(shell.root, shell.stage, ui);
   list.push(...animEdits.commands);
   const updateEditBar = mountEditToolbar(shell.editorHost, list, commands);
@@ -45,7 +45,9 @@ export function installEditing(hub: Hub, shell: Shell, hovered: (part: string | 
     animEdits.update();
     syncVisibility();
   };
-  const interaction = new DirectManipulation({ ui, resolved, stageElement: shell.stage, editor: () => editor, studio, notice, hovered });
+  const interaction = new DirectManipulation({ ui, resolved, stageElement: shell.stage, editor, studio, notice, hovered });
+  // Escape and undo end a drag under way; arrows nudge (listed in the help sheet's keys).
+  commands.register(...interaction.keyCommands());
   hub.extend([
     cursorSelectsJoint((joint) => ui.set({ selectedPart: joint })),
     cursorShowsView((view) => {
@@ -60,15 +62,12 @@ export function installEditing(hub: Hub, shell: Shell, hovered: (part: string | 
   ui.subscribe((s, prev) => {
     if (s.picked !== prev.picked || s.selectedPart !== prev.selectedPart) updateBar();
   });
-  // Handled by direct manipulation (direct-manipulation.ts), listed in the help sheet.
+  // Gestures handled by direct manipulation (direct-manipulation.ts), listed in the help sheet.
   commands.describe(
     { group: 'Stage', input: 'Click a part', does: 'Select it (the text jumps to what places it)' },
     { group: 'Stage', input: 'Drag a part', does: 'Move it with the Drag moves tool: its joint, its anchor or the whole body' },
     { group: 'Stage', input: 'Alt+drag a part', does: "Move the part's image against its joint (its BODYPARTS anchor)" },
     { group: 'Stage', input: 'Shift+drag', does: "Move the whole body: the frame's ALL move, or every joint of a rest pose" },
-    { group: 'Stage', input: 'Escape', does: 'Cancel a drag (or clear the selection)' },
-    { group: 'Stage', input: 'Arrow keys', does: 'Nudge the selected joint by 1 pixel (Shift: 10)' },
-    { group: 'Stage', input: 'Alt+arrow keys', does: "Nudge the selected part's anchor" },
     { group: 'Stage', input: 'Ctrl+C', does: "Copy the shown frame's moves (or the selected part's move)" },
     { group: 'Stage', input: 'Ctrl+V', does: 'Paste moves into the shown frame' },
   );
