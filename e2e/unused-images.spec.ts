@@ -22,7 +22,8 @@ const unusedRow = (page: Page, name: string) => unusedList(page).getByRole('list
 /** Magenta pixels on the stage, from a real screenshot (file messages float over the stage: dismissed first). */
 async function magentaOnStage(page: Page): Promise<number> {
   const dismiss = page.getByRole('log', { name: 'File messages' }).getByRole('button', { name: 'Dismiss message' });
-  while (await dismiss.count()) await dismiss.first().click();
+  // At once, in the page: a good-news message may go by itself between a count and a click.
+  await dismiss.evaluateAll((buttons) => { for (const b of buttons) (b as HTMLButtonElement).click(); });
   const px = stagePixels(await screenshot(page));
   let n = 0;
   for (let i = 0; i < px.length; i += 3) if (px[i]! > 240 && px[i + 1]! < 20 && px[i + 2]! > 240) n++;
@@ -33,6 +34,23 @@ async function start(page: Page) {
   const opened = await openStudio(page);
   await pause(page);
   return opened;
+}
+
+/** The text is `text`, kit_wing.tga is no longer unused: WING has it, and the stage shows it. */
+async function expectWingUsed(page: Page, text: string) {
+  await expect.poll(() => hook(page, 'text')).toBe(text);
+  await expect(unusedList(page).getByRole('listitem')).toHaveCount(0);
+  await expect(partRow(page, 'WING').locator('.part-status')).toHaveText('loaded');
+  await expect.poll(() => magentaOnStage(page)).toBeGreaterThan(20);
+}
+
+/** Undo on the stage gives back `text`, and kit_wing.tga is unused again, with its reason. */
+async function undoToKept(page: Page, text: string) {
+  await stage(page).focus();
+  await page.keyboard.press('Control+z');
+  await expect.poll(() => hook(page, 'text')).toBe(text);
+  await expect(unusedRow(page, 'kit_wing.tga')).toContainText('no part named WING in BODYPARTS');
+  await expect.poll(() => magentaOnStage(page)).toBe(0);
 }
 
 test('an image that matches no part is kept with its reason; Rename joint gives it to the part, undo takes it back to the list, a reload keeps it', { tag: '@display' }, async ({ page }) => {
@@ -52,17 +70,10 @@ test('an image that matches no part is kept with its reason; Rename joint gives 
   await dialog.getByLabel('Joint').selectOption('TAIL');
   await dialog.getByLabel('New name').fill('WING');
   await dialog.getByRole('button', { name: 'Rename' }).click();
-  await expect.poll(() => hook(page, 'text')).toBe(text.replace(/TAIL/g, 'WING'));
-  await expect(unusedList(page).getByRole('listitem')).toHaveCount(0);
-  await expect(partRow(page, 'WING').locator('.part-status')).toHaveText('loaded');
-  await expect.poll(() => magentaOnStage(page)).toBeGreaterThan(20);
+  await expectWingUsed(page, text.replace(/TAIL/g, 'WING'));
 
   // Undo: TAIL is back with the demo's image, and the file is unused again, with its reason.
-  await stage(page).focus();
-  await page.keyboard.press('Control+z');
-  await expect.poll(() => hook(page, 'text')).toBe(text);
-  await expect(unusedRow(page, 'kit_wing.tga')).toContainText('no part named WING in BODYPARTS');
-  await expect.poll(() => magentaOnStage(page)).toBe(0);
+  await undoToKept(page, text);
 
   // Autosaved with the session: after a reload it is still listed, and still matched again.
   await files(page, 'flushAutosave');
@@ -100,16 +111,9 @@ test('Add as a new part writes BODYPARTS and every skeleton as one undo step, an
   const want = text
     .replace('          WISP 3,3\n', '          WISP 3,3;\\\n          WING 3,5\n')
     .replace('SKELETON_STAND=WISP 13,24;\\\n', 'SKELETON_STAND=WING 21,0;\\\n               WISP 13,24;\\\n');
-  await expect.poll(() => hook(page, 'text')).toBe(want);
-  await expect(unusedList(page).getByRole('listitem')).toHaveCount(0);
-  await expect(partRow(page, 'WING').locator('.part-status')).toHaveText('loaded');
-  await expect.poll(() => magentaOnStage(page)).toBeGreaterThan(20);
+  await expectWingUsed(page, want);
   // One undo step takes it all out; the image is listed again.
-  await stage(page).focus();
-  await page.keyboard.press('Control+z');
-  await expect.poll(() => hook(page, 'text')).toBe(text);
-  await expect(unusedRow(page, 'kit_wing.tga')).toContainText('no part named WING in BODYPARTS');
-  await expect.poll(() => magentaOnStage(page)).toBe(0);
+  await undoToKept(page, text);
 });
 
 test('Use for part … shows the image on the chosen part and says the file needs the name the game looks for', { tag: '@display' }, async ({ page }) => {
