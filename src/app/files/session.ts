@@ -140,48 +140,65 @@ function when(t: number): string {
 }
 
 export function createSession(ctx: FilesContext, options: { store?: SessionStore } = {}): SessionWiring {
-  const store = options.store ?? openSessionStore();
-  const { notices, host } = ctx;
-  let record: SessionRecord | null = null;
-  let startup: 'fresh' | 'restore' | 'prompt' = 'fresh';
+  const session = new Session(ctx, options.store ?? openSessionStore());
+  return {
+    prepare: () => session.prepare(),
+    initialState: (text, extensions) => session.initialState(text, extensions),
+    start: (library) => session.start(library),
+    flush: () => session.flush(),
+    stats: () => session.stats(),
+  };
+}
+
+/** One tab's session: what it found at start, its record's key and revisions, and the autosaver. */
+class Session {
+  private record: SessionRecord | null = null;
+  private startup: 'fresh' | 'restore' | 'prompt' = 'fresh';
   // This tab's record key, and other tabs' sessions found at start.
-  let key = recordKey('unclaimed');
-  let others: OtherSession[] = [];
+  private key = recordKey('unclaimed');
+  private others: OtherSession[] = [];
   /** Records taken over by this tab: forgotten once this tab's own record is written. */
-  const adopted: string[] = [];
+  private readonly adopted: string[] = [];
   /** The restored text came from the fallback because autosave had failed. */
-  let recoveredEdits = false;
+  private recoveredEdits = false;
   // Counts changes; savedRevision is the one IndexedDB holds.
-  let revision = 0, savedRevision = -1, snapRevision = 0;
+  private revision = 0;
+  private savedRevision = -1;
+  private snapRevision = 0;
   /** A record whose images were not restored (a restore failed before): kept in the session meanwhile. */
-  let kept: SessionRecord | null = null;
-  let saver: Autosaver | null = null;
-  let started = false;
-  let saves = 0, failures = 0;
-  let lastError: StorageError | null = null;
-  let shownError: string | null = null;
+  private kept: SessionRecord | null = null;
+  private saver: Autosaver | null = null;
+  private started = false;
+  private saves = 0;
+  private failures = 0;
+  private lastError: StorageError | null = null;
+  private shownError: string | null = null;
+  private readonly offMark = document.createElement('span');
 
-  const offMark = document.createElement('span');
-  offMark.className = 'autosave-off';
-  offMark.textContent = 'autosave off';
-  offMark.hidden = true;
-  host.shell.fileName.parentElement?.append(offMark);
-
-  function storageProblem(error: StorageError) {
-    lastError = error;
-    offMark.hidden = false;
-    offMark.title = error.message;
-    if (shownError === error.kind) return;
-    shownError = error.kind;
-    notices.show({ kind: 'error', key: 'autosave', title: error.message });
+  constructor(private readonly ctx: FilesContext, private readonly store: SessionStore) {
+    const mark = this.offMark;
+    mark.className = 'autosave-off';
+    mark.textContent = 'autosave off';
+    mark.hidden = true;
+    ctx.host.shell.fileName.parentElement?.append(mark);
   }
 
-  function snapshot(): SessionRecord {
+  private storageProblem(error: StorageError) {
+    this.lastError = error;
+    this.offMark.hidden = false;
+    this.offMark.title = error.message;
+    if (this.shownError === error.kind) return;
+    this.shownError = error.kind;
+    this.ctx.notices.show({ kind: 'error', key: 'autosave', title: error.message });
+  }
+
+  private snapshot(): SessionRecord {
+    const { ctx, kept } = this;
     const state = ctx.editor().state;
-    const s = host.ui.get();
-    snapRevision = revision;
+    const s = ctx.host.ui.get();
+    this.snapRevision = this.revision;
     return buildSessionRecord({
-      revision,
+      revision: this.revision,
       fileName: ctx.doc.fileName,
       text: docText(state),
       // Images not restored yet (after a failed restore) stay in the session until the artist decides.
@@ -197,8 +214,9 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
     });
   }
 
-  function applyView(r: SessionRecord) {
-    const model = studioOf(ctx.editor().state).doc.model;
+  private applyView(r: SessionRecord) {
+    const { host } = this.ctx;
+    const model = studioOf(this.ctx.editor().state).doc.model;
     const v = r.view;
     host.ui.set({
       picked: v.view ?? defaultView(model),
@@ -215,46 +233,47 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
    * The text as a last resort in localStorage, synchronously (a reload or a closed tab can cut an
    * IndexedDB write off); dropped again when IndexedDB already holds this revision.
    */
-  function keepText(failed: boolean) {
-    if (!started) return;
-    if (!failed && !lastError && savedRevision === revision) {
+  private keepText(failed: boolean) {
+    if (!this.started) return;
+    const { ctx, key } = this;
+    if (!failed && !this.lastError && this.savedRevision === this.revision) {
       removeFallback(key);
       return;
     }
     writeFallback({
-      key, revision, savedAt: Date.now(), fileName: ctx.doc.fileName, text: ctx.text(), lastSavedText: ctx.doc.lastSavedText,
-      lineEnding: ctx.doc.lineEnding, autosaveFailed: failed || lastError !== null,
+      key, revision: this.revision, savedAt: Date.now(), fileName: ctx.doc.fileName, text: ctx.text(), lastSavedText: ctx.doc.lastSavedText,
+      lineEnding: ctx.doc.lineEnding, autosaveFailed: failed || this.lastError !== null,
     });
   }
 
   /** A stored session with its newest text; null (and a notice) when it cannot be read. */
-  async function loadOther(k: string): Promise<SessionRecord | null> {
-    const r = await store.load(k);
+  private async loadOther(k: string): Promise<SessionRecord | null> {
+    const r = await this.store.load(k);
     if (!r.ok) {
-      storageProblem(r.error);
+      this.storageProblem(r.error);
       return null;
     }
     return withTextCopy(r.value, readFallbacks().get(k)).record;
   }
 
-  async function restoreOther(choice: OtherSession) {
-    const r = await loadOther(choice.key);
-    if (r) await restore(r, choice.key);
+  private async restoreOther(choice: OtherSession) {
+    const r = await this.loadOther(choice.key);
+    if (r) await this.restore(r, choice.key);
   }
 
-  async function offerChoice(offered: OtherSession[]) {
-    if (offered.length === 1) return restoreOther(offered[0]!);
+  private async offerChoice(offered: OtherSession[]) {
+    if (offered.length === 1) return this.restoreOther(offered[0]!);
     const pick = await ask('Restore which session?', `${offered.length} closed tabs left work that was never saved to a file. Restore one here; the others are offered again in the next new tab.`,
       offered.map((o, i) => ({ label: o.fileName ?? UNTITLED, detail: `changed ${when(o.savedAt)}`, value: o, primary: i === 0 })));
-    if (pick) await restoreOther(pick);
+    if (pick) await this.restoreOther(pick);
   }
 
-  async function decline(offered: OtherSession[]) {
+  private async decline(offered: OtherSession[]) {
     // The newest is kept aside as `previous`; the artist chose to start fresh.
-    const newest = await loadOther(offered[0]!.key);
-    if (newest) await store.save(newest, 'previous');
+    const newest = await this.loadOther(offered[0]!.key);
+    if (newest) await this.store.save(newest, 'previous');
     for (const o of offered) {
-      await store.clear(o.key);
+      await this.store.clear(o.key);
       removeFallback(o.key);
     }
   }
@@ -264,20 +283,21 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
    * them: a mark left over means that restore never finished (the tab ran out of memory), and the
    * next start opens the text without the images and offers them.
    */
-  function imagesFor(r: SessionRecord, from: string, library: Library): HeldImages {
+  private imagesFor(r: SessionRecord, from: string, library: Library): HeldImages {
+    const { ctx } = this;
     const count = r.images.length + (r.equipment?.length ?? 0) + (r.unused?.length ?? 0) + (r.layers ?? []).reduce((n, l) => n + l.images.length, 0);
     if (count === 0) return heldFrom(r, library);
     if (restoringMark() === from) {
-      kept = r;
-      notices.show({
+      this.kept = r;
+      ctx.notices.show({
         kind: 'warning', key: 'restore-images', sticky: true,
         title: 'The last start did not finish restoring this session',
         lines: [
           { text: `Its ${count} image${count === 1 ? '' : 's'} (${formatBytes(r.images.reduce((n, i) => n + i.bytes.length, 0))} of files) may take more memory than the page has. The text is back; the images are not loaded yet.` },
         ],
         actions: [
-          { label: 'Open without images', primary: true, run: () => { kept = null; setRestoringMark(null); ctx.changed(); } },
-          { label: 'Restore the images', run: () => { kept = null; ctx.setHeld(markedImages(r, from, ctx.held.library)); } },
+          { label: 'Open without images', primary: true, run: () => { this.kept = null; setRestoringMark(null); ctx.changed(); } },
+          { label: 'Restore the images', run: () => { this.kept = null; ctx.setHeld(markedImages(r, from, ctx.held.library)); } },
         ],
       });
       return heldFrom(r, library, false);
@@ -285,158 +305,181 @@ export function createSession(ctx: FilesContext, options: { store?: SessionStore
     return markedImages(r, from, library);
   }
 
-  function markedImages(r: SessionRecord, from: string, library: Library): HeldImages {
-    setRestoringMark(from);
-    const held = heldFrom(r, library);
-    // Two frames: the stage has taken the images and drawn with them.
-    requestAnimationFrame(() => requestAnimationFrame(() => { if (restoringMark() === from) setRestoringMark(null); }));
-    return held;
-  }
-
-  async function restore(r: SessionRecord, from?: string) {
+  private async restore(r: SessionRecord, from?: string) {
+    const { ctx } = this;
     // The restored images replace the held ones: an image dropped on a part is named unless the record has it too.
     const lost = droppedLost(ctx.held.parts.files, (f) => r.images.some((i) => i.part === f.part && i.name === f.name));
     if (!(await confirmLoss(ctx.dirty() ? ctx.displayName() : null, 'Restoring the previous session', lost, 'Restore anyway'))) return;
-    if (from) adopted.push(from);
-    revision = Math.max(revision, (r.revision ?? 0)) + 1;
-    ctx.installState(restoredState(r, host.extensions()), identityFrom(r), imagesFor(r, from ?? key, ctx.held.library));
-    applyView(r);
-    notices.show({ kind: 'ok', key: 'restore', title: `Restored ${r.fileName ?? UNTITLED}`, lines: [{ text: kept ? 'Text, undo history and view are as you left them; the images wait for your answer. The text is not saved to a file yet.' : 'Text, images, undo history and view are as you left them; the text is not saved to a file yet.' }] });
+    if (from) this.adopted.push(from);
+    this.revision = Math.max(this.revision, (r.revision ?? 0)) + 1;
+    ctx.installState(restoredState(r, ctx.host.extensions()), identityFrom(r), this.imagesFor(r, from ?? this.key, ctx.held.library));
+    this.applyView(r);
+    ctx.notices.show({ kind: 'ok', key: 'restore', title: `Restored ${r.fileName ?? UNTITLED}`, lines: [{ text: this.kept ? 'Text, undo history and view are as you left them; the images wait for your answer. The text is not saved to a file yet.' : 'Text, images, undo history and view are as you left them; the text is not saved to a file yet.' }] });
   }
 
-  return {
-    async prepare() {
-      const tab = await claimTab();
-      key = recordKey(tab.id);
-      const [own, listed, live] = await Promise.all([store.load(key), store.list(), liveTabIds()]);
-      const fallbacks = readFallbacks();
-      if (!own.ok) {
-        // Keep working without a session; say why once the page is up.
-        queueMicrotask(() => storageProblem(own.error));
-      }
-      const mine = withTextCopy(own.ok ? own.value : null, fallbacks.get(key));
-      recoveredEdits = mine.newer && fallbacks.get(key)?.autosaveFailed === true;
-      others = otherSessions(listed.ok ? listed.value : [], fallbacks, key, live);
-      record = mine.record;
-      // This tab's own session (a reload, or back after leaving) comes back as it was, unsaved work included.
-      if (record) {
-        startup = 'restore';
-        revision = record.revision ?? 0;
-        if (!mine.newer) savedRevision = revision;
-        return;
-      }
-      const abandoned = others.filter((o) => !o.live);
-      if (abandoned.some((o) => o.unsaved)) {
-        startup = 'prompt';
-        return;
-      }
-      // A closed tab's document saved to a file comes back silently, and this tab takes its record over.
-      const saved = abandoned[0];
-      if (saved) {
-        record = await loadOther(saved.key);
-        if (record && !hasUnsavedWork(record)) {
-          startup = 'restore';
-          revision = record.revision ?? 0;
-          adopted.push(saved.key);
-        } else {
-          record = null;
+  /** Reads the stored sessions: this tab's own comes back, a closed tab's saved one is taken over, unsaved work elsewhere is offered. */
+  async prepare(): Promise<void> {
+    const tab = await claimTab();
+    const key = this.key = recordKey(tab.id);
+    const [own, listed, live] = await Promise.all([this.store.load(key), this.store.list(), liveTabIds()]);
+    const fallbacks = readFallbacks();
+    if (!own.ok) {
+      // Keep working without a session; say why once the page is up.
+      queueMicrotask(() => this.storageProblem(own.error));
+    }
+    const mine = withTextCopy(own.ok ? own.value : null, fallbacks.get(key));
+    this.recoveredEdits = mine.newer && fallbacks.get(key)?.autosaveFailed === true;
+    this.others = otherSessions(listed.ok ? listed.value : [], fallbacks, key, live);
+    this.record = mine.record;
+    // This tab's own session (a reload, or back after leaving) comes back as it was, unsaved work included.
+    if (this.record) {
+      this.startup = 'restore';
+      this.revision = this.record.revision ?? 0;
+      if (!mine.newer) this.savedRevision = this.revision;
+      return;
+    }
+    const abandoned = this.others.filter((o) => !o.live);
+    if (abandoned.some((o) => o.unsaved)) {
+      this.startup = 'prompt';
+      return;
+    }
+    // A closed tab's document saved to a file comes back silently, and this tab takes its record over.
+    const saved = abandoned[0];
+    if (saved) await this.adoptSaved(saved);
+  }
+
+  private async adoptSaved(saved: OtherSession) {
+    const record = await this.loadOther(saved.key);
+    if (record && !hasUnsavedWork(record)) {
+      this.record = record;
+      this.startup = 'restore';
+      this.revision = record.revision ?? 0;
+      this.adopted.push(saved.key);
+    } else {
+      this.record = null;
+    }
+  }
+
+  initialState(text: string, extensions: Extension): EditorState {
+    return this.startup === 'restore' && this.record ? restoredState(this.record, extensions) : EditorState.create({ doc: text, extensions });
+  }
+
+  start(library: Library): void {
+    const { ctx, record } = this;
+    if (this.startup === 'restore' && record) {
+      ctx.put({ doc: identityFrom(record) });
+      ctx.setHeld(this.imagesFor(record, this.adopted[0] ?? this.key, library));
+      this.applyView(record);
+    } else {
+      ctx.setHeld({ ...ctx.held, library });
+    }
+    ctx.updateTitle();
+    announceTab(idOfKey(this.key) ?? this.key, ctx.displayName(), ctx.notices);
+    this.showStartNotices();
+    this.startAutosave();
+    this.started = true;
+  }
+
+  /** Edits recovered from the fallback, unsaved work of closed tabs (offered), other open tabs. */
+  private showStartNotices() {
+    const { notices } = this.ctx;
+    if (this.recoveredEdits) {
+      notices.show({
+        kind: 'warning', key: 'recovered',
+        title: 'The latest edits were not in the saved session',
+        lines: [{ text: 'Autosave had failed (the browser\'s storage was full); the text was kept apart in this browser and is back. Save it to a file.' }],
+      });
+    }
+    const offered = this.others.filter((o) => !o.live && o.unsaved);
+    if (this.startup === 'prompt' && offered.length) {
+      notices.show({
+        kind: 'warning', key: 'restore', sticky: true,
+        title: offered.length === 1 ? 'Unsaved work from an earlier visit' : `Unsaved work from ${offered.length} earlier visits`,
+        lines: offered.map((o) => ({
+          path: o.fileName ?? UNTITLED,
+          text: `changed ${when(o.savedAt)} and never saved to a file.${o.unsavedEdits ? ' The latest edits were not in the saved session (autosave had failed); they were kept apart and come back with it.' : ''}`,
+        })),
+        actions: [
+          { label: 'Restore previous session', primary: true, run: () => void this.offerChoice(offered) },
+          { label: 'Start fresh', run: () => void this.decline(offered) },
+        ],
+      });
+    }
+    const open = this.others.filter((o) => o.live);
+    if (open.length) {
+      notices.show({
+        kind: 'info', key: 'tabs',
+        title: open.length === 1 ? 'ADL Studio is open in another tab' : `ADL Studio is open in ${open.length} other tabs`,
+        lines: [
+          ...open.map((o) => ({ path: o.fileName ?? UNTITLED, text: o.unsaved ? 'open there with changes not saved to a file' : 'open there' })),
+          { text: 'Each tab keeps its own session: what you type here does not change the other tab, and each tab\'s reload brings back its own work.' },
+        ],
+      });
+    }
+  }
+
+  /** Every change (text, images, what is on stage) is written by the autosaver; the text is kept aside on hide. */
+  private startAutosave() {
+    const { ctx } = this;
+    const saver = this.saver = createAutosaver({ save: (r) => this.store.save(r, this.key) }, {
+      // A big text waits for a pause in typing (each write serialises all of it).
+      size: () => ctx.editor().state.doc.length,
+      // Serialising the session mid-drag would cost the drag frames; it is written on release.
+      busy: () => ctx.editor().state.field(dragActive, false) ?? false,
+      onResult: (result) => {
+        if (result.ok) this.saved();
+        else {
+          this.failures++;
+          this.storageProblem(result.error);
+          this.keepText(true);
         }
-      }
-    },
+      },
+    });
+    // Before the flush: the synchronous copy is what survives a reload cutting the write off.
+    document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden') this.keepText(false); });
+    addEventListener('pagehide', () => this.keepText(false));
+    flushOnHide(saver, { window, document });
+    ctx.onChange(() => {
+      if (!this.started) return;
+      this.revision++;
+      saver.schedule(() => this.snapshot());
+    });
+    ctx.host.ui.subscribe((s, prev) => {
+      const view = s.picked !== prev.picked && (!s.playing || s.picked?.kind !== prev.picked?.kind ||
+        (s.picked?.kind === 'animation' && prev.picked?.kind === 'animation' && s.picked.animation !== prev.picked.animation));
+      if (view || s.camera !== prev.camera || s.playing !== prev.playing || s.autoFit !== prev.autoFit) ctx.changed();
+    });
+  }
 
-    initialState(text, extensions) {
-      return startup === 'restore' && record ? restoredState(record, extensions) : EditorState.create({ doc: text, extensions });
-    },
+  /** A write went through: the fallback and the records taken over go, a storage problem is over. */
+  private saved() {
+    this.saves++;
+    this.savedRevision = this.snapRevision;
+    if (this.savedRevision === this.revision) removeFallback(this.key);
+    for (const k of this.adopted.splice(0)) {
+      void this.store.clear(k);
+      removeFallback(k);
+    }
+    if (this.shownError) this.ctx.notices.dismiss('autosave');
+    this.shownError = null;
+    this.lastError = null;
+    this.offMark.hidden = true;
+  }
 
-    start(library) {
-      if (startup === 'restore' && record) {
-        ctx.put({ doc: identityFrom(record) });
-        ctx.setHeld(imagesFor(record, adopted[0] ?? key, library));
-        applyView(record);
-      } else {
-        ctx.setHeld({ ...ctx.held, library });
-      }
-      ctx.updateTitle();
-      announceTab(idOfKey(key) ?? key, ctx.displayName(), notices);
-      if (recoveredEdits) {
-        notices.show({
-          kind: 'warning', key: 'recovered',
-          title: 'The latest edits were not in the saved session',
-          lines: [{ text: 'Autosave had failed (the browser\'s storage was full); the text was kept apart in this browser and is back. Save it to a file.' }],
-        });
-      }
-      const offered = others.filter((o) => !o.live && o.unsaved);
-      if (startup === 'prompt' && offered.length) {
-        notices.show({
-          kind: 'warning', key: 'restore', sticky: true,
-          title: offered.length === 1 ? 'Unsaved work from an earlier visit' : `Unsaved work from ${offered.length} earlier visits`,
-          lines: offered.map((o) => ({
-            path: o.fileName ?? UNTITLED,
-            text: `changed ${when(o.savedAt)} and never saved to a file.${o.unsavedEdits ? ' The latest edits were not in the saved session (autosave had failed); they were kept apart and come back with it.' : ''}`,
-          })),
-          actions: [
-            { label: 'Restore previous session', primary: true, run: () => void offerChoice(offered) },
-            { label: 'Start fresh', run: () => void decline(offered) },
-          ],
-        });
-      }
-      const open = others.filter((o) => o.live);
-      if (open.length) {
-        notices.show({
-          kind: 'info', key: 'tabs',
-          title: open.length === 1 ? 'ADL Studio is open in another tab' : `ADL Studio is open in ${open.length} other tabs`,
-          lines: [
-            ...open.map((o) => ({ path: o.fileName ?? UNTITLED, text: o.unsaved ? 'open there with changes not saved to a file' : 'open there' })),
-            { text: 'Each tab keeps its own session: what you type here does not change the other tab, and each tab\'s reload brings back its own work.' },
-          ],
-        });
-      }
-      saver = createAutosaver({ save: (r) => store.save(r, key) }, {
-        // A big text waits for a pause in typing (each write serialises all of it).
-        size: () => ctx.editor().state.doc.length,
-        // Serialising the session mid-drag would cost the drag frames; it is written on release.
-        busy: () => ctx.editor().state.field(dragActive, false) ?? false,
-        onResult(result) {
-          if (result.ok) {
-            saves++;
-            savedRevision = snapRevision;
-            if (savedRevision === revision) removeFallback(key);
-            for (const k of adopted.splice(0)) {
-              void store.clear(k);
-              removeFallback(k);
-            }
-            if (shownError) notices.dismiss('autosave');
-            shownError = null;
-            lastError = null;
-            offMark.hidden = true;
-          } else {
-            failures++;
-            storageProblem(result.error);
-            keepText(true);
-          }
-        },
-      });
-      // Before the flush: the synchronous copy is what survives a reload cutting the write off.
-      document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden') keepText(false); });
-      addEventListener('pagehide', () => keepText(false));
-      flushOnHide(saver, { window, document });
-      ctx.onChange(() => {
-        if (!started) return;
-        revision++;
-        saver!.schedule(snapshot);
-      });
-      host.ui.subscribe((s, prev) => {
-        const view = s.picked !== prev.picked && (!s.playing || s.picked?.kind !== prev.picked?.kind ||
-          (s.picked?.kind === 'animation' && prev.picked?.kind === 'animation' && s.picked.animation !== prev.picked.animation));
-        if (view || s.camera !== prev.camera || s.playing !== prev.playing || s.autoFit !== prev.autoFit) ctx.changed();
-      });
-      started = true;
-    },
+  async flush(): Promise<void> {
+    await this.saver?.flush();
+  }
 
-    async flush() {
-      await saver?.flush();
-    },
+  stats() {
+    return { saves: this.saves, failures: this.failures, lastError: this.lastError, pending: this.saver?.pending ?? false, startup: this.startup };
+  }
+}
 
-    stats: () => ({ saves, failures, lastError, pending: saver?.pending ?? false, startup }),
-  };
+/** The images of a record, with the mark that tells a restore that never finished (Session.imagesFor). */
+function markedImages(r: SessionRecord, from: string, library: Library): HeldImages {
+  setRestoringMark(from);
+  const held = heldFrom(r, library);
+  // Two frames: the stage has taken the images and drawn with them.
+  requestAnimationFrame(() => requestAnimationFrame(() => { if (restoringMark() === from) setRestoringMark(null); }));
+  return held;
 }
