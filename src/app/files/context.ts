@@ -36,7 +36,8 @@ export interface FilesHost {
 export interface FilesContext {
   readonly host: FilesHost;
   readonly notices: Notices;
-  editor(): EditorView;
+  /** The one editor (made before the files features). */
+  readonly editor: EditorView;
   /** The images held beside the text (editor state). */
   readonly held: HeldImages;
   /** Which file the text belongs to (editor state). */
@@ -95,10 +96,10 @@ export function createContext(host: FilesHost, notices: Notices): FilesContext {
     get doc() {
       return identityOf(host.editor.state);
     },
-    editor: () => host.editor,
-    model: () => studioOf(ctx.editor().state).doc.model,
-    studio: () => studioOf(ctx.editor().state),
-    text: () => docText(ctx.editor().state),
+    editor: host.editor,
+    model: () => studioOf(ctx.editor.state).doc.model,
+    studio: () => studioOf(ctx.editor.state),
+    text: () => docText(ctx.editor.state),
     dirty() {
       const e = host.editor;
       const saved = ctx.doc.lastSavedText;
@@ -122,7 +123,7 @@ export function createContext(host: FilesHost, notices: Notices): FilesContext {
       host.refresh();
     },
     installState(state, id, next) {
-      ctx.editor().setState(state.update({ effects: [setIdentity.of(id), setHeld.of(next)] }).state);
+      ctx.editor.setState(state.update({ effects: [setIdentity.of(id), setHeld.of(next)] }).state);
       updateTitle();
       for (const l of studioListeners) l(ctx.studio());
       host.refresh();

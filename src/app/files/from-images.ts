@@ -98,7 +98,7 @@ function create(ctx: FilesContext, proposal: Proposal, images: readonly Decoded[
   // Images kept unused from before stay kept (issue 17.2); these ones are parts now.
   const held: HeldImages = { ...emptyHeld(ctx.held.library), parts, equipment: ctx.held.equipment, unused: ctx.held.unused ?? [] };
   const fileName = suggestedName(proposal);
-  const view = ctx.editor();
+  const view = ctx.editor;
   // One transaction, its own undo step (never joined with a New just before it); the images and
   // the name come with it (the title and the autosave follow the text's change).
   view.dispatch({

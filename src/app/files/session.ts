@@ -194,7 +194,7 @@ class Session {
 
   private snapshot(): SessionRecord {
     const { ctx, kept } = this;
-    const state = ctx.editor().state;
+    const state = ctx.editor.state;
     const s = ctx.host.ui.get();
     this.snapRevision = this.revision;
     return buildSessionRecord({
@@ -216,7 +216,7 @@ class Session {
 
   private applyView(r: SessionRecord) {
     const { host } = this.ctx;
-    const model = studioOf(this.ctx.editor().state).doc.model;
+    const model = studioOf(this.ctx.editor.state).doc.model;
     const v = r.view;
     host.ui.set({
       picked: v.view ?? defaultView(model),
@@ -423,9 +423,9 @@ class Session {
     const { ctx } = this;
     const saver = this.saver = createAutosaver({ save: (r) => this.store.save(r, this.key) }, {
       // A big text waits for a pause in typing (each write serialises all of it).
-      size: () => ctx.editor().state.doc.length,
+      size: () => ctx.editor.state.doc.length,
       // Serialising the session mid-drag would cost the drag frames; it is written on release.
-      busy: () => ctx.editor().state.field(dragActive, false) ?? false,
+      busy: () => ctx.editor.state.field(dragActive, false) ?? false,
       onResult: (result) => {
         if (result.ok) this.saved();
         else {

@@ -110,7 +110,7 @@ export function installUnused(ctx: FilesContext): UnusedImages {
         return;
       }
       // One transaction, its own undo step.
-      ctx.editor().dispatch({ changes: r.changes, userEvent: 'input.part.add', annotations: isolateHistory.of('full'), scrollIntoView: true });
+      ctx.editor.dispatch({ changes: r.changes, userEvent: 'input.part.add', annotations: isolateHistory.of('full'), scrollIntoView: true });
       // Matched by name where the file is named as the game looks it up; else given to the part by hand.
       rematchNow();
       const now = current(item);
