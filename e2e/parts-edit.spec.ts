@@ -141,6 +141,28 @@ test('Dragging a part row above another rewrites SKELETON_STAND in paint order a
   expect(problems).toEqual([]);
 });
 
+test('Escape during a part row drag cancels it: the release writes nothing and the marks go', async ({ page }) => {
+  const { problems } = await openStudio(page);
+  await pause(page);
+  const text = demoText();
+  await pickAnimation(page, 'ANIM_IDLE');
+  const before = await undoSteps(page);
+  const from = await partRow(page, 'HEAD').locator('.part-name').boundingBox();
+  const to = await partRow(page, 'ARM_FRONT').boundingBox();
+  await page.mouse.move(from!.x + 5, from!.y + from!.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(from!.x + 5, from!.y - 20, { steps: 4 });
+  await page.mouse.move(to!.x + 20, to!.y + to!.height * 0.25, { steps: 6 });
+  await expect(partRow(page, 'ARM_FRONT')).toHaveClass(/drop-above/);
+  await page.keyboard.press('Escape');
+  await expect(partsPanel(page).locator('.drop-above, .drop-below, .dragging')).toHaveCount(0);
+  await page.mouse.up();
+  await expectText(page, text);
+  expect(await undoSteps(page)).toBe(before);
+  expect((await listed(page)).slice(0, 3)).toEqual(['WISP', 'ARM_FRONT', 'HEAD']);
+  expect(problems).toEqual([]);
+});
+
 test('Alt+ArrowUp and Alt+ArrowDown on a part row move it one place in the draw order, keeping the focus', async ({ page }) => {
   const { problems } = await openStudio(page);
   await pause(page);
