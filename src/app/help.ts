@@ -9,11 +9,12 @@ import './help.css';
 export const TIP_DISMISSED = 'adl-studio.tip-dismissed';
 const TIP = 'New here? Drag a part to move its joint · Alt+drag its anchor · Shift+drag the whole body · ? lists every key';
 
-/** Every way to run a command from the keyboard, as shown to people ("Space", "Ctrl+Alt+N"). */
+/** Every way to run a command from the keyboard, as shown to people ("Space", "Ctrl+Alt+N"); its keyText when it has one. */
 export function keysOf(c: Command): string[] {
+  if (c.keyText) return c.keyText;
   const own = (c.keys ?? []).map(keyName);
   const shortcut = (c as { shortcut?: { text: string } }).shortcut?.text;
-  return [...own, ...(shortcut ? [shortcut] : []), ...(c.keyText ?? [])];
+  return [...own, ...(shortcut ? [shortcut] : [])];
 }
 
 export interface HelpRow {

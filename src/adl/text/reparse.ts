@@ -56,11 +56,16 @@ export interface Reread {
   readonly after: number;
 }
 
-const rereads = new WeakMap<PropertiesResult, Reread>();
+/** A re-read's result, which knows how it was made (per result, not in a module-level map). */
+class RereadResult extends Result {
+  constructor(list: EntryList, comments: readonly Span[], readonly reread: Reread) {
+    super(list, comments);
+  }
+}
 
 /** How `next` was made from `prev` by a re-read, or null when it was not (read afresh, or from another). */
 export function rereadOf(prev: PropertiesResult, next: PropertiesResult): Reread | null {
-  const r = rereads.get(next);
+  const r = next instanceof RereadResult ? next.reread : null;
   return r && r.prev === prev ? r : null;
 }
 
@@ -124,9 +129,8 @@ function assemble(prev: PropertiesResult, olds: EntryList, kept: number, fresh: 
       if (c.from >= resumeAt) comments.push(delta === 0 ? c : { from: c.from + delta, to: c.to + delta });
     }
   }
-  const result = new Result(olds.edited(kept, fresh, j, delta), comments);
-  rereads.set(result, { prev, kept, count: fresh.length, j, delta, after: j >= 0 && j < olds.length ? olds.at(j)!.readFrom : Infinity });
-  return result;
+  return new RereadResult(olds.edited(kept, fresh, j, delta), comments,
+    { prev, kept, count: fresh.length, j, delta, after: j >= 0 && j < olds.length ? olds.at(j)!.readFrom : Infinity });
 }
 
 /** A text read in pieces: the editor's document, whose lines need not be joined for an edit. */
