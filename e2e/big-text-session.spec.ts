@@ -20,9 +20,14 @@ test('in a 1 MB text, keys typed after the last autosave survive a reload right 
   await pasteText(page, text);
   // The paste is written once typing pauses.
   await expect.poll(async () => (await files(page, 'autosave')).saves, { timeout: 30_000 }).toBeGreaterThan(0);
+  // CodeMirror joins typing within 500 ms of the last change (here the paste) into that change's
+  // undo step: waited out, so the keys are an undo step of their own however fast the save came.
+  await page.waitForTimeout(600);
   await editorContent(page).click();
   await page.keyboard.press('Control+End');
-  await page.keyboard.type('# typed last');
+  // One input event, so one undo step whatever the machine's speed (keys typed more than half a
+  // second apart on a loaded machine would be undo steps of their own).
+  await page.keyboard.insertText('# typed last');
   await expect.poll(() => hook(page, 'text')).toBe(text + '# typed last');
   // No wait for the autosave: the reload comes at once.
   await page.reload();
