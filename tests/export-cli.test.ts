@@ -6,6 +6,7 @@ import { afterAll, describe, expect, it } from 'vitest';
 import { decodeImage } from '../src/adl/index.ts';
 import type { RgbaImage } from '../src/adl/index.ts';
 import { runExport } from '../src/cli/export.ts';
+import { EXPORT_ADL } from './fixtures/export-kit.ts';
 import { pixel, solid } from './fixtures/sheet/characters.ts';
 import { encodePart, put } from './fixtures/sheet/files.ts';
 
@@ -13,19 +14,9 @@ const tmp = mkdtempSync(join(tmpdir(), 'adl-export-'));
 afterAll(() => rmSync(tmp, { recursive: true, force: true }));
 let n = 0;
 
-// 40 × 20 frames, origin column 5; two animations, 3 frames wide, 2 rows.
-const ADL = `SPRITESHEET=mods/test/sprites/kit/kit_
-EXTENSION=.tga
-CONFIG=SIZE 8,4;ORIGINX 5
-BODYPARTS=BODY 0,0;HEAD 0,0;TAIL 0,0
-SKELETON_STAND=HEAD 0,3;BODY 0,0;TAIL -2,0
-ANIM_RUN=DELAY 0.1;ROW 1;SKELETON SKELETON_STAND
-ANIM_RUN_1=
-ANIM_RUN_2=ALL 1,0
-ANIM_RUN_3=ALL 2,0
-ANIM_IDLE=DELAY 1;ROW 2;SKELETON SKELETON_STAND
-ANIM_IDLE_1=HEAD 0,-1
-`;
+// 40 × 20 frames, origin column 5; two animations, 3 frames wide, 2 rows: the export tests'
+// character with HEAD anchored at its image's corner, so its solid colours land where counted.
+const ADL = EXPORT_ADL.replace('HEAD 1,1;', 'HEAD 0,0;');
 const RED = [255, 0, 0, 255] as const, GREEN = [0, 255, 0, 255] as const, BLUE = [0, 0, 255, 255] as const;
 
 interface Run {
