@@ -107,6 +107,17 @@ const STAND = ['WISP 13,24', 'ARM_FRONT 2,15', 'HELD_ITEM 3,9', 'HEAD 0,17', 'TO
 const standText = (joints: string[]) => 'SKELETON_STAND=' + joints.join(';\\\n               ') + '\n';
 const listed = (page: import('@playwright/test').Page) => partsPanel(page).locator('li[data-part]').evaluateAll((els) => els.map((e) => (e as HTMLElement).dataset.part));
 
+/** Presses on HEAD's row name and holds it over the top half of ARM_FRONT's row (the drop mark shows). */
+async function holdHeadOverArmFront(page: import('@playwright/test').Page) {
+  const from = await partRow(page, 'HEAD').locator('.part-name').boundingBox();
+  const to = await partRow(page, 'ARM_FRONT').boundingBox();
+  await page.mouse.move(from!.x + 5, from!.y + from!.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(from!.x + 5, from!.y - 20, { steps: 4 });
+  await page.mouse.move(to!.x + 20, to!.y + to!.height * 0.25, { steps: 6 });
+  await expect(partRow(page, 'ARM_FRONT')).toHaveClass(/drop-above/);
+}
+
 test('Dragging a part row above another rewrites SKELETON_STAND in paint order as one undo step, and the stage paints it so', async ({ page }) => {
   const { problems } = await openStudio(page);
   await pause(page);
@@ -117,13 +128,7 @@ test('Dragging a part row above another rewrites SKELETON_STAND in paint order a
   expect(await listed(page)).toEqual(['WISP', 'ARM_FRONT', 'HEAD', 'TORSO', 'LEG_FRONT', 'LEG_BACK', 'ARM_BACK', 'TAIL', 'SHADOW']);
   const before = await undoSteps(page);
   // Press on HEAD's name, drag up to the top half of ARM_FRONT's row, let go.
-  const from = await partRow(page, 'HEAD').locator('.part-name').boundingBox();
-  const to = await partRow(page, 'ARM_FRONT').boundingBox();
-  await page.mouse.move(from!.x + 5, from!.y + from!.height / 2);
-  await page.mouse.down();
-  await page.mouse.move(from!.x + 5, from!.y - 20, { steps: 4 });
-  await page.mouse.move(to!.x + 20, to!.y + to!.height * 0.25, { steps: 6 });
-  await expect(partRow(page, 'ARM_FRONT')).toHaveClass(/drop-above/);
+  await holdHeadOverArmFront(page);
   await expect(partRow(page, 'HEAD')).toHaveClass(/dragging/);
   await page.mouse.up();
   const want = text.replace(standText(STAND), standText(['WISP 13,24', 'HEAD 0,17', 'ARM_FRONT 2,15', 'HELD_ITEM 3,9', 'TORSO 0,7', 'LEG_FRONT 1,7', 'LEG_BACK -1,7', 'ARM_BACK -2,15', 'TAIL -3,8', 'SHADOW 0,0']));
@@ -147,13 +152,7 @@ test('Escape during a part row drag cancels it: the release writes nothing and t
   const text = demoText();
   await pickAnimation(page, 'ANIM_IDLE');
   const before = await undoSteps(page);
-  const from = await partRow(page, 'HEAD').locator('.part-name').boundingBox();
-  const to = await partRow(page, 'ARM_FRONT').boundingBox();
-  await page.mouse.move(from!.x + 5, from!.y + from!.height / 2);
-  await page.mouse.down();
-  await page.mouse.move(from!.x + 5, from!.y - 20, { steps: 4 });
-  await page.mouse.move(to!.x + 20, to!.y + to!.height * 0.25, { steps: 6 });
-  await expect(partRow(page, 'ARM_FRONT')).toHaveClass(/drop-above/);
+  await holdHeadOverArmFront(page);
   await page.keyboard.press('Escape');
   await expect(partsPanel(page).locator('.drop-above, .drop-below, .dragging')).toHaveCount(0);
   await page.mouse.up();
