@@ -31,11 +31,10 @@ export function mountProblems(el: HTMLElement, editor: EditorView) {
   let rows = new Map<string, Row[]>();
 
   function jump(d: Diagnostic) {
-    const view = editor;
-    const len = view.state.doc.length;
+    const len = editor.state.doc.length;
     const from = Math.min(d.from, len), to = Math.min(Math.max(d.to, from), len);
-    view.dispatch({ selection: { anchor: from, head: to }, scrollIntoView: true, userEvent: 'select.problem' });
-    view.focus();
+    editor.dispatch({ selection: { anchor: from, head: to }, scrollIntoView: true, userEvent: 'select.problem' });
+    editor.focus();
   }
 
   return (source: ProblemSource, lineOf: (pos: number) => number) => {
@@ -103,8 +102,7 @@ export function mountProblems(el: HTMLElement, editor: EditorView) {
       ...fixes.map((f) => {
         const fb = h('button', { type: 'button', class: 'tool problem-fix', text: f.title });
         fb.addEventListener('click', () => {
-          const view = editor;
-          if (applyFix(view, shown?.[slot.i] ?? d, f.title)) view.focus();
+          if (applyFix(editor, shown?.[slot.i] ?? d, f.title)) editor.focus();
         });
         return fb;
       }));
