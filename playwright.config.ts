@@ -70,6 +70,10 @@ export default defineConfig({
     browserName: 'chromium',
     viewport: { width: 1280, height: 800 },
     acceptDownloads: true,
+    // One browser context per worker, reset by Playwright between tests (and made anew when a
+    // test asks for other context options), instead of a new one per test: the app's second and
+    // later boots in a context cost about half the CPU time of a first (bench/test-cost.ts).
+    reuseContext: true,
     // No service worker: each new context would install it and precache the whole app (about
     // 0.5 s of CPU per test, bench/test-cost.ts). The specs of the offline shell and of hosting
     // (e2e/offline.spec.ts, e2e/hosting.spec.ts) allow it again.

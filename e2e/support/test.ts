@@ -43,6 +43,28 @@ async function watch(context: BrowserContext, problems: string[]): Promise<void>
 }
 
 export const test = base.extend<ConsoleFixtures>({
+  // The tests of a worker share one browser context (reuseContext in playwright.config.ts), which
+  // Playwright resets between tests (pages, storage, cookies, cache, routes, init scripts), but not
+  // the permissions a test granted (Firefox's WebDriver BiDi takes no clipboard grants, so there
+  // are none there), nor which page has the focus after a test's other pages closed.
+  context: async ({ context, permissions, browserName }, use) => {
+    if (browserName === 'chromium') {
+      await context.clearPermissions();
+      if (permissions?.length) await context.grantPermissions(permissions);
+    }
+    await use(context);
+  },
+  page: async ({ page, context, browserName }, use) => {
+    // In Firefox a reused tab can keep its window inactive (after a file picker, say), so focus
+    // checks fail there: each test takes a new tab of the reused context.
+    if (browserName === 'firefox') {
+      const fresh = await context.newPage();
+      await page.close();
+      page = fresh;
+    }
+    await page.bringToFront();
+    await use(page);
+  },
   allowConsole: [[], { option: true }],
   // eslint-disable-next-line no-empty-pattern -- Playwright's fixture signature
   consoleLog: async ({}, use) => {
