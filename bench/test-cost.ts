@@ -1,10 +1,11 @@
 // npx tsx bench/test-cost.ts [URL] [runs]
 // What one browser test costs before it checks anything: a new context, the page load up to the
 // first drawn frame (PixiJS on SwiftShader in the stage worker, the demo), with and without the
-// service worker and trace recording. CPU time of the whole process tree is summed from /proc,
+// service worker and trace recording, and in a context Playwright reuses (reuseContext), reset
+// between tests. CPU time of the whole process tree is summed from /proc,
 // so a loaded machine shows in wall time but less in CPU time.
 // Serve a build first (vite preview --outDir dist-X --port N).
-import { chromium } from '@playwright/test';
+import { chromium, type BrowserContext } from '@playwright/test';
 import { readFileSync, readdirSync } from 'node:fs';
 import { CHROMIUM_ARGS, chromiumPath } from '../e2e/support/browsers.ts';
 
@@ -34,9 +35,10 @@ function cpuOfTree(root: number): number {
 }
 
 const browser = await chromium.launch({ executablePath: chromiumPath(), args: CHROMIUM_ARGS });
-const variants: Record<string, { serviceWorkers?: 'block' | 'allow'; trace?: { screenshots: boolean; snapshots: boolean } }> = {
+const variants: Record<string, { serviceWorkers?: 'block' | 'allow'; trace?: { screenshots: boolean; snapshots: boolean }; reuse?: boolean }> = {
   'plain': {},
   'sw blocked': { serviceWorkers: 'block' },
+  'sw blocked, reused': { serviceWorkers: 'block', reuse: true },
   'trace on': { trace: { screenshots: true, snapshots: true } },
   'trace, no screencast': { trace: { screenshots: false, snapshots: true } },
   'trace, screencast only': { trace: { screenshots: true, snapshots: false } },
@@ -46,9 +48,12 @@ for (let r = 0; r < runs; r++) {
   for (const [name, opt] of Object.entries(variants)) {
     const cpu0 = cpuOfTree(process.pid);
     const t0 = performance.now();
-    const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, serviceWorkers: opt.serviceWorkers ?? 'allow' });
+    const options = { viewport: { width: 1280, height: 800 }, serviceWorkers: opt.serviceWorkers ?? 'allow' } as const;
+    // Playwright's own context reuse (what `reuseContext: true` does in playwright.config.ts).
+    const reusing = browser as unknown as { _newContextForReuse(o: typeof options): Promise<BrowserContext>; _disconnectFromReusedContext(reason: string): Promise<void> };
+    const context = opt.reuse ? await reusing._newContextForReuse(options) : await browser.newContext(options);
     if (opt.trace) await context.tracing.start({ ...opt.trace, sources: true });
-    const page = await context.newPage();
+    const page = (opt.reuse ? context.pages()[0] : undefined) ?? await context.newPage();
     const t1 = performance.now();
     await page.goto(url);
     const drawnAt = await (await page.waitForFunction(() => (window.__adlStudio?.draws() ?? 0) > 0 && window.__adlStudio?.frame() !== null && performance.now())).jsonValue() as number;
@@ -56,7 +61,8 @@ for (let r = 0; r < runs; r++) {
     // In the page's clock: the document's scripts ran (DOMContentLoaded), then the first frame was drawn.
     const nav = await page.evaluate(() => (performance.getEntriesByType('navigation')[0] as PerformanceNavigationTiming).domContentLoadedEventEnd);
     if (opt.trace) await context.tracing.stop({ path: '/tmp/test-cost-trace.zip' });
-    await context.close();
+    if (opt.reuse) await reusing._disconnectFromReusedContext('next run');
+    else await context.close();
     const t3 = performance.now();
     const cpu = cpuOfTree(process.pid) - cpu0;
     (results[name] ??= []).push({ context: t1 - t0, boot: t2 - t1, dcl: nav, drawn: drawnAt, close: t3 - t2, total: t3 - t0, cpu: cpu * 1000 });
