@@ -50,6 +50,11 @@ for (const [label, text] of [['5,000 lines', bigAdl(500, 8, 3)], ['1 MB', sized(
   const joint = text.slice(line).search(/[0-9],/) + line;
   benches.push(alternating(`a rest-pose drag step in ${label}`, [text, text.slice(0, joint) + (text[joint] === '3' ? '4' : '3') + text.slice(joint + 1)], 400));
 }
+{
+  // Typing on the first line above 100,000 comment lines (as in tests/core.bench.ts).
+  const text = '# typed here\n' + bigAdl(20, 8, 3) + '# NIM_RUN_2=HEAD 1,-1;LEG_FRONT 1,1;TAIL -1,3\n'.repeat(100_000);
+  benches.push(alternating('typing at the top of 100,000 comment lines', [text, '# typed here1' + text.slice('# typed here'.length)], 20));
+}
 
 /** Mean ms per call over n calls. */
 function time(fn: () => void, n: number): number {

@@ -2,7 +2,7 @@
 // (animations × 24 frames × 20 joints). Goal: 1 MB well under 50 ms, cost linear in size.
 // Then typing: loadAdl given the previous document after a one-character edit in the middle of a
 // 5,000-line file (500 animations × 8 frames × 3 joints) and of the 1 MB file, and drag steps (a
-// digit of a frame, of the skeleton) there. Goal: a few ms.
+// digit of a frame, of the skeleton) there, and typing above 100,000 comment lines. Goal: a few ms.
 //   npx vitest bench --run tests/core.bench.ts
 import { bench, describe } from 'vitest';
 import { loadAdl, parseProperties, type AdlDocument } from '../src/adl/index.ts';
@@ -70,4 +70,13 @@ for (const [label, text] of TYPED) {
   const line = text.search(/^SKELETON[A-Z_]*=/m);
   const joint = text.slice(line).search(/[0-9],/) + line;
   alternating(`a rest-pose drag step in ${label}`, [text, text.slice(0, joint) + (text[joint] === '3' ? '4' : '3') + text.slice(joint + 1)], false);
+}
+
+// Typing on the first line of a file with 100,000 comment lines after its entries: the comments
+// after an edit are moved, not copied (text/span-list.ts).
+{
+  const entries = bigAdl(20, 8, 3);
+  const text = '# typed here\n' + entries + '# NIM_RUN_2=HEAD 1,-1;LEG_FRONT 1,1;TAIL -1,3\n'.repeat(100_000);
+  alternating(`typing at the top of 100,000 comment lines (${(text.length / 1e6).toFixed(2)} MB)`,
+    [text, '# typed here1' + text.slice('# typed here'.length)], false);
 }

@@ -32,6 +32,12 @@ function entry(e: PropEntry) {
   return [e.index, e.key, e.value, sp(e.keySpan), sp(e.valueSpan), sp(e.span), mapOf(e.keyMap, e.key.length), mapOf(e.valueMap, e.value.length)];
 }
 
+/** Windows of a text of this length: all of it, a third, a point, the end. */
+function windows(length: number): [number, number][] {
+  const third = Math.floor(length / 3);
+  return [[0, length], [third, 2 * third], [third, third], [length, length]];
+}
+
 /** Everything the editor, the stage and the CLI read from a document, as plain data. */
 function snapshot(doc: AdlDocument) {
   const { props, model: m } = doc;
@@ -52,6 +58,13 @@ function snapshot(doc: AdlDocument) {
     entries: props.entries.map(entry),
     map: [...props.map].map(([k, e]) => [k, indexOf(e)]),
     comments: props.comments.map(sp),
+    // The comments in a window, found without listing them all, are those the list holds there.
+    commentsIn: windows(doc.text.length).map(([a, b]) => {
+      const found = props.commentsIn(a, b).map(sp), listed = props.comments.filter((c) => c.to >= a && c.from <= b).map(sp);
+      if (JSON.stringify(found) !== JSON.stringify(listed)) throw new Error(`commentsIn(${a}, ${b}) gave ${JSON.stringify(found)}, the list ${JSON.stringify(listed)}`);
+      return found;
+    }),
+    commentCount: props.commentCount === props.comments.length ? props.commentCount : 'commentCount differs from the list',
     errors: props.errors.map((e) => [e.code, e.message, sp(e.span)]),
     inspect: inspectModel(doc),
     properties: inspectProperties(doc),

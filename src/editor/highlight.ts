@@ -62,9 +62,7 @@ function pieceMarks(out: Range<Decoration>[], kind: EntryKind, p: Piece) {
 /** Decorations for the text between from and to. */
 export function adlDecorations(doc: AdlDocument, from: number, to: number): Range<Decoration>[] {
   const out: Range<Decoration>[] = [];
-  for (const c of doc.props.comments) {
-    if (c.to >= from && c.from <= to) push(out, MARKS.comment, c);
-  }
+  for (const c of doc.props.commentsIn(from, to)) push(out, MARKS.comment, c);
   const props = doc.props;
   for (let i = firstEntryFrom(doc, from); i < props.entryCount; i++) {
     const e = props.entryAt(i)!;
@@ -129,7 +127,7 @@ export function patchDecorations(
   decorations: DecorationSet, before: AdlDocument, after: AdlDocument, changes: ChangeSet, text: Text | string = after.text,
 ): DecorationSet | null {
   const a = before.props, b = after.props;
-  if (a.entryCount !== b.entryCount || a.comments.length !== b.comments.length) return null;
+  if (a.entryCount !== b.entryCount || a.commentCount !== b.commentCount) return null;
   if (!sameKeys(before.model.animations, after.model.animations) || !sameKeys(before.model.skeletons, after.model.skeletons)) return null;
   let from = Infinity, to = -1;
   changes.iterChangedRanges((_fa, _ta, fromB, toB) => {

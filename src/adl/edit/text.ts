@@ -90,7 +90,7 @@ export function endsInContinuation(text: string, props: PropertiesResult): boole
   let n = 0;
   while (end - n > start && text.charCodeAt(end - n - 1) === 0x5c) n++;
   if (n % 2 === 0) return false;
-  return !props.comments.some((c) => c.from >= start && c.to === end);
+  return !props.commentsIn(start, end).some((c) => c.from >= start && c.to === end);
 }
 
 /** Escapes text for a value (not its first character): backslashes and control characters. */

@@ -48,7 +48,7 @@ function changedEntry(length: number, previous: AdlDocument, props: PropertiesRe
   const m = previous.model;
   const n = news.entryCount;
   // Repeated keys make the table something other than one entry per key.
-  if (olds.entryCount !== n || m.table.size !== n || props.comments.length !== previous.props.comments.length) return null;
+  if (olds.entryCount !== n || m.table.size !== n || props.commentCount !== previous.props.commentCount) return null;
   // After a re-read of the same length, only the lines read again can differ (the others are the same objects).
   const range = rereadRange(olds, news);
   let at = -1;

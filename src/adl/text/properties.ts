@@ -1,6 +1,7 @@
 import { Entry, type PropError } from './entry.ts';
 import { EntryList } from './entry-list.ts';
 import { LineReader } from './line-reader.ts';
+import { SpanList } from './span-list.ts';
 import type { Span } from './span.ts';
 
 export type { PropEntry, PropError } from './entry.ts';
@@ -16,8 +17,12 @@ export interface PropertiesResult {
   forEachKey(f: (key: string) => void): void;
   /** Key to entry, the last one winning as in Java. */
   readonly map: ReadonlyMap<string, Entry>;
-  /** Comment lines (`#` or `!` first), for highlighting. */
+  /** Comment lines (`#` or `!` first), for highlighting. Made when first asked for after an edit: on a path per keystroke use commentCount and commentsIn. */
   readonly comments: readonly Span[];
+  /** How many comment lines. */
+  readonly commentCount: number;
+  /** The comment lines that reach [from, to] (both ends included), in order. */
+  commentsIn(from: number, to: number): readonly Span[];
   /** Malformed `\u` escapes: Properties.load throws on the first of them. */
   readonly errors: readonly PropError[];
 }
@@ -30,7 +35,7 @@ export function parseProperties(text: string): PropertiesResult {
   const entries: Entry[] = [];
   const comments: Span[] = [];
   lex(text, 0, entries, comments, null, false);
-  return new Result(EntryList.of(entries), comments);
+  return new Result(EntryList.of(entries), SpanList.of(comments));
 }
 
 /** A lexer's result; the key map, the errors and (after edits) the entries are made when first read. */
@@ -38,7 +43,19 @@ export class Result implements PropertiesResult {
   private built: Map<string, Entry> | null = null;
   private errs: PropError[] | null = null;
 
-  constructor(readonly list: EntryList, readonly comments: readonly Span[]) {}
+  constructor(readonly list: EntryList, readonly spans: SpanList) {}
+
+  get comments(): readonly Span[] {
+    return this.spans.all();
+  }
+
+  get commentCount(): number {
+    return this.spans.length;
+  }
+
+  commentsIn(from: number, to: number): readonly Span[] {
+    return this.spans.within(from, to);
+  }
 
   get entries(): readonly Entry[] {
     return this.list.all();

@@ -2,6 +2,7 @@
 // keep their cores (entry.ts), moved by the edit's length where they come after it.
 import { Entry } from './entry.ts';
 import { EntryList } from './entry-list.ts';
+import { SpanList } from './span-list.ts';
 import { lex, Result, type PropertiesResult } from './properties.ts';
 import type { Span } from './span.ts';
 
@@ -58,7 +59,7 @@ export interface Reread {
 
 /** A re-read's result, which knows how it was made (per result, not in a module-level map). */
 class RereadResult extends Result {
-  constructor(list: EntryList, comments: readonly Span[], readonly reread: Reread) {
+  constructor(list: EntryList, comments: SpanList, readonly reread: Reread) {
     super(list, comments);
   }
 }
@@ -71,6 +72,8 @@ export function rereadOf(prev: PropertiesResult, next: PropertiesResult): Reread
 
 /** A result's entries as a list (a result is always the lexer's). */
 const listOf = (r: PropertiesResult): EntryList => (r instanceof Result ? r.list : EntryList.of(r.entries));
+/** A result's comment lines as a list. */
+const spansOf = (r: PropertiesResult): SpanList => (r instanceof Result ? r.spans : SpanList.of(r.comments));
 
 /** First index in [lo, hi) whose entry fails `before`, for entries in text order. */
 function firstNot(olds: EntryList, lo: number, hi: number, before: (e: Entry) => boolean): number {
@@ -97,7 +100,7 @@ export function reparseProperties(text: string, prevText: string, prev: Properti
   // Lines read to an end before p (strictly: a line read to the end of the text also saw that end).
   const kept = firstNot(olds, 0, olds.length, (e) => e.readTo < p);
   const restart = kept > 0 ? olds.at(kept - 1)!.readTo : 0;
-  const comments = prev.comments.filter((c) => c.from < restart);
+  const comments: Span[] = [];
   // Old line starts, the reader's last start (after the last entry) included, are where it may resume.
   const tail = olds.length > 0 ? olds.at(olds.length - 1)!.readTo : 0;
   let j = kept;
@@ -115,21 +118,17 @@ export function reparseProperties(text: string, prevText: string, prev: Properti
   };
   const fresh: Entry[] = [];
   lex(text, restart, fresh, comments, stop, true, kept);
-  return assemble(prev, olds, kept, fresh, resumeAt >= 0 ? j : -1, delta, comments, resumeAt);
+  return assemble(prev, olds, kept, fresh, resumeAt >= 0 ? j : -1, delta, restart, comments, resumeAt);
 }
 
 /**
  * The entries and comments after a re-read: the `kept` first old entries, the `fresh` ones, then
- * from old entry `j` on (none when j < 0) the old ones moved by `delta`, with the old comments
- * from `resumeAt` (old offsets) on. `comments` holds those before and among the fresh entries.
+ * from old entry `j` on (none when j < 0) the old ones moved by `delta`; the old comments before
+ * `restart`, the fresh ones (`comments`, among the fresh entries), then with the old entries the
+ * old comments from `resumeAt` (old offsets) on.
  */
-function assemble(prev: PropertiesResult, olds: EntryList, kept: number, fresh: Entry[], j: number, delta: number, comments: Span[], resumeAt: number): PropertiesResult {
-  if (j >= 0) {
-    for (const c of prev.comments) {
-      if (c.from >= resumeAt) comments.push(delta === 0 ? c : { from: c.from + delta, to: c.to + delta });
-    }
-  }
-  return new RereadResult(olds.edited(kept, fresh, j, delta), comments,
+function assemble(prev: PropertiesResult, olds: EntryList, kept: number, fresh: Entry[], j: number, delta: number, restart: number, comments: Span[], resumeAt: number): PropertiesResult {
+  return new RereadResult(olds.edited(kept, fresh, j, delta), spansOf(prev).edited(restart, comments, j >= 0 ? resumeAt : -1, delta),
     { prev, kept, count: fresh.length, j, delta, after: j >= 0 && j < olds.length ? olds.at(j)!.readFrom : Infinity });
 }
 
@@ -163,9 +162,8 @@ export function reparseEdit(text: TextSource, prev: PropertiesResult, from: numb
     const last = fresh[fresh.length - 1];
     if (!last || last.readTo !== end || !endsLine(slice)) return null;
   }
-  const comments = prev.comments.filter((c) => c.from < restart);
-  for (const c of local) comments.push({ from: c.from + restart, to: c.to + restart });
-  return assemble(prev, olds, kept, fresh, j < olds.length ? j : -1, delta, comments, j < olds.length ? olds.at(j)!.readFrom : 0);
+  const comments = local.map((c) => ({ from: c.from + restart, to: c.to + restart }));
+  return assemble(prev, olds, kept, fresh, j < olds.length ? j : -1, delta, restart, comments, j < olds.length ? olds.at(j)!.readFrom : 0);
 }
 
 /**
