@@ -14,24 +14,33 @@ export function manyProblems(): string {
   return demoText() + line.repeat(107_000);
 }
 
+/** The control: as many lines of the same length, commented out, so the file has no problems. */
+export function sameSizeNoProblems(): string {
+  const line = '#NIM_RUN_2=HEAD 1,-1;LEG_FRONT 1,1;TAIL -1,3\n';
+  return demoText() + line.repeat(107_000);
+}
+
 const LABEL = process.env.BENCH_LABEL ?? 'current';
 const KEYS = Number(process.env.BENCH_KEYS ?? 40);
 const PROFILE = process.env.BENCH_PROFILE;
 const TRACE = process.env.BENCH_TRACE;
+/** BENCH_TEXT=control: the same size without problems, what a keystroke costs without diagnostics. */
+const CONTROL = process.env.BENCH_TEXT === 'control';
 
-test(`keystrokes in a 5 MB file with ~107,000 diagnostics (${LABEL})`, async ({ page, context, browser }) => {
+test(`keystrokes in a 5 MB file with ${CONTROL ? 'no' : '~107,000'} diagnostics (${LABEL})`, async ({ page, context, browser }) => {
   test.setTimeout(900_000);
   await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   await openStudio(page);
   await swReady(page);
   await pause(page);
-  const text = manyProblems();
+  const text = CONTROL ? sameSizeNoProblems() : manyProblems();
   await editorContent(page).click();
   await page.keyboard.press('Control+a');
   await page.evaluate((t) => navigator.clipboard.writeText(t), text);
   const pasteStart = Date.now();
   await page.keyboard.press('Control+v');
-  await page.waitForFunction((n) => window.__adlStudio!.diagnostics().length >= n, 100_000, { timeout: 600_000, polling: 1000 });
+  // The paste is in when the cursor is at its end (and, with the problems, they are all listed).
+  await page.waitForFunction(([end, n]) => window.__adlStudio!.selection().head === end && window.__adlStudio!.diagnostics().length >= n, [text.length, CONTROL ? 0 : 100_000] as const, { timeout: 600_000, polling: 1000 });
   const pasteMs = Date.now() - pasteStart;
   const diagnostics = (await hook(page, 'diagnostics')).length;
   // The cursor at the end of the first line (a comment): every keystroke moves every mark after it.
@@ -62,7 +71,8 @@ test(`keystrokes in a 5 MB file with ~107,000 diagnostics (${LABEL})`, async ({ 
   if (cdp) writeFileSync(PROFILE!, JSON.stringify((await cdp.send('Profiler.stop')).profile));
   // The marks drawn in the editor (its content may sit in a shadow root: asked of the element itself).
   const shownMarks = await editorContent(page).evaluate((el) => el.querySelectorAll('.cm-lintRange').length);
-  const summary = await page.getByRole('region', { name: 'Problems' }).locator('.problem-more').textContent().catch(() => null);
+  const more = page.getByRole('region', { name: 'Problems' }).locator('.problem-more');
+  const summary = await more.count() ? await more.textContent() : null;
   const count = await page.getByRole('region', { name: 'Problems' }).locator('.count').textContent();
   const result = { label: LABEL, date: new Date().toISOString(), bytes: text.length, diagnostics, pasteMs, keystrokeMs: stats(ms), all: ms.map((v) => Math.round(v * 10) / 10), shownMarks, problemsCount: count, problemsSummary: summary };
   mkdirSync('bench', { recursive: true });
