@@ -16,12 +16,12 @@ for (const [label, dist] of runs) {
   if (r.status !== 0) process.exit(r.status ?? 1);
   rows.push(JSON.parse(readFileSync(`bench/first-session-${label}.json`, 'utf8')));
 }
-console.log('\n| build | file | keystroke to marker p50 | p95 | drag fps | playback: longest task | long tasks | fps | load |');
-console.log('| --- | --- | --- | --- | --- | --- | --- | --- | --- |');
+console.log('\n| build | file | keystroke to marker p50 | p95 | key to paint (Event Timing) p50 | p95 | drag fps | playback: longest task | long tasks | fps | load |');
+console.log('| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |');
 for (const r of rows) {
   for (const file of ['demo', 'lines5000']) {
     const f = r[file];
     if (!f) continue;
-    console.log(`| ${r.label} (×${r.cpuSlowdown}) | ${file} | ${f.keyToMarkerMs.p50} ms | ${f.keyToMarkerMs.p95} ms | ${f.drag.fps} | ${f.playback.longestTaskMs ?? f.playback} ms | ${f.playback.longTasks ?? '–'} | ${f.playback.fps ?? '–'} | ${f.load.join(' → ')} |`);
+    console.log(`| ${r.label} (×${r.cpuSlowdown}) | ${file} | ${f.keyToMarkerMs.p50} ms | ${f.keyToMarkerMs.p95} ms | ${f.keyToPaintMs?.p50 ?? '–'} ms | ${f.keyToPaintMs?.p95 ?? '–'} ms | ${f.drag.fps} | ${f.playback.longestTaskMs ?? f.playback} ms | ${f.playback.longTasks ?? '–'} | ${f.playback.fps ?? '–'} | ${f.load.join(' → ')} |`);
   }
 }

@@ -1,6 +1,7 @@
 // Issue 18's figures, with the page's CPU slowed (Chrome's CPU throttling, FIRST_CPU_SLOWDOWN,
 // 4 unless told): on the demo and on a 5,000-line file, the time from a keystroke to its lint
-// marker drawn, the frame rate of a steady drag, and the longest task while the animation plays.
+// marker drawn (and, as the browser reports it, to the next paint), the frame rate of a steady
+// drag, and the longest task while the animation plays.
 // Goals: p95 under 16 ms, 60 fps, no long task over 50 ms. Writes bench/first-session-LABEL.json;
 // run by scripts/bench-first-session.mjs against two builds in one run (a baseline and the change).
 import { mkdirSync, writeFileSync } from 'node:fs';
@@ -31,14 +32,21 @@ async function slowDown(page: Page): Promise<void> {
  * Backspace (the mark gone), and times each from the key's event time stamp (its arrival) to the
  * end of the frame that first shows the marks changed.
  */
-async function keyToMarker(page: Page, count: number): Promise<{ ms: number[]; missed: number }> {
+async function keyToMarker(page: Page, count: number): Promise<{ ms: number[]; missed: number; painted: number[] }> {
   await page.evaluate(() => {
-    const w = window as unknown as { __keyAt: number; __hooked?: boolean };
+    const w = window as unknown as { __keyAt: number; __hooked?: boolean; __painted: Map<number, number> };
     if (w.__hooked) return;
     w.__hooked = true;
     window.addEventListener('keydown', (e) => { w.__keyAt = e.timeStamp; }, { capture: true });
+    // The browser's own figure (Event Timing, as INP): from the key's arrival to the next paint
+    // after its handlers, by the key's time stamp. Keys under 16 ms are not reported.
+    w.__painted = new Map();
+    new PerformanceObserver((l) => {
+      for (const e of l.getEntries()) if (e.name === 'keydown') w.__painted.set(Math.round(e.startTime), e.duration);
+    }).observe({ type: 'event', durationThreshold: 16 } as PerformanceObserverInit);
   });
   const ms: number[] = [];
+  const painted: number[] = [];
   let missed = 0;
   // The editor's content element (it may sit in a shadow root, out of document.querySelector's reach).
   const content = (await editorContent(page).elementHandle())!;
@@ -64,8 +72,19 @@ async function keyToMarker(page: Page, count: number): Promise<{ ms: number[]; m
     const t = await page.evaluate(() => (window as unknown as { __marked: Promise<number> }).__marked);
     if (t < 0) missed++;
     else ms.push(t);
+    // Entries come after the paint; a key without one within 200 ms took under 16 ms (counted as 16).
+    painted.push(await page.evaluate(() => new Promise<number>((resolve) => {
+      const w = window as unknown as { __keyAt: number; __painted: Map<number, number> };
+      const at = Math.round(w.__keyAt), start = performance.now();
+      const look = () => {
+        const d = w.__painted.get(at) ?? w.__painted.get(at - 1) ?? w.__painted.get(at + 1);
+        if (d !== undefined || performance.now() - start > 200) resolve(d ?? 16);
+        else setTimeout(look, 10);
+      };
+      look();
+    })));
   }
-  return { ms, missed };
+  return { ms, missed, painted };
 }
 
 /** A drag in a frame (after a cancelled one, so its code is compiled), with the frames the page drew during it. */
@@ -131,6 +150,8 @@ for (const [name, big] of [['demo', false], ['lines5000', true]] as const) {
     const keys = await keyToMarker(page, KEYS);
     console.log(`[first-session] ${name}: ${keys.ms.length} keystrokes timed, ${keys.missed} missed`);
     out.keyToMarkerMs = stats(keys.ms);
+    out.keyToPaintMs = stats(keys.painted);
+    out.keysUnder16 = keys.painted.filter((v) => v <= 16).length;
     out.keysMissed = keys.missed;
     // The cursor's line chose its own frame for the stage: back to the drag's (ANIM_RUN, frame 2).
     await showFrame(page, 'ANIM_RUN', 2);
