@@ -8,16 +8,15 @@ import { stats } from '../support/bench.ts';
 import { demoText } from '../support/core.ts';
 import { editorContent, hook, openStudio, pause, swReady } from '../support/studio.ts';
 
-/** The demo, then 107,000 copies of one frame line: each copy is a duplicate-key warning. */
-export function manyProblems(): string {
-  const line = 'ANIM_RUN_2=HEAD 1,-1;LEG_FRONT 1,1;TAIL -1,3\n';
-  return demoText() + line.repeat(107_000);
-}
+const LINE = 'ANIM_RUN_2=HEAD 1,-1;LEG_FRONT 1,1;TAIL -1,3\n';
 
-/** The control: as many lines of the same length, commented out, so the file has no problems. */
-export function sameSizeNoProblems(): string {
-  const line = '#NIM_RUN_2=HEAD 1,-1;LEG_FRONT 1,1;TAIL -1,3\n';
-  return demoText() + line.repeat(107_000);
+/**
+ * The demo, then 107,000 copies of one frame line: each copy is a duplicate-key warning. With
+ * `commented`, the control: the same lines behind a `#` in place of their first character, so
+ * the file has the same size and no problems.
+ */
+export function manyProblems(commented = false): string {
+  return demoText() + (commented ? '#' + LINE.slice(1) : LINE).repeat(107_000);
 }
 
 const LABEL = process.env.BENCH_LABEL ?? 'current';
@@ -33,7 +32,7 @@ test(`keystrokes in a 5 MB file with ${CONTROL ? 'no' : '~107,000'} diagnostics 
   await openStudio(page);
   await swReady(page);
   await pause(page);
-  const text = CONTROL ? sameSizeNoProblems() : manyProblems();
+  const text = manyProblems(CONTROL);
   await editorContent(page).click();
   await page.keyboard.press('Control+a');
   await page.evaluate((t) => navigator.clipboard.writeText(t), text);
